@@ -1,0 +1,155 @@
+#include "app/commands.hpp"
+
+#include <fstream>
+#include <iostream>
+
+#include <spdlog/spdlog.h>
+
+#include "core/errors.hpp"
+#include "core/problem.hpp"
+#include "core/result.hpp"
+#include "core/text.hpp"
+#include "disciplines/all.hpp"
+
+namespace tandem::app {
+
+namespace {
+
+void write_json(const nlohmann::json& json, const std::string& path) {
+  std::ofstream file(path);
+  if (!file) throw InputError("", "cannot write the result file " + path);
+  file << json.dump(2) << "\n";
+  if (!file) throw InputError("", "writing the result file " + path + " failed");
+}
+
+nlohmann::json read_warm_start(const std::string& path) {
+  const auto document = ConfigDocument::load(path);
+  const auto& json = document->json();
+  if (!json.contains("outputs") || !json["outputs"].is_object()) {
+    throw InputError("/outputs", path + " is not a tandem result (it has no \"outputs\" object)");
+  }
+  return json["outputs"];
+}
+
+int exit_code(const RunResult& run) {
+  if (!run.solve.converged()) return kExitNotConverged;
+  return run.all_constraints_hold() ? kExitOk : kExitConstraintViolated;
+}
+
+}  // namespace
+
+int converge_command(const ConvergeOptions& options) {
+  const Registry registry = make_registry();
+  const auto document = ConfigDocument::load(options.config_path);
+  std::optional<nlohmann::json> warm;
+  if (options.warm_start_path) warm = read_warm_start(*options.warm_start_path);
+  const Problem problem = assemble_problem(registry, document, warm ? &*warm : nullptr);
+  spdlog::debug("assembled {} components, {} variables, {} parameters, {} coupling variables",
+                problem.model->components().size(), problem.model->variables().size(),
+                problem.model->parameters().size(), problem.model->coupling().size());
+  const RunResult run = converge(problem, problem.start);
+  for (std::size_t i = 0; i < run.solve.residual_history.size(); ++i) {
+    spdlog::debug("iteration {}: change {}", i + 1, run.solve.residual_history[i]);
+  }
+  if (options.output_path) {
+    write_json(result_json(problem, run), *options.output_path);
+    spdlog::info("result written to {}", *options.output_path);
+  }
+  std::cout << summary_text(problem, run);
+  const int code = exit_code(run);
+  if (code == kExitConstraintViolated) {
+    std::string names;
+    for (const auto& c : run.constraints) {
+      if (!c.holds) names += (names.empty() ? "" : ", ") + c.name;
+    }
+    std::cout << "\nviolated: " << names << "\n";
+  }
+  return code;
+}
+
+int eval_command(const std::string& discipline, const std::string& input_path) {
+  const Registry registry = make_registry();
+  const DisciplineEntry* entry = registry.find(discipline);
+  if (entry == nullptr) {
+    const std::string suggestion = closest_match(discipline, registry.names());
+    throw InputError("", "unknown discipline \"" + discipline + "\"" +
+                             (suggestion.empty() ? "" : "; did you mean \"" + suggestion + "\"?") +
+                             " (tandem list shows them all)");
+  }
+  const auto document = ConfigDocument::load(input_path);
+  if (entry->evaluate) {
+    const nlohmann::json result = entry->evaluate(ConfigNode::root(document));
+    document->check_unknown_keys();
+    std::cout << result.dump(2) << "\n";
+    return kExitOk;
+  }
+  const Problem problem = assemble_single(*entry, document);
+  std::vector<double> values = problem.start;
+  try {
+    problem.model->run(values);
+  } catch (const AnalysisError& error) {
+    nlohmann::json failure = {{"discipline", discipline},
+                              {"status", "analysis_failed"},
+                              {"message", error.what()}};
+    std::cout << failure.dump(2) << "\n";
+    return kExitNotConverged;
+  }
+  const auto constraints = problem.model->evaluate_constraints(values);
+  const nlohmann::json result = {{"discipline", discipline},
+                                 {"status", "evaluated"},
+                                 {"outputs", outputs_json(*problem.model, values)},
+                                 {"constraints", constraints_json(constraints)}};
+  std::cout << result.dump(2) << "\n";
+  for (const auto& c : constraints) {
+    if (!c.holds) return kExitConstraintViolated;
+  }
+  return kExitOk;
+}
+
+namespace {
+
+void print_variables(const char* title, std::span<const VariableSpec> specs, bool inputs) {
+  std::cout << "  " << title << "\n";
+  for (const auto& spec : specs) {
+    std::string line = "    " + spec.name;
+    if (spec.size > 1) line += "[" + std::to_string(spec.size) + "]";
+    line += " [" + spec.unit + "] " + spec.description;
+    if (inputs) {
+      line += spec.config_key.empty() ? " (from another discipline)"
+                                      : " (config " + spec.config_key + ", " +
+                                            spec.bounds.describe() + ")";
+    }
+    std::cout << line << "\n";
+  }
+}
+
+}  // namespace
+
+int list_command(const std::optional<std::string>& config_path) {
+  const Registry registry = make_registry();
+  std::shared_ptr<ConfigDocument> config;
+  if (config_path) config = ConfigDocument::load(*config_path);
+  std::cout << "Disciplines, in the order a converge run executes them";
+  std::cout << (config ? " (structure from " + *config_path + ")" : " (structure from built-in examples)") << "\n";
+  for (const auto& entry : registry.entries()) {
+    std::unique_ptr<Component> component;
+    if (config && config->json().contains(entry.name)) {
+      component = entry.make(ConfigNode::root(config).object(entry.name));
+    } else {
+      const auto example = ConfigDocument::from_json({{entry.name, entry.example}}, "example");
+      component = entry.make(ConfigNode::root(example).object(entry.name));
+    }
+    std::cout << "\n" << entry.name << ": " << entry.description << "\n";
+    print_variables("inputs", component->inputs(), true);
+    print_variables("outputs", component->outputs(), false);
+    if (!component->constraints().empty()) {
+      std::cout << "  constraints\n";
+      for (const auto& c : component->constraints()) {
+        std::cout << "    " << c.name << " on " << c.variable << ": " << c.description << "\n";
+      }
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace tandem::app

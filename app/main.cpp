@@ -1,0 +1,63 @@
+// tandem: stability-and-control design convergence for tandem-wing eVTOL aircraft
+// (Schoser, Cuadrat-Grzybowski, Castro, AIAA SciTech 2022).
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "app/commands.hpp"
+#include "core/errors.hpp"
+#include "core/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"tandem: preliminary stability-and-control design of tandem-wing eVTOL aircraft"};
+  app.set_version_flag("--version", tandem::kVersion);
+  app.require_subcommand(1);
+  bool verbose = false, quiet = false;
+  app.add_flag("-v,--verbose", verbose, "log every step (debug level)");
+  app.add_flag("-q,--quiet", quiet, "log warnings and errors only");
+
+  tandem::app::ConvergeOptions converge;
+  auto* converge_cmd = app.add_subcommand("converge", "converge a design from a JSON config");
+  converge_cmd->add_option("config", converge.config_path, "config file (JSON)")->required();
+  converge_cmd->add_option("-o,--output", converge.output_path, "write the result as JSON here");
+  converge_cmd->add_option("--warm-start", converge.warm_start_path,
+                           "start from the outputs of a previous result JSON");
+
+  std::string discipline, input_path;
+  auto* eval_cmd = app.add_subcommand("eval", "evaluate one discipline on its own");
+  eval_cmd->add_option("discipline", discipline, "discipline name (see tandem list)")->required();
+  eval_cmd->add_option("input", input_path, "its inputs as JSON (keys of its config section)")
+      ->required();
+
+  std::optional<std::string> list_config;
+  auto* list_cmd = app.add_subcommand("list", "list every discipline with its inputs and outputs");
+  list_cmd->add_option("config", list_config, "take the structure (items, rotors) from this config");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    const int code = app.exit(error);
+    return code == 0 ? 0 : tandem::app::kExitBadInput;
+  }
+
+  auto logger = spdlog::stderr_color_mt("tandem");
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("%^%l%$: %v");
+  spdlog::set_level(verbose ? spdlog::level::debug
+                            : (quiet ? spdlog::level::warn : spdlog::level::info));
+
+  try {
+    if (*converge_cmd) return tandem::app::converge_command(converge);
+    if (*eval_cmd) return tandem::app::eval_command(discipline, input_path);
+    if (*list_cmd) return tandem::app::list_command(list_config);
+  } catch (const tandem::InputError& error) {
+    spdlog::error("{}", error.what());
+    return tandem::app::kExitBadInput;
+  } catch (const tandem::AnalysisError& error) {
+    spdlog::error("{}", error.what());
+    return tandem::app::kExitNotConverged;
+  }
+  return tandem::app::kExitOk;
+}

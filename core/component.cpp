@@ -1,0 +1,62 @@
+#include "core/component.hpp"
+
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "core/text.hpp"
+
+namespace tandem {
+
+Component::Component(std::string name, std::string description, std::string config_section)
+    : name_(std::move(name)),
+      description_(std::move(description)),
+      config_section_(std::move(config_section)) {}
+
+InputId Component::add_input(VariableSpec spec) {
+  inputs_.push_back(std::move(spec));
+  return {inputs_.size() - 1};
+}
+
+OutputId Component::add_output(VariableSpec spec) {
+  outputs_.push_back(std::move(spec));
+  return {outputs_.size() - 1};
+}
+
+void Component::add_constraint(ConstraintSpec spec) { constraints_.push_back(std::move(spec)); }
+
+void Component::fail(const std::string& message) const { throw AnalysisError(name_, message); }
+
+namespace {
+
+void check_in_range(const Component& component, const VariableSpec& spec,
+                    std::span<const double> values, const char* role) {
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (spec.bounds.contains(values[k])) continue;
+    const std::string element = spec.size > 1 ? "[" + std::to_string(k) + "]" : "";
+    throw AnalysisError(component.name(), std::string(role) + " " + spec.name + element + " = " +
+                                              format_number(values[k]) + " " + spec.unit +
+                                              " is outside " + spec.bounds.describe());
+  }
+}
+
+}  // namespace
+
+void Component::compute(std::span<double> values, const Binding& binding) const {
+  for (std::size_t i = 0; i < inputs_.size(); ++i) {
+    check_in_range(*this, inputs_[i], std::span<const double>(values).subspan(binding.input_start[i], inputs_[i].size),
+                   "input");
+  }
+  const Inputs in(values, binding, inputs_);
+  Outputs out(values, binding, outputs_);
+  do_compute(in, out);
+  for (std::size_t i = 0; i < outputs_.size(); ++i) {
+    const auto produced = values.subspan(binding.output_start[i], outputs_[i].size);
+    for (std::size_t k = 0; k < produced.size(); ++k) {
+      if (std::isfinite(produced[k])) continue;
+      throw AnalysisError(name_, "output " + outputs_[i].name + " is not finite (" +
+                                     format_number(produced[k]) + ")");
+    }
+  }
+}
+
+}  // namespace tandem

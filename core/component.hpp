@@ -1,0 +1,95 @@
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/constraint.hpp"
+#include "core/variable.hpp"
+
+namespace tandem {
+
+// Where a component's variables live in a flat value vector: the start index of each input and
+// each output, in declaration order. The Model computes one binding per component at assembly.
+struct Binding {
+  std::vector<std::size_t> input_start;
+  std::vector<std::size_t> output_start;
+};
+
+// Read-only view of a component's inputs inside a value vector.
+class Inputs {
+ public:
+  Inputs(std::span<const double> values, const Binding& binding,
+         std::span<const VariableSpec> specs)
+      : values_(values), binding_(binding), specs_(specs) {}
+  [[nodiscard]] double operator[](InputId id) const {
+    return values_[binding_.input_start[id.index]];
+  }
+  [[nodiscard]] std::span<const double> vector(InputId id) const {
+    return values_.subspan(binding_.input_start[id.index], specs_[id.index].size);
+  }
+
+ private:
+  std::span<const double> values_;
+  const Binding& binding_;
+  std::span<const VariableSpec> specs_;
+};
+
+// Writable view of a component's outputs inside a value vector.
+class Outputs {
+ public:
+  Outputs(std::span<double> values, const Binding& binding, std::span<const VariableSpec> specs)
+      : values_(values), binding_(binding), specs_(specs) {}
+  [[nodiscard]] double& operator[](OutputId id) { return values_[binding_.output_start[id.index]]; }
+  [[nodiscard]] std::span<double> vector(OutputId id) {
+    return values_.subspan(binding_.output_start[id.index], specs_[id.index].size);
+  }
+
+ private:
+  std::span<double> values_;
+  const Binding& binding_;
+  std::span<const VariableSpec> specs_;
+};
+
+// A discipline of the model: declares its named inputs, outputs and constraints once (in its
+// constructor), and computes outputs from inputs as a pure function, so components can run on
+// many threads at once. Structure that does not change within a study (how many rotors, which
+// mass items) is fixed when the component is constructed.
+class Component {
+ public:
+  virtual ~Component() = default;
+  Component(const Component&) = delete;
+  Component& operator=(const Component&) = delete;
+
+  [[nodiscard]] const std::string& name() const { return name_; }
+  [[nodiscard]] const std::string& description() const { return description_; }
+  // The config section its config keys are relative to ("wing_placement").
+  [[nodiscard]] const std::string& config_section() const { return config_section_; }
+  [[nodiscard]] std::span<const VariableSpec> inputs() const { return inputs_; }
+  [[nodiscard]] std::span<const VariableSpec> outputs() const { return outputs_; }
+  [[nodiscard]] std::span<const ConstraintSpec> constraints() const { return constraints_; }
+
+  // Checks every input for finiteness and range, runs the physics, checks every output for
+  // finiteness. Throws AnalysisError naming the variable when a check fails.
+  void compute(std::span<double> values, const Binding& binding) const;
+
+ protected:
+  Component(std::string name, std::string description, std::string config_section);
+  InputId add_input(VariableSpec spec);
+  OutputId add_output(VariableSpec spec);
+  void add_constraint(ConstraintSpec spec);
+  // For the physics: an AnalysisError carrying this component's name.
+  [[noreturn]] void fail(const std::string& message) const;
+
+ private:
+  virtual void do_compute(const Inputs& in, Outputs& out) const = 0;
+
+  std::string name_;
+  std::string description_;
+  std::string config_section_;
+  std::vector<VariableSpec> inputs_;
+  std::vector<VariableSpec> outputs_;
+  std::vector<ConstraintSpec> constraints_;
+};
+
+}  // namespace tandem

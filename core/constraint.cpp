@@ -1,0 +1,27 @@
+#include "core/constraint.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tandem {
+
+bool Limit::is_set() const { return !variable.empty() || !std::isnan(value); }
+
+Limit limit(double value) { return {.value = value}; }
+Limit limit(std::string variable) { return {.variable = std::move(variable)}; }
+
+ConstraintResult evaluate_constraint(const ConstraintSpec& spec, std::string unit, double value,
+                                     double lower, double upper) {
+  const double margin = std::min(value - lower, upper - value);
+  return {.name = spec.name,
+          .variable = spec.variable,
+          .unit = std::move(unit),
+          .description = spec.description,
+          .value = value,
+          .lower = lower,
+          .upper = upper,
+          .margin = margin,
+          .holds = std::isfinite(value) && margin >= 0.0};
+}
+
+}  // namespace tandem

@@ -1,0 +1,151 @@
+#include "core/fixed_point.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "core/text.hpp"
+
+namespace tandem {
+
+std::string FixedPointOptions::validate() const {
+  if (max_iterations < 1) return "max_iterations must be at least 1";
+  if (!(absolute_tolerance >= 0.0) || !(relative_tolerance >= 0.0) ||
+      absolute_tolerance + relative_tolerance <= 0.0) {
+    return "absolute_tolerance and relative_tolerance must be >= 0 and not both 0";
+  }
+  if (!(relaxation > 0.0 && relaxation <= 2.0)) {
+    return "relaxation = " + format_number(relaxation) + " must be in (0, 2]";
+  }
+  if (!(aitken_min > 0.0 && aitken_min <= aitken_max)) {
+    return "aitken_min must be > 0 and <= aitken_max";
+  }
+  if (!(stall_tolerance >= 0.0 && stall_tolerance < 1.0)) return "stall_tolerance must be in [0, 1)";
+  if (!(divergence_factor > 1.0)) return "divergence_factor must be > 1";
+  return {};
+}
+
+const char* to_string(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::converged: return "converged";
+    case SolveStatus::max_iterations: return "max_iterations";
+    case SolveStatus::stalled: return "stalled";
+    case SolveStatus::diverged: return "diverged";
+    case SolveStatus::non_finite: return "non_finite";
+    case SolveStatus::analysis_failed: return "analysis_failed";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// The coupling variables as one flat list of scalar slots in the value vector.
+std::vector<std::size_t> coupling_slots(const Model& model) {
+  std::vector<std::size_t> slots;
+  for (const std::size_t v : model.coupling()) {
+    const VariableInfo& info = model.variables()[v];
+    for (std::size_t k = 0; k < info.spec.size; ++k) slots.push_back(info.start + k);
+  }
+  return slots;
+}
+
+std::size_t owner_of(const Model& model, std::size_t slot) {
+  for (const std::size_t v : model.coupling()) {
+    const VariableInfo& info = model.variables()[v];
+    if (slot >= info.start && slot < info.start + info.spec.size) return v;
+  }
+  return model.coupling().front();
+}
+
+}  // namespace
+
+FixedPointResult solve_fixed_point(const Model& model, std::span<double> values,
+                                   const FixedPointOptions& options) {
+  FixedPointResult result;
+  const std::vector<std::size_t> slots = coupling_slots(model);
+  const std::size_t n = slots.size();
+  std::vector<double> x(n), residual(n), previous_residual(n);
+  double omega = options.relaxation;
+  double best_norm = std::numeric_limits<double>::infinity();
+  std::size_t iterations_without_progress = 0;
+
+  for (std::size_t iteration = 1; iteration <= options.max_iterations; ++iteration) {
+    for (std::size_t i = 0; i < n; ++i) x[i] = values[slots[i]];
+    try {
+      model.run(values);
+    } catch (const AnalysisError& error) {
+      result.status = SolveStatus::analysis_failed;
+      result.iterations = iteration;
+      result.failed_component = error.component();
+      result.message = error.what();
+      return result;
+    }
+    result.iterations = iteration;
+
+    double norm_squared = 0.0;
+    double worst_scaled = -1.0;
+    std::size_t worst_slot = 0;
+    bool finite = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      residual[i] = values[slots[i]] - x[i];
+      finite = finite && std::isfinite(residual[i]);
+      norm_squared += residual[i] * residual[i];
+      const double scale =
+          options.absolute_tolerance + options.relative_tolerance * std::abs(values[slots[i]]);
+      const double scaled = std::abs(residual[i]) / scale;
+      if (scaled > worst_scaled) {
+        worst_scaled = scaled;
+        worst_slot = i;
+      }
+    }
+    const double norm = std::sqrt(norm_squared);
+    result.residual_history.push_back(norm);
+    if (n > 0) {
+      const VariableInfo& worst = model.variables()[owner_of(model, slots[worst_slot])];
+      result.worst_variable = worst.spec.name;
+      result.worst_change = residual[worst_slot];
+      result.worst_component = model.components()[*worst.producer]->name();
+    }
+    if (!finite) {
+      result.status = SolveStatus::non_finite;
+      return result;
+    }
+    // No coupling: one pass is the exact solution. Otherwise converged when every change is
+    // within tolerance; the last pass then left all outputs consistent with x + residual.
+    if (n == 0 || worst_scaled <= 1.0) {
+      result.status = SolveStatus::converged;
+      return result;
+    }
+    if (norm > options.divergence_factor * result.residual_history.front()) {
+      result.status = SolveStatus::diverged;
+      return result;
+    }
+    if (norm < (1.0 - options.stall_tolerance) * best_norm) {
+      best_norm = norm;
+      iterations_without_progress = 0;
+    } else if (options.stall_limit > 0 && ++iterations_without_progress >= options.stall_limit) {
+      result.status = SolveStatus::stalled;
+      return result;
+    }
+
+    // Aitken's dynamic relaxation (Irons-Tuck form):
+    // omega_k = -omega_{k-1} r_{k-1}.(r_k - r_{k-1}) / |r_k - r_{k-1}|^2.
+    if (options.aitken && iteration > 1) {
+      double dot = 0.0, diff_squared = 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double diff = residual[i] - previous_residual[i];
+        dot += previous_residual[i] * diff;
+        diff_squared += diff * diff;
+      }
+      if (diff_squared > 0.0) {
+        omega = std::clamp(-omega * dot / diff_squared, options.aitken_min, options.aitken_max);
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) values[slots[i]] = x[i] + omega * residual[i];
+    previous_residual = residual;
+  }
+  result.status = SolveStatus::max_iterations;
+  return result;
+}
+
+}  // namespace tandem

@@ -1,0 +1,127 @@
+#include "core/model.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "core/errors.hpp"
+
+namespace tandem {
+
+Model::Model(std::vector<std::unique_ptr<Component>> components)
+    : components_(std::move(components)) {
+  // Outputs first, so that a component may read what a later one produces (feedback).
+  for (std::size_t c = 0; c < components_.size(); ++c) {
+    for (const auto& spec : components_[c]->outputs()) {
+      const std::size_t v = declare(spec, components_[c]->name());
+      if (variables_[v].producer) {
+        throw InputError("", "output " + spec.name + " is produced by both " +
+                                 components_[*variables_[v].producer]->name() + " and " +
+                                 components_[c]->name());
+      }
+      variables_[v].producer = c;
+      variables_[v].spec = spec;
+    }
+  }
+  bindings_.resize(components_.size());
+  for (std::size_t c = 0; c < components_.size(); ++c) {
+    Binding& binding = bindings_[c];
+    for (const auto& spec : components_[c]->inputs()) {
+      const std::size_t v = declare(spec, components_[c]->name());
+      VariableInfo& info = variables_[v];
+      if (!info.first_consumer) {
+        info.first_consumer = c;
+        if (!info.producer) info.spec = spec;
+      }
+      if (info.producer && *info.producer >= c &&
+          std::find(coupling_.begin(), coupling_.end(), v) == coupling_.end()) {
+        coupling_.push_back(v);
+      }
+      binding.input_start.push_back(v);  // variable index for now; start below
+    }
+    for (const auto& spec : components_[c]->outputs()) binding.output_start.push_back(*find(spec.name));
+  }
+  for (std::size_t v = 0; v < variables_.size(); ++v) {
+    variables_[v].start = value_count_;
+    value_count_ += variables_[v].spec.size;
+    if (!variables_[v].producer) parameters_.push_back(v);
+  }
+  for (auto& binding : bindings_) {
+    for (auto& s : binding.input_start) s = variables_[s].start;
+    for (auto& s : binding.output_start) s = variables_[s].start;
+  }
+  for (const auto& component : components_) {
+    for (const auto& spec : component->constraints()) {
+      const auto v = find(spec.variable);
+      if (!v) {
+        throw InputError("", "constraint " + spec.name + " of " + component->name() +
+                                 " names an unknown variable " + spec.variable);
+      }
+      constraints_.push_back({&spec, *v, resolve(spec.lower, true), resolve(spec.upper, false)});
+    }
+  }
+}
+
+std::size_t Model::declare(const VariableSpec& spec, const std::string& component) {
+  if (const auto found = find(spec.name)) {
+    if (variables_[*found].spec.size != spec.size) {
+      throw InputError("", component + " declares " + spec.name + " with size " +
+                               std::to_string(spec.size) + ", elsewhere it has size " +
+                               std::to_string(variables_[*found].spec.size));
+    }
+    return *found;
+  }
+  variables_.push_back({.spec = spec});
+  index_.emplace(spec.name, variables_.size() - 1);
+  return variables_.size() - 1;
+}
+
+Model::ResolvedLimit Model::resolve(const Limit& limit, bool is_lower) const {
+  const double none = is_lower ? -std::numeric_limits<double>::infinity()
+                               : std::numeric_limits<double>::infinity();
+  if (!limit.variable.empty()) {
+    const auto v = find(limit.variable);
+    if (!v) throw InputError("", "constraint limit names an unknown variable " + limit.variable);
+    return {none, v};
+  }
+  return {limit.is_set() ? limit.value : none, std::nullopt};
+}
+
+std::optional<std::size_t> Model::find(std::string_view name) const {
+  const auto it = index_.find(std::string(name));
+  if (it == index_.end()) return std::nullopt;
+  return it->second;
+}
+
+const VariableInfo& Model::variable(std::string_view name) const {
+  const auto v = find(name);
+  if (!v) throw InputError("", "the model has no variable " + std::string(name));
+  return variables_[*v];
+}
+
+std::vector<double> Model::make_values() const {
+  return std::vector<double>(value_count_, std::numeric_limits<double>::quiet_NaN());
+}
+
+void Model::run(std::span<double> values) const {
+  for (std::size_t c = 0; c < components_.size(); ++c) components_[c]->compute(values, bindings_[c]);
+}
+
+void Model::run_component(std::size_t index, std::span<double> values) const {
+  components_[index]->compute(values, bindings_[index]);
+}
+
+std::vector<ConstraintResult> Model::evaluate_constraints(std::span<const double> values) const {
+  std::vector<ConstraintResult> results;
+  results.reserve(constraints_.size());
+  const auto value_of = [&](const ResolvedLimit& l) {
+    return l.variable ? values[variables_[*l.variable].start] : l.constant;
+  };
+  for (const auto& c : constraints_) {
+    const VariableInfo& info = variables_[c.variable];
+    results.push_back(evaluate_constraint(*c.spec, info.spec.unit, values[info.start],
+                                          value_of(c.lower), value_of(c.upper)));
+  }
+  return results;
+}
+
+}  // namespace tandem

@@ -1,0 +1,80 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "core/component.hpp"
+#include "core/constraint.hpp"
+
+namespace tandem {
+
+// A variable of an assembled model: where it lives in the value vector and who produces it.
+struct VariableInfo {
+  VariableSpec spec = {};
+  std::size_t start = 0;
+  // Index of the producing component; absent for a parameter (an input nobody produces).
+  std::optional<std::size_t> producer = std::nullopt;
+  // The first component that reads it (its spec gives a parameter's config key and bounds).
+  std::optional<std::size_t> first_consumer = std::nullopt;
+};
+
+// Components assembled in execution order. Every name is resolved to an index once, here; an
+// evaluation does no string look-ups. An output produced twice, or one name declared with two
+// sizes, is rejected. The model holds no values: callers own value vectors (one per thread).
+class Model {
+ public:
+  explicit Model(std::vector<std::unique_ptr<Component>> components);
+
+  [[nodiscard]] std::span<const std::unique_ptr<Component>> components() const {
+    return components_;
+  }
+  [[nodiscard]] std::span<const VariableInfo> variables() const { return variables_; }
+  [[nodiscard]] std::optional<std::size_t> find(std::string_view name) const;
+  [[nodiscard]] const VariableInfo& variable(std::string_view name) const;  // throws if absent
+  [[nodiscard]] std::size_t value_count() const { return value_count_; }
+  // A value vector of the right size, every entry NaN (unset).
+  [[nodiscard]] std::vector<double> make_values() const;
+
+  // Inputs that no component produces: the config must give them.
+  [[nodiscard]] std::span<const std::size_t> parameters() const { return parameters_; }
+  // Outputs read by a component that runs before (or is) their producer: the fixed-point unknowns.
+  [[nodiscard]] std::span<const std::size_t> coupling() const { return coupling_; }
+
+  // Runs every component once, in order (one Gauss-Seidel pass).
+  void run(std::span<double> values) const;
+  void run_component(std::size_t index, std::span<double> values) const;
+
+  [[nodiscard]] std::vector<ConstraintResult> evaluate_constraints(
+      std::span<const double> values) const;
+
+ private:
+  struct ResolvedLimit {
+    double constant;
+    std::optional<std::size_t> variable;
+  };
+  struct ResolvedConstraint {
+    const ConstraintSpec* spec;
+    std::size_t variable;
+    ResolvedLimit lower;
+    ResolvedLimit upper;
+  };
+
+  std::size_t declare(const VariableSpec& spec, const std::string& component);
+  ResolvedLimit resolve(const Limit& limit, bool is_lower) const;
+
+  std::vector<std::unique_ptr<Component>> components_;
+  std::vector<VariableInfo> variables_;
+  std::unordered_map<std::string, std::size_t> index_;
+  std::vector<Binding> bindings_;
+  std::vector<std::size_t> parameters_;
+  std::vector<std::size_t> coupling_;
+  std::vector<ResolvedConstraint> constraints_;
+  std::size_t value_count_ = 0;
+};
+
+}  // namespace tandem

@@ -1,0 +1,149 @@
+#include "core/problem.hpp"
+
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "core/text.hpp"
+
+namespace tandem {
+
+namespace {
+
+FixedPointOptions read_options(const ConfigNode& solver) {
+  const FixedPointOptions defaults;
+  FixedPointOptions options;
+  options.max_iterations = static_cast<std::size_t>(
+      solver.integer("max_iterations", 1, 100000, static_cast<long>(defaults.max_iterations)));
+  options.absolute_tolerance =
+      solver.number("absolute_tolerance", "-", non_negative(), defaults.absolute_tolerance);
+  options.relative_tolerance =
+      solver.number("relative_tolerance", "-", non_negative(), defaults.relative_tolerance);
+  options.relaxation = solver.number("relaxation", "-", {.lower = 0.0, .upper = 2.0, .lower_open = true},
+                                     defaults.relaxation);
+  options.aitken = solver.boolean("aitken", defaults.aitken);
+  options.aitken_min = solver.number("aitken_min", "-", positive(), defaults.aitken_min);
+  options.aitken_max = solver.number("aitken_max", "-", positive(), defaults.aitken_max);
+  options.stall_limit = static_cast<std::size_t>(
+      solver.integer("stall_limit", 0, 100000, static_cast<long>(defaults.stall_limit)));
+  options.stall_tolerance =
+      solver.number("stall_tolerance", "-", closed(0.0, 0.999), defaults.stall_tolerance);
+  options.divergence_factor =
+      solver.number("divergence_factor", "-", above(1.0), defaults.divergence_factor);
+  if (const std::string problem = options.validate(); !problem.empty()) {
+    throw InputError(solver.pointer(), problem);
+  }
+  return options;
+}
+
+void set_starting_values(const Model& model, const ConfigNode* initial,
+                         const nlohmann::json* warm_start, std::vector<double>& values) {
+  for (const std::size_t v : model.coupling()) {
+    const VariableInfo& info = model.variables()[v];
+    if (info.spec.default_value) {
+      for (std::size_t k = 0; k < info.spec.size; ++k) values[info.start + k] = *info.spec.default_value;
+    }
+    if (initial != nullptr && initial->has(info.spec.name)) {
+      if (info.spec.size == 1) {
+        values[info.start] = initial->number(info.spec.name, info.spec.unit, any_value());
+      } else {
+        const auto given = initial->numbers(info.spec.name, info.spec.unit, any_value(), info.spec.size);
+        std::copy(given.begin(), given.end(), values.begin() + static_cast<long>(info.start));
+      }
+    }
+    if (warm_start != nullptr && warm_start->contains(info.spec.name)) {
+      const auto& given = (*warm_start)[info.spec.name];
+      for (std::size_t k = 0; k < info.spec.size; ++k) {
+        const auto& element = info.spec.size == 1 ? given : given.at(k);
+        if (element.is_number()) values[info.start + k] = element.get<double>();
+      }
+    }
+    if (std::isnan(values[info.start])) {
+      throw InputError("/solver/initial_values/" + info.spec.name,
+                       "the coupling variable " + info.spec.name + " [" + info.spec.unit +
+                           "] needs a starting value: give it in solver.initial_values");
+    }
+  }
+}
+
+}  // namespace
+
+Problem assemble_problem(const Registry& registry, std::shared_ptr<ConfigDocument> document,
+                         const nlohmann::json* warm_start) {
+  const ConfigNode root = ConfigNode::root(document);
+  Problem problem;
+  problem.document = document;
+  problem.name = root.string("name", "unnamed");
+  std::vector<std::unique_ptr<Component>> components;
+  for (const auto& entry : registry.entries()) {
+    if (root.has(entry.name)) components.push_back(entry.make(root.object(entry.name)));
+  }
+  if (components.empty()) {
+    std::string names;
+    for (const auto& n : registry.names()) names += (names.empty() ? "" : ", ") + n;
+    throw InputError("", "the config has no discipline section; expected one or more of " + names);
+  }
+  problem.model = std::make_unique<Model>(std::move(components));
+  problem.start = problem.model->make_values();
+  bind_parameters(*problem.model, root, SectionLayout::nested, problem.start);
+  const auto solver = root.optional_object("solver");
+  problem.options = solver ? read_options(*solver) : FixedPointOptions{};
+  const auto initial = solver ? solver->optional_object("initial_values") : std::nullopt;
+  if (initial) {
+    for (const auto& [key, value] : initial->json().items()) {
+      if (!problem.model->find(key) && key != "note") {
+        throw InputError(initial->pointer_of(key), "unknown variable \"" + key + "\"");
+      }
+    }
+  }
+  set_starting_values(*problem.model, initial ? &*initial : nullptr, warm_start, problem.start);
+  document->check_unknown_keys();
+  return problem;
+}
+
+Problem assemble_single(const DisciplineEntry& entry, std::shared_ptr<ConfigDocument> document) {
+  const ConfigNode root = ConfigNode::root(document);
+  Problem problem;
+  problem.document = document;
+  problem.name = entry.name;
+  std::vector<std::unique_ptr<Component>> components;
+  components.push_back(entry.make(root));
+  problem.model = std::make_unique<Model>(std::move(components));
+  problem.start = problem.model->make_values();
+  bind_parameters(*problem.model, root, SectionLayout::root, problem.start);
+  set_starting_values(*problem.model, nullptr, nullptr, problem.start);
+  document->check_unknown_keys();
+  return problem;
+}
+
+bool RunResult::all_constraints_hold() const {
+  for (const auto& c : constraints) {
+    if (!c.holds) return false;
+  }
+  return true;
+}
+
+RunResult converge(const Problem& problem, std::vector<double> values) {
+  RunResult result;
+  result.solve = solve_fixed_point(*problem.model, values, problem.options);
+  if (result.solve.status != SolveStatus::analysis_failed) {
+    result.constraints = problem.model->evaluate_constraints(values);
+  }
+  result.values = std::move(values);
+  return result;
+}
+
+void set_parameter(const Problem& problem, std::vector<double>& values, const std::string& name,
+                   double value) {
+  const auto v = problem.model->find(name);
+  if (!v || problem.model->variables()[*v].producer) {
+    throw InputError("", "\"" + name + "\" is not an input of the model");
+  }
+  const VariableInfo& info = problem.model->variables()[*v];
+  if (!info.spec.bounds.contains(value)) {
+    throw InputError("", name + " = " + format_number(value) + " " + info.spec.unit +
+                             " is outside the allowed range " + info.spec.bounds.describe());
+  }
+  values[info.start] = value;
+}
+
+}  // namespace tandem

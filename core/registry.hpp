@@ -1,0 +1,41 @@
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/component.hpp"
+#include "core/config.hpp"
+
+namespace tandem {
+
+// A discipline the engine can assemble: its name is also its config section.
+struct DisciplineEntry {
+  std::string name;
+  std::string description;
+  // Builds the component from its config section (structure is read here; numeric inputs are
+  // bound later from the component's declared config keys).
+  std::function<std::unique_ptr<Component>(const ConfigNode& section)> make;
+  // `tandem eval` for disciplines whose stand-alone input differs from their config section;
+  // empty: the generic evaluation (section keys plus a "coupled" object) is used.
+  std::function<nlohmann::json(const ConfigNode& input)> evaluate = {};
+  // A small valid config section, so `tandem list` can show the variables without a config.
+  nlohmann::json example = nlohmann::json::object();
+};
+
+// The disciplines in the order the Model runs them (paper section VII).
+class Registry {
+ public:
+  void add(DisciplineEntry entry);
+  [[nodiscard]] const DisciplineEntry* find(const std::string& name) const;
+  [[nodiscard]] const std::vector<DisciplineEntry>& entries() const { return entries_; }
+  [[nodiscard]] std::vector<std::string> names() const;
+
+ private:
+  std::vector<DisciplineEntry> entries_;
+};
+
+}  // namespace tandem

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/problem.hpp"
+
+namespace tandem {
+
+// Every output by name (scalars as numbers, vectors as arrays).
+[[nodiscard]] nlohmann::json outputs_json(const Model& model, std::span<const double> values);
+[[nodiscard]] nlohmann::json constraints_json(const std::vector<ConstraintResult>& constraints);
+
+// The result document of a run: status, iterations, residual history, the slowest variable,
+// every output by name, every constraint with value, bounds, margin and whether it holds.
+[[nodiscard]] nlohmann::json result_json(const Problem& problem, const RunResult& run);
+
+// One screen for a person: status, iterations, key outputs, constraints with margins, and on
+// failure the diagnosis with a hint.
+[[nodiscard]] std::string summary_text(const Problem& problem, const RunResult& run);
+
+}  // namespace tandem

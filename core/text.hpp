@@ -1,0 +1,18 @@
+#pragma once
+
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace tandem {
+
+// Shortest round-trippable-looking form for messages: 2.5, 1e-06, nan, inf.
+[[nodiscard]] std::string format_number(double value);
+
+// Levenshtein distance between two keys.
+[[nodiscard]] std::size_t edit_distance(std::string_view a, std::string_view b);
+
+// The candidate closest to `key`, or "" when none is close enough to be a likely typo.
+[[nodiscard]] std::string closest_match(std::string_view key, std::span<const std::string> candidates);
+
+}  // namespace tandem

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "core/bounds.hpp"
+
+namespace tandem {
+
+// One named quantity of the model: a scalar or a small fixed-size vector of doubles.
+// Names follow `discipline.quantity_unit` (`cg.x_aft_m`); the unit is also given on its own for
+// messages and listings ("m", "kg", "-", "1/rad").
+struct VariableSpec {
+  std::string name = {};
+  std::string unit = {};
+  std::string description = {};
+  std::size_t size = 1;
+  Bounds bounds = {};
+  // For an input that a config may give: its JSON pointer relative to the component's config
+  // section ("total_area_m2", "items/3/mass_kg"). Empty: the value must come from another
+  // component (or, when none produces it, from the section's "coupled" object by name).
+  std::string config_key = {};
+  // Used when the config leaves the key out. Without a default the key is required.
+  // For an output that is a coupling variable, the same field is its starting value.
+  std::optional<double> default_value = std::nullopt;
+  // Shown in the one-screen summary of a run.
+  bool key = false;
+};
+
+// Handles a component keeps for the variables it declared; indices into its own lists.
+struct InputId {
+  std::size_t index = 0;
+};
+struct OutputId {
+  std::size_t index = 0;
+};
+
+}  // namespace tandem

@@ -1,0 +1,13 @@
+#pragma once
+
+#include <memory>
+
+#include "core/component.hpp"
+#include "core/config.hpp"
+
+namespace tandem::mass {
+
+// The mass, CG and loading discipline (paper section II, Fig 2), built from the "mass" section.
+[[nodiscard]] std::unique_ptr<Component> make_mass_component(const ConfigNode& section);
+
+}  // namespace tandem::mass

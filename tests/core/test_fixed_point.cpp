@@ -1,0 +1,210 @@
+// Fixed-point solver and Model: the Sellar MDA (Sellar, Batill, Renaud 1996; the OpenMDAO
+// reference problem), a divergent and a NaN-producing toy problem, and model assembly errors.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "core/fixed_point.hpp"
+#include "core/model.hpp"
+
+using namespace tandem;
+
+namespace {
+
+class SellarDiscipline1 final : public Component {
+ public:
+  SellarDiscipline1() : Component("d1", "y1 = z1^2 + z2 + x1 - 0.2 y2", "d1") {
+    z1_ = add_input({.name = "z1", .unit = "-"});
+    z2_ = add_input({.name = "z2", .unit = "-"});
+    x1_ = add_input({.name = "x1", .unit = "-"});
+    y2_ = add_input({.name = "y2", .unit = "-"});
+    y1_ = add_output({.name = "y1", .unit = "-", .default_value = 1.0});
+  }
+
+ private:
+  void do_compute(const Inputs& in, Outputs& out) const override {
+    out[y1_] = in[z1_] * in[z1_] + in[z2_] + in[x1_] - 0.2 * in[y2_];
+  }
+  InputId z1_, z2_, x1_, y2_;
+  OutputId y1_;
+};
+
+class SellarDiscipline2 final : public Component {
+ public:
+  SellarDiscipline2() : Component("d2", "y2 = sqrt(y1) + z1 + z2", "d2") {
+    y1_ = add_input({.name = "y1", .unit = "-", .bounds = non_negative()});
+    z1_ = add_input({.name = "z1", .unit = "-"});
+    z2_ = add_input({.name = "z2", .unit = "-"});
+    y2_ = add_output({.name = "y2", .unit = "-", .default_value = 1.0});
+  }
+
+ private:
+  void do_compute(const Inputs& in, Outputs& out) const override {
+    out[y2_] = std::sqrt(in[y1_]) + in[z1_] + in[z2_];
+  }
+  InputId y1_, z1_, z2_;
+  OutputId y2_;
+};
+
+// x = factor * x + offset: diverges for |factor| > 1, NaN for a NaN offset.
+class Affine final : public Component {
+ public:
+  Affine(double factor, double offset)
+      : Component("affine", "x = a x + b", "affine"), factor_(factor), offset_(offset) {
+    x_in_ = add_input({.name = "x", .unit = "-"});
+    x_out_ = add_output({.name = "x", .unit = "-", .default_value = 1.0});
+  }
+
+ private:
+  void do_compute(const Inputs& in, Outputs& out) const override {
+    out[x_out_] = factor_ * in[x_in_] + offset_;
+  }
+  double factor_, offset_;
+  InputId x_in_;
+  OutputId x_out_;
+};
+
+struct Sellar {
+  std::unique_ptr<Model> model;
+  std::vector<double> values;
+};
+
+Sellar make_sellar() {
+  std::vector<std::unique_ptr<Component>> components;
+  components.push_back(std::make_unique<SellarDiscipline1>());
+  components.push_back(std::make_unique<SellarDiscipline2>());
+  Sellar s{std::make_unique<Model>(std::move(components)), {}};
+  s.values = s.model->make_values();
+  const auto set = [&](const char* name, double v) { s.values[s.model->variable(name).start] = v; };
+  set("z1", 5.0);
+  set("z2", 2.0);
+  set("x1", 1.0);
+  set("y2", 1.0);  // starting value of the coupling variable
+  return s;
+}
+
+double value(const Sellar& s, const char* name) { return s.values[s.model->variable(name).start]; }
+
+}  // namespace
+
+TEST_CASE("Model assembly resolves parameters and coupling", "[core][model]") {
+  const Sellar s = make_sellar();
+  REQUIRE(s.model->parameters().size() == 3);  // z1, z2, x1
+  REQUIRE(s.model->coupling().size() == 1);    // y2 is read by d1 before d2 produces it
+  CHECK(s.model->variables()[s.model->coupling()[0]].spec.name == "y2");
+}
+
+TEST_CASE("Sellar MDA converges to the published fixed point", "[core][fixed_point]") {
+  // Reference: OpenMDAO Sellar MDA at z = (5, 2), x1 = 1: y1 = 25.58830237, y2 = 12.05848815.
+  Sellar s = make_sellar();
+  FixedPointOptions options;
+  options.absolute_tolerance = 1e-12;
+  options.relative_tolerance = 1e-12;
+  SECTION("plain Gauss-Seidel") {
+    const auto result = solve_fixed_point(*s.model, s.values, options);
+    REQUIRE(result.status == SolveStatus::converged);
+    CHECK(result.iterations == 8);  // pinned: contraction rate about 0.03 per pass
+    CHECK(value(s, "y1") == Approx(25.588302370).epsilon(1e-10));
+    CHECK(value(s, "y2") == Approx(12.058488151).epsilon(1e-10));
+    CHECK(result.residual_history.size() == result.iterations);
+    CHECK(result.worst_variable == "y2");
+  }
+  SECTION("Aitken acceleration converges in fewer passes") {
+    options.aitken = true;
+    const auto result = solve_fixed_point(*s.model, s.values, options);
+    REQUIRE(result.status == SolveStatus::converged);
+    CHECK(result.iterations == 5);  // pinned
+    CHECK(value(s, "y1") == Approx(25.588302370).epsilon(1e-10));
+    CHECK(value(s, "y2") == Approx(12.058488151).epsilon(1e-10));
+  }
+  SECTION("under-relaxation converges too, more slowly") {
+    options.relaxation = 0.5;
+    const auto result = solve_fixed_point(*s.model, s.values, options);
+    REQUIRE(result.status == SolveStatus::converged);
+    CHECK(result.iterations > 8);
+    CHECK(value(s, "y2") == Approx(12.058488151).epsilon(1e-10));
+  }
+  SECTION("too few iterations is a status, not an exception") {
+    options.max_iterations = 2;
+    const auto result = solve_fixed_point(*s.model, s.values, options);
+    CHECK(result.status == SolveStatus::max_iterations);
+    CHECK(result.iterations == 2);
+  }
+}
+
+TEST_CASE("Divergent and non-finite problems return their statuses", "[core][fixed_point]") {
+  FixedPointOptions options;
+  options.max_iterations = 200;
+  SECTION("x = 3 x + 1 diverges") {
+    std::vector<std::unique_ptr<Component>> c;
+    c.push_back(std::make_unique<Affine>(3.0, 1.0));
+    const Model model(std::move(c));
+    auto values = model.make_values();
+    values[model.variable("x").start] = 1.0;
+    const auto result = solve_fixed_point(model, values, options);
+    CHECK(result.status == SolveStatus::diverged);
+    CHECK(std::string(to_string(result.status)) == "diverged");
+  }
+  SECTION("a NaN output is caught by the component check as an analysis failure") {
+    std::vector<std::unique_ptr<Component>> c;
+    c.push_back(std::make_unique<Affine>(0.5, std::nan("")));
+    const Model model(std::move(c));
+    auto values = model.make_values();
+    values[model.variable("x").start] = 1.0;
+    const auto result = solve_fixed_point(model, values, options);
+    CHECK(result.status == SolveStatus::analysis_failed);
+    CHECK(result.failed_component == "affine");
+    CHECK_THAT(result.message, Catch::Contains("output x is not finite"));
+  }
+  SECTION("overflow to infinity is non_finite or diverged, never converged") {
+    std::vector<std::unique_ptr<Component>> c;
+    c.push_back(std::make_unique<Affine>(1e300, 0.0));
+    const Model model(std::move(c));
+    auto values = model.make_values();
+    values[model.variable("x").start] = 1e10;
+    const auto result = solve_fixed_point(model, values, options);
+    CHECK_FALSE(result.converged());
+  }
+  SECTION("a stalled iteration (x = -x oscillates) is reported as stalled") {
+    std::vector<std::unique_ptr<Component>> c;
+    c.push_back(std::make_unique<Affine>(-1.0, 0.0));
+    const Model model(std::move(c));
+    auto values = model.make_values();
+    values[model.variable("x").start] = 1.0;
+    const auto result = solve_fixed_point(model, values, options);
+    CHECK(result.status == SolveStatus::stalled);
+    CHECK(result.iterations == options.stall_limit + 1);
+  }
+}
+
+TEST_CASE("A coupled input outside its range stops the solve with the variable named",
+          "[core][component]") {
+  Sellar s = make_sellar();
+  s.values[s.model->variable("z1").start] = 0.0;
+  s.values[s.model->variable("z2").start] = -50.0;  // y1 becomes negative: sqrt domain
+  const auto result = solve_fixed_point(*s.model, s.values, FixedPointOptions{});
+  CHECK(result.status == SolveStatus::analysis_failed);
+  CHECK(result.failed_component == "d2");
+  CHECK_THAT(result.message, Catch::Contains("input y1 = ") && Catch::Contains("[0, inf)"));
+}
+
+TEST_CASE("An output produced twice is rejected at assembly", "[core][model]") {
+  std::vector<std::unique_ptr<Component>> c;
+  c.push_back(std::make_unique<SellarDiscipline1>());
+  c.push_back(std::make_unique<SellarDiscipline1>());
+  REQUIRE_THROWS_WITH(Model(std::move(c)), Catch::Contains("output y1 is produced by both d1 and d1"));
+}
+
+TEST_CASE("Solver options are validated", "[core][fixed_point]") {
+  FixedPointOptions options;
+  CHECK(options.validate().empty());
+  options.relaxation = 0.0;
+  CHECK_THAT(options.validate(), Catch::Contains("relaxation"));
+  options = {};
+  options.absolute_tolerance = 0.0;
+  options.relative_tolerance = 0.0;
+  CHECK_THAT(options.validate(), Catch::Contains("tolerance"));
+  options = {};
+  options.max_iterations = 0;
+  CHECK_THAT(options.validate(), Catch::Contains("max_iterations"));
+}
