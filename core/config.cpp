@@ -88,8 +88,9 @@ std::shared_ptr<ConfigDocument> ConfigDocument::from_json(nlohmann::json json, s
 }
 
 std::shared_ptr<ConfigDocument> ConfigDocument::parse(std::string_view text, std::string source) {
+  nlohmann::json json;
   try {
-    return from_json(nlohmann::json::parse(text), std::move(source));
+    json = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& error) {
     std::string reason = error.what();
     const auto colon = reason.find(": ", reason.find("parse error"));
@@ -97,6 +98,7 @@ std::shared_ptr<ConfigDocument> ConfigDocument::parse(std::string_view text, std
     throw InputError("", source + ": malformed JSON at " + line_and_column(text, error.byte) +
                              ": " + reason);
   }
+  return from_json(std::move(json), std::move(source));
 }
 
 std::shared_ptr<ConfigDocument> ConfigDocument::load(const std::filesystem::path& path) {

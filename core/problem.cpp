@@ -78,6 +78,7 @@ Problem assemble_problem(const Registry& registry, std::shared_ptr<ConfigDocumen
     if (root.has(entry.name)) components.push_back(entry.make(root.object(entry.name)));
   }
   if (components.empty()) {
+    document->check_unknown_keys();  // a misspelt section name gets its suggestion first
     std::string names;
     for (const auto& n : registry.names()) names += (names.empty() ? "" : ", ") + n;
     throw InputError("", "the config has no discipline section; expected one or more of " + names);

@@ -1,1 +1,3 @@
 tandem_add_test(fixed_point SOURCES core/test_fixed_point.cpp LIBS tandem_core)
+tandem_add_test(config SOURCES core/test_config.cpp LIBS tandem_core)
+tandem_add_test(cli SOURCES app/test_cli.cpp LIBS tandem_core)

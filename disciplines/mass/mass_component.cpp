@@ -131,10 +131,20 @@ class MassComponent final : public Component {
   }
 
   void read_loading(const ConfigNode& section) {
-    std::vector<std::string> order = kLoadingSteps;
+    // Default: luggage, pilot, passengers, each where the aircraft has such items.
+    std::vector<std::string> order;
+    for (const auto& step : kLoadingSteps) {
+      const auto category = step == "luggage" ? Category::luggage
+                            : step == "pilot" ? Category::pilot
+                                              : Category::passenger;
+      if (std::any_of(items_.begin(), items_.end(),
+                      [&](const Item& item) { return item.category == category; })) {
+        order.push_back(step);
+      }
+    }
     if (section.has("loading_order")) {
       order.clear();
-      for (const auto& step : section.array("loading_order", 1)) {
+      for (const auto& step : section.array("loading_order")) {
         const std::string name = step.json().is_string() ? step.json().get<std::string>() : "";
         if (std::find(kLoadingSteps.begin(), kLoadingSteps.end(), name) == kLoadingSteps.end()) {
           throw InputError(step.pointer(), "loading step " + step.json().dump() +
@@ -327,6 +337,18 @@ class MassComponent final : public Component {
 
 std::unique_ptr<Component> make_mass_component(const ConfigNode& section) {
   return std::make_unique<MassComponent>(section);
+}
+
+nlohmann::json example_section() {
+  const auto item = [](const char* name, const char* category, double mass_kg, double x_m) {
+    return nlohmann::json{{"name", name}, {"category", category}, {"mass_kg", mass_kg},
+                          {"x_m", x_m},   {"y_m", 0.0},           {"z_m", 0.5}};
+  };
+  nlohmann::json passenger = item("passenger", "passenger", 88.0, 2.5);
+  passenger["row"] = 1;
+  return {{"items",
+           {item("structure", "empty", 1000.0, 3.0), item("battery", "battery", 500.0, 2.0),
+            item("pilot", "pilot", 88.0, 1.75), passenger, item("luggage", "luggage", 35.0, 6.5)}}};
 }
 
 }  // namespace tandem::mass

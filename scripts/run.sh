@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Set-up, Release build and the main job: converge the Wigeon design point.
+# Usage: bash scripts/run.sh [CONFIG]   (default configs/wigeon.json)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
+cmake --build build -j"$(nproc)" --target tandem
+./build/app/tandem converge "${1:-configs/wigeon.json}" --output build/wigeon_result.json

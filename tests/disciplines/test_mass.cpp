@@ -1,0 +1,221 @@
+// Mass, CG and loading discipline (paper section II, Fig 2).
+#include <catch2/catch.hpp>
+
+#include "core/config.hpp"
+#include "core/errors.hpp"
+#include "core/problem.hpp"
+#include "disciplines/all.hpp"
+#include "disciplines/mass/mass_component.hpp"
+#include "disciplines/mass/mass_properties.hpp"
+#include "tests/support/run_cli.hpp"
+
+using namespace tandem;
+using namespace tandem::mass;
+
+namespace {
+
+// A converged mass-only problem from a config text.
+struct Solved {
+  Problem problem;
+  RunResult run;
+  double operator[](const char* name) const {
+    return run.values[problem.model->variable(name).start];
+  }
+};
+
+Solved solve_config(const std::string& text) {
+  Registry registry;
+  registry.add({.name = "mass", .description = "mass", .make = make_mass_component});
+  Problem problem = assemble_problem(registry, ConfigDocument::parse(text, "test"));
+  RunResult run = converge(problem, problem.start);
+  return {std::move(problem), std::move(run)};
+}
+
+Solved solve_file(const std::string& relative) {
+  return solve_config(tandem::testing::read_file(tandem::testing::source_path(relative)));
+}
+
+// Two empty items, a battery, a pilot, two passenger rows and luggage: every number below is
+// computed by hand.
+const char* kSmallAircraft = R"({
+  "mass": {
+    "items": [
+      {"name": "structure", "category": "empty", "mass_kg": 600, "x_m": 3, "y_m": 0, "z_m": 1},
+      {"name": "wing", "category": "empty", "mass_kg": 200, "x_m": 5, "y_m": 0, "z_m": 2,
+       "ixx_kg_m2": 100},
+      {"name": "battery", "category": "battery", "mass_kg": 200, "x_m": 2, "y_m": 0, "z_m": 0.5},
+      {"name": "pilot", "category": "pilot", "mass_kg": 100, "x_m": 1, "y_m": 0, "z_m": 1},
+      {"name": "p1", "category": "passenger", "row": 1, "mass_kg": 100, "x_m": 2, "y_m": 0.5, "z_m": 1},
+      {"name": "p2", "category": "passenger", "row": 2, "mass_kg": 100, "x_m": 4, "y_m": -0.5, "z_m": 1},
+      {"name": "bags", "category": "luggage", "mass_kg": 50, "x_m": 6, "y_m": 0, "z_m": 0.5}
+    ]
+  }
+})";
+
+}  // namespace
+
+TEST_CASE("Point-mass relations by hand", "[mass]") {
+  const PointMass a{.mass_kg = 2.0, .x_m = 1.0, .y_m = 0.0, .z_m = 0.0};
+  const PointMass b{.mass_kg = 1.0, .x_m = 4.0, .y_m = 3.0, .z_m = 1.0, .izz_kg_m2 = 5.0};
+  const std::vector<PointMass> items{a, b};
+  const MassState c = combine(items);
+  CHECK(c.mass_kg == Approx(3.0));
+  CHECK(c.x_m == Approx(2.0));
+  CHECK(c.y_m == Approx(1.0));
+  CHECK(c.z_m == Approx(1.0 / 3.0));
+  const Inertia i = inertia_about(items, c);
+  // Ixx = 2 (1 + 1/9) + 1 (4 + 4/9); Izz = 2 (1 + 1) + 1 (4 + 4) + 5; Ixz = 2 (-1)(-1/3) + 1 (2)(2/3)
+  CHECK(i.ixx_kg_m2 == Approx(2.0 * (1.0 + 1.0 / 9.0) + (4.0 + 4.0 / 9.0)));
+  CHECK(i.izz_kg_m2 == Approx(4.0 + 8.0 + 5.0));
+  CHECK(i.ixz_kg_m2 == Approx(2.0 / 3.0 + 4.0 / 3.0));
+  const MassState added = add(MassState{.mass_kg = 2.0, .x_m = 1.0}, b);
+  CHECK(added.x_m == Approx(2.0));
+  CHECK(total_mass_with_fractions(96.0, 0.04) == Approx(100.0));
+}
+
+TEST_CASE("Loading diagram and envelope of a small aircraft, by hand", "[mass]") {
+  const Solved s = solve_config(kSmallAircraft);
+  REQUIRE(s.run.solve.converged());
+  CHECK(s["mass.oem_kg"] == Approx(800.0));
+  CHECK(s["cg.x_oem_m"] == Approx((1800.0 + 1000.0) / 800.0));  // 3.5
+  CHECK(s["mass.mtom_kg"] == Approx(1350.0));
+  CHECK(s["mass.payload_kg"] == Approx(350.0));
+  // Base (OEM + battery): 1000 kg at x = (1800 + 1000 + 400)/1000 = 3.2. Luggage: 1050 kg,
+  // x = 3500/1050. Pilot: 1150 kg, 3600/1150. Front to back: row 1 (x 2): 1250 kg, 3800/1250;
+  // row 2 (x 4): 1350 kg, 4200/1350. Back to front: row 2: 1250 kg, 4000/1250; row 1: 4200/1350.
+  const auto& model = *s.problem.model;
+  const auto diagram = [&](const char* name) {
+    const auto& info = model.variable(name);
+    return std::vector<double>(s.run.values.begin() + static_cast<long>(info.start),
+                               s.run.values.begin() + static_cast<long>(info.start + info.spec.size));
+  };
+  const auto ftb = diagram("cg.loading.front_to_back.x_m");
+  REQUIRE(ftb.size() == 5);
+  CHECK(ftb[0] == Approx(3.2));
+  CHECK(ftb[1] == Approx(3500.0 / 1050.0));
+  CHECK(ftb[2] == Approx(3600.0 / 1150.0));
+  CHECK(ftb[3] == Approx(3800.0 / 1250.0));
+  CHECK(ftb[4] == Approx(4200.0 / 1350.0));
+  const auto btf = diagram("cg.loading.back_to_front.x_m");
+  CHECK(btf[3] == Approx(4000.0 / 1250.0));
+  CHECK(diagram("cg.loading.back_to_front.mass_kg")[4] == Approx(1350.0));
+  // Envelope over the states after each step (the base state is not a flight state): forward
+  // after row 1 front to back, aft after the luggage.
+  CHECK(s["cg.x_fwd_m"] == Approx(3800.0 / 1250.0));
+  CHECK(s["cg.x_aft_m"] == Approx(3500.0 / 1050.0));
+  // Highest CG: base z = (600 + 400 + 100)/1000 = 1.1 is not a flight state; after luggage
+  // (1100 + 25)/1050 = 1.0714 is the highest of the loaded states.
+  CHECK(s["cg.z_m"] == Approx(1125.0 / 1050.0));
+  // Own inertia of the wing is added to the point-mass sum.
+  CHECK(s["mass.ixx_kg_m2"] > 100.0);
+}
+
+TEST_CASE("CG margin widens the envelope on both sides", "[mass]") {
+  std::string text = kSmallAircraft;
+  text.insert(text.rfind(']') + 1, R"(, "cg_margin_m": 0.05)");
+  const Solved s = solve_config(text);
+  CHECK(s["cg.x_fwd_m"] == Approx(3800.0 / 1250.0 - 0.05));
+  CHECK(s["cg.x_aft_m"] == Approx(3500.0 / 1050.0 + 0.05));
+}
+
+TEST_CASE("Wigeon reference masses and design-code CG envelope", "[mass][wigeon]") {
+  // wigeon.md section 1: the design-code positions add up to OEM about 1423 kg and MTOM about
+  // 2784 kg (paper Table 1: 1428.9 / 2790.1 kg) and give a loading envelope of 2.162-2.395 m,
+  // 2.112 m with nothing loaded. Tolerance 5e-4: the reference quotes 3-4 digits.
+  const Solved s = solve_file("configs/wigeon_design_code.json");
+  REQUIRE(s.run.solve.converged());
+  CHECK(s["mass.oem_kg"] == Approx(1423.0).epsilon(5e-4));
+  CHECK(s["mass.mtom_kg"] == Approx(2784.0).epsilon(5e-4));
+  CHECK(s["cg.x_fwd_m"] == Approx(2.162).epsilon(5e-4));
+  CHECK(s["cg.x_aft_m"] == Approx(2.395).epsilon(5e-4));
+  const auto& info = s.problem.model->variable("cg.loading.front_to_back.x_m");
+  CHECK(s.run.values[info.start] == Approx(2.112).epsilon(5e-4));
+  // Pinned at full precision (our value; the gear is 4 % of MTOM in closed form).
+  CHECK(s["mass.mtom_kg"] == Approx(2784.1729166667).epsilon(1e-10));
+}
+
+TEST_CASE("Wigeon calibrated config reproduces the paper's CG envelope", "[mass][wigeon]") {
+  // Paper section II: a 7 cm range; wigeon.md section 1 calibration gives 2.541-2.609 m.
+  // Tolerance 5e-4 (3-4 digits quoted). The reference also quotes an MTOM CG of 2.609 m; our sum of
+  // its masses gives 2.6053 m at MTOM, 2.6090 m being the back-row-first state (pinned, ours).
+  const Solved s = solve_file("configs/wigeon.json");
+  REQUIRE(s.run.solve.converged());
+  CHECK(s["cg.x_fwd_m"] == Approx(2.541).epsilon(5e-4));
+  CHECK(s["cg.x_aft_m"] == Approx(2.609).epsilon(5e-4));
+  CHECK(s["cg.x_mtom_m"] == Approx(2.6052708407).epsilon(1e-9));
+  CHECK(s["cg.x_aft_m"] - s["cg.x_fwd_m"] == Approx(0.068).epsilon(0.05));
+  CHECK(s["mass.oem_kg"] == Approx(1423.0).epsilon(5e-4));
+}
+
+TEST_CASE("Bad mass input is rejected with the key named", "[mass][bad_input]") {
+  const auto error_of = [](const std::string& text) -> std::string {
+    try {
+      (void)solve_config(text);
+    } catch (const InputError& error) {
+      return error.what();
+    }
+    return "no error";
+  };
+  CHECK_THAT(error_of(R"({"mass": {"items": []}})"),
+             Catch::Contains("/mass/items") && Catch::Contains("at least 1 element"));
+  CHECK_THAT(error_of(R"({"mass": {"items": [{"name": "a", "category": "empty", "mass_kg": -5,
+             "x_m": 1, "y_m": 0, "z_m": 0}]}})"),
+             Catch::Contains("/mass/items/0/mass_kg") && Catch::Contains("-5 kg") &&
+                 Catch::Contains("[0, inf)"));
+  CHECK_THAT(error_of(R"({"mass": {"items": [{"name": "a", "category": "empty", "mass_kg": "NaN",
+             "x_m": 1, "y_m": 0, "z_m": 0}]}})"),
+             Catch::Contains("/mass/items/0/mass_kg") && Catch::Contains("not a finite number"));
+  CHECK_THAT(error_of(R"({"mass": {"items": [{"name": "a", "category": "empty", "mass_kg": 5,
+             "x_m": 1, "y_m": 0}]}})"),
+             Catch::Contains("/mass/items/0/z_m") && Catch::Contains("missing required key"));
+  CHECK_THAT(error_of(R"({"mass": {"items": [{"name": "a", "category": "empty", "mass_kg": 5,
+             "x_m": "far", "y_m": 0, "z_m": 0}]}})"),
+             Catch::Contains("/mass/items/0/x_m") && Catch::Contains("expected a number"));
+  CHECK_THAT(error_of(R"({"mass": {"items": [{"name": "a", "category": "empty", "mass_kgs": 5,
+             "x_m": 1, "y_m": 0, "z_m": 0}]}})"),
+             Catch::Contains("exactly one of mass_kg"));
+  CHECK_THAT(error_of(R"({"mass": {"items": [{"name": "a", "category": "empty", "mass_kg": 5,
+             "x_m": 1, "y_m": 0, "z_m": 0, "colour": "red"}]}})"),
+             Catch::Contains("/mass/items/0/colour") && Catch::Contains("unknown key"));
+  CHECK_THAT(error_of(R"({"mass": {"items": [{"name": "a", "category": "cargo", "mass_kg": 5,
+             "x_m": 1, "y_m": 0, "z_m": 0}]}})"),
+             Catch::Contains("/mass/items/0/category") && Catch::Contains("not one of"));
+  CHECK_THAT(error_of(R"({"mass": {"items": [{"name": "a", "category": "empty", "mass_kg": 5,
+             "x_m": 1, "y_m": 0, "z_m": 0}, {"name": "a", "category": "empty", "mass_kg": 5,
+             "x_m": 1, "y_m": 0, "z_m": 0}]}})"),
+             Catch::Contains("/mass/items/1/name") && Catch::Contains("used twice"));
+  CHECK_THAT(error_of(R"({"mass": {"items": [{"name": "a", "category": "empty", "mass_kg": 5,
+             "x_m": 1, "y_m": 0, "z_m": 0}], "cg_margin_m": -0.1}})"),
+             Catch::Contains("/mass/cg_margin_m") && Catch::Contains("-0.1 m"));
+  CHECK_THAT(error_of(R"({"mass": {"items": [{"name": "a", "category": "empty", "mass_kg": 5,
+             "x_m": 1, "y_m": 0, "z_m": 0}], "loading_order": ["pilot"]}})"),
+             Catch::Contains("/mass/loading_order") && Catch::Contains("no item of that category"));
+}
+
+TEST_CASE("Mass fractions that reach 1 are an analysis failure, not garbage", "[mass]") {
+  const Solved s = solve_config(R"({"mass": {"items": [
+      {"name": "a", "category": "empty", "mass_kg": 5, "x_m": 1, "y_m": 0, "z_m": 0},
+      {"name": "b", "category": "empty", "mtom_fraction": 0.6, "x_m": 1, "y_m": 0, "z_m": 0},
+      {"name": "c", "category": "empty", "mtom_fraction": 0.5, "x_m": 1, "y_m": 0, "z_m": 0}],
+      "loading_order": []}})");
+  CHECK(s.run.solve.status == SolveStatus::analysis_failed);
+  CHECK_THAT(s.run.solve.message, Catch::Contains("add up to 1 or more"));
+}
+
+TEST_CASE("tandem eval mass and converge from the command line", "[mass][cli]") {
+  using tandem::testing::run_tandem;
+  using tandem::testing::write_temp;
+  const std::string section = R"({"items": [
+      {"name": "a", "category": "empty", "mass_kg": 10, "x_m": 1, "y_m": 0, "z_m": 0},
+      {"name": "b", "category": "pilot", "mass_kg": 10, "x_m": 3, "y_m": 0, "z_m": 0}],
+      "loading_order": ["pilot"], "boarding_orders": ["front_to_back"]})";
+  const auto eval = run_tandem("eval mass " + write_temp(section));
+  REQUIRE(eval.exit_code == 0);
+  const auto json = nlohmann::json::parse(eval.out);
+  CHECK(json["outputs"]["mass.mtom_kg"].get<double>() == Approx(20.0));
+  CHECK(json["outputs"]["cg.x_aft_m"].get<double>() == Approx(2.0));
+
+  const auto converged = run_tandem("converge " + tandem::testing::source_path("configs/wigeon_design_code.json"));
+  CHECK(converged.exit_code == 0);
+  CHECK_THAT(converged.out, Catch::Contains("cg.x_fwd_m") && Catch::Contains("mass.mtom_kg"));
+}
