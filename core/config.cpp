@@ -1,5 +1,6 @@
 #include "core/config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -115,22 +116,26 @@ void ConfigDocument::mark_asked(const std::string& object_pointer, const std::st
   asked_[object_pointer].insert(key);
 }
 
-void ConfigDocument::check_unknown_keys() const { check_object(json_, ""); }
+void ConfigDocument::check_unknown_keys(const std::vector<std::string>& skip) const {
+  check_object(json_, "", skip);
+}
 
-void ConfigDocument::check_object(const nlohmann::json& object, const std::string& pointer) const {
+void ConfigDocument::check_object(const nlohmann::json& object, const std::string& pointer,
+                                  const std::vector<std::string>& skip) const {
   const auto asked = asked_.find(pointer);
   for (const auto& [key, value] : object.items()) {
     const std::string child = pointer + "/" + key;
     if (is_note(key) || read_.count(child) > 0) continue;
+    if (pointer.empty() && std::find(skip.begin(), skip.end(), key) != skip.end()) continue;
     const bool entered = asked_.count(child) > 0;
     if (entered && value.is_object()) {
-      check_object(value, child);
+      check_object(value, child, skip);
       continue;
     }
     if (entered && value.is_array()) {
       for (std::size_t i = 0; i < value.size(); ++i) {
         const std::string element = child + "/" + std::to_string(i);
-        if (value[i].is_object() && read_.count(element) == 0) check_object(value[i], element);
+        if (value[i].is_object() && read_.count(element) == 0) check_object(value[i], element, skip);
       }
       continue;
     }

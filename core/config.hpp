@@ -29,8 +29,9 @@ class ConfigDocument {
   [[nodiscard]] const nlohmann::json& json() const { return json_; }
   [[nodiscard]] const std::string& source() const { return source_; }
 
-  // Throws InputError for the first key that was never read nor asked for.
-  void check_unknown_keys() const;
+  // Throws InputError for the first key that was never read nor asked for. Top-level sections
+  // in `skip` are left for a later call (a driver that reads its own section after assembly).
+  void check_unknown_keys(const std::vector<std::string>& skip = {}) const;
 
   // Bookkeeping used by ConfigNode.
   void mark_read(const std::string& pointer) const;
@@ -38,7 +39,8 @@ class ConfigDocument {
 
  private:
   ConfigDocument(nlohmann::json json, std::string source);
-  void check_object(const nlohmann::json& object, const std::string& pointer) const;
+  void check_object(const nlohmann::json& object, const std::string& pointer,
+                    const std::vector<std::string>& skip) const;
 
   nlohmann::json json_;
   std::string source_;

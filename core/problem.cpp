@@ -68,8 +68,10 @@ void set_starting_values(const Model& model, const ConfigNode* initial,
 }  // namespace
 
 Problem assemble_problem(const Registry& registry, std::shared_ptr<ConfigDocument> document,
-                         const nlohmann::json* warm_start) {
+                         const nlohmann::json* warm_start,
+                         const std::vector<std::string>& driver_sections) {
   const ConfigNode root = ConfigNode::root(document);
+
   Problem problem;
   problem.document = document;
   problem.name = root.string("name", "unnamed");
@@ -97,7 +99,7 @@ Problem assemble_problem(const Registry& registry, std::shared_ptr<ConfigDocumen
     }
   }
   set_starting_values(*problem.model, initial ? &*initial : nullptr, warm_start, problem.start);
-  document->check_unknown_keys();
+  document->check_unknown_keys(driver_sections);
   return problem;
 }
 

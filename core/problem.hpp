@@ -29,9 +29,13 @@ struct Problem {
 // parameters, reads "solver" (options and "initial_values"), checks for unknown keys. Starting
 // values come from "solver.initial_values", else the producer's declared default; `warm_start`
 // (a previous result's "outputs") overrides both. Throws InputError.
+// `driver_sections` name top-level sections that a driver reads itself after assembly (for
+// example "optimization"); they are left out of the unknown-key check here, and the driver calls
+// `document->check_unknown_keys()` once it has read them.
 [[nodiscard]] Problem assemble_problem(const Registry& registry,
                                        std::shared_ptr<ConfigDocument> document,
-                                       const nlohmann::json* warm_start = nullptr);
+                                       const nlohmann::json* warm_start = nullptr,
+                                       const std::vector<std::string>& driver_sections = {});
 
 // One component on its own, from a document that is its config section (`tandem eval`).
 [[nodiscard]] Problem assemble_single(const DisciplineEntry& entry,
