@@ -1,9 +1,9 @@
 #include "app/commands.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <fstream>
 #include <iostream>
-
-#include <spdlog/spdlog.h>
 
 #include "core/errors.hpp"
 #include "core/problem.hpp"
@@ -88,9 +88,8 @@ int eval_command(const std::string& discipline, const std::string& input_path) {
   try {
     problem.model->run(values);
   } catch (const AnalysisError& error) {
-    nlohmann::json failure = {{"discipline", discipline},
-                              {"status", "analysis_failed"},
-                              {"message", error.what()}};
+    nlohmann::json failure = {
+        {"discipline", discipline}, {"status", "analysis_failed"}, {"message", error.what()}};
     std::cout << failure.dump(2) << "\n";
     return kExitNotConverged;
   }
@@ -115,9 +114,9 @@ void print_variables(const char* title, std::span<const VariableSpec> specs, boo
     if (spec.size > 1) line += "[" + std::to_string(spec.size) + "]";
     line += " [" + spec.unit + "] " + spec.description;
     if (inputs) {
-      line += spec.config_key.empty() ? " (from another discipline)"
-                                      : " (config " + spec.config_key + ", " +
-                                            spec.bounds.describe() + ")";
+      line += spec.config_key.empty()
+                  ? " (from another discipline)"
+                  : " (config " + spec.config_key + ", " + spec.bounds.describe() + ")";
     }
     std::cout << line << "\n";
   }
@@ -130,7 +129,9 @@ int list_command(const std::optional<std::string>& config_path) {
   std::shared_ptr<ConfigDocument> config;
   if (config_path) config = ConfigDocument::load(*config_path);
   std::cout << "Disciplines, in the order a converge run executes them";
-  std::cout << (config ? " (structure from " + *config_path + ")" : " (structure from built-in examples)") << "\n";
+  std::cout << (config ? " (structure from " + *config_path + ")"
+                       : " (structure from built-in examples)")
+            << "\n";
   for (const auto& entry : registry.entries()) {
     std::unique_ptr<Component> component;
     if (config && config->json().contains(entry.name)) {

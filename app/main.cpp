@@ -1,10 +1,10 @@
 // tandem: stability-and-control design convergence for tandem-wing eVTOL aircraft
 // (Schoser, Cuadrat-Grzybowski, Castro, AIAA SciTech 2022).
-#include <iostream>
-
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
 
 #include "app/commands.hpp"
 #include "core/errors.hpp"
@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
 
   std::optional<std::string> list_config;
   auto* list_cmd = app.add_subcommand("list", "list every discipline with its inputs and outputs");
-  list_cmd->add_option("config", list_config, "take the structure (items, rotors) from this config");
+  list_cmd->add_option("config", list_config,
+                       "take the structure (items, rotors) from this config");
 
   try {
     app.parse(argc, argv);

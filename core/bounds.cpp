@@ -17,8 +17,10 @@ bool Bounds::unbounded() const { return std::isinf(lower) && std::isinf(upper); 
 
 std::string Bounds::describe() const {
   if (unbounded()) return "any finite value";
-  const std::string left = std::isinf(lower) ? "(-inf" : (lower_open ? "(" : "[") + format_number(lower);
-  const std::string right = std::isinf(upper) ? "inf)" : format_number(upper) + (upper_open ? ")" : "]");
+  const std::string left =
+      std::isinf(lower) ? "(-inf" : (lower_open ? "(" : "[") + format_number(lower);
+  const std::string right =
+      std::isinf(upper) ? "inf)" : format_number(upper) + (upper_open ? ")" : "]");
   return left + ", " + right;
 }
 

@@ -19,9 +19,9 @@ struct Bounds {
 };
 
 [[nodiscard]] Bounds any_value();
-[[nodiscard]] Bounds positive();      // (0, inf)
-[[nodiscard]] Bounds non_negative();  // [0, inf)
-[[nodiscard]] Bounds unit_interval();  // [0, 1]
+[[nodiscard]] Bounds positive();            // (0, inf)
+[[nodiscard]] Bounds non_negative();        // [0, inf)
+[[nodiscard]] Bounds unit_interval();       // [0, 1]
 [[nodiscard]] Bounds open_unit_interval();  // (0, 1)
 [[nodiscard]] Bounds closed(double lower, double upper);
 [[nodiscard]] Bounds open(double lower, double upper);

@@ -43,7 +43,8 @@ void check_in_range(const Component& component, const VariableSpec& spec,
 
 void Component::compute(std::span<double> values, const Binding& binding) const {
   for (std::size_t i = 0; i < inputs_.size(); ++i) {
-    check_in_range(*this, inputs_[i], std::span<const double>(values).subspan(binding.input_start[i], inputs_[i].size),
+    check_in_range(*this, inputs_[i],
+                   std::span<const double>(values).subspan(binding.input_start[i], inputs_[i].size),
                    "input");
   }
   const Inputs in(values, binding, inputs_);

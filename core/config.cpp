@@ -43,15 +43,22 @@ std::string unit_text(std::string_view unit) {
 
 std::string describe_json_type(const nlohmann::json& value) {
   switch (value.type()) {
-    case nlohmann::json::value_t::null: return "null";
-    case nlohmann::json::value_t::object: return "an object";
-    case nlohmann::json::value_t::array: return "an array";
-    case nlohmann::json::value_t::string: return "a string";
-    case nlohmann::json::value_t::boolean: return "a boolean";
+    case nlohmann::json::value_t::null:
+      return "null";
+    case nlohmann::json::value_t::object:
+      return "an object";
+    case nlohmann::json::value_t::array:
+      return "an array";
+    case nlohmann::json::value_t::string:
+      return "a string";
+    case nlohmann::json::value_t::boolean:
+      return "a boolean";
     case nlohmann::json::value_t::number_integer:
     case nlohmann::json::value_t::number_unsigned:
-    case nlohmann::json::value_t::number_float: return "a number";
-    default: return "an unsupported value";
+    case nlohmann::json::value_t::number_float:
+      return "a number";
+    default:
+      return "an unsupported value";
   }
 }
 
@@ -82,8 +89,8 @@ ConfigDocument::ConfigDocument(nlohmann::json json, std::string source)
 
 std::shared_ptr<ConfigDocument> ConfigDocument::from_json(nlohmann::json json, std::string source) {
   if (!json.is_object()) {
-    throw InputError("", source + ": the config must be a JSON object, got " +
-                             describe_json_type(json));
+    throw InputError(
+        "", source + ": the config must be a JSON object, got " + describe_json_type(json));
   }
   return std::shared_ptr<ConfigDocument>(new ConfigDocument(std::move(json), std::move(source)));
 }
@@ -96,8 +103,8 @@ std::shared_ptr<ConfigDocument> ConfigDocument::parse(std::string_view text, std
     std::string reason = error.what();
     const auto colon = reason.find(": ", reason.find("parse error"));
     if (colon != std::string::npos) reason = reason.substr(colon + 2);
-    throw InputError("", source + ": malformed JSON at " + line_and_column(text, error.byte) +
-                             ": " + reason);
+    throw InputError(
+        "", source + ": malformed JSON at " + line_and_column(text, error.byte) + ": " + reason);
   }
   return from_json(std::move(json), std::move(source));
 }
@@ -135,16 +142,17 @@ void ConfigDocument::check_object(const nlohmann::json& object, const std::strin
     if (entered && value.is_array()) {
       for (std::size_t i = 0; i < value.size(); ++i) {
         const std::string element = child + "/" + std::to_string(i);
-        if (value[i].is_object() && read_.count(element) == 0) check_object(value[i], element, skip);
+        if (value[i].is_object() && read_.count(element) == 0)
+          check_object(value[i], element, skip);
       }
       continue;
     }
     std::vector<std::string> known;
     if (asked != asked_.end()) known.assign(asked->second.begin(), asked->second.end());
     const std::string suggestion = closest_match(key, known);
-    throw InputError(child, "unknown key \"" + key + "\"" +
-                                (suggestion.empty() ? std::string()
-                                                    : "; did you mean \"" + suggestion + "\"?"));
+    throw InputError(
+        child, "unknown key \"" + key + "\"" +
+                   (suggestion.empty() ? std::string() : "; did you mean \"" + suggestion + "\"?"));
   }
 }
 
@@ -197,8 +205,8 @@ std::vector<ConfigNode> ConfigNode::array(std::string_view key, std::size_t min_
     throw InputError(pointer_of(key), "expected an array, got " + describe_json_type(value));
   }
   if (value.size() < min_size) {
-    throw InputError(pointer_of(key), "expected at least " + std::to_string(min_size) +
-                                          " element" + (min_size == 1 ? "" : "s") + ", got " +
+    throw InputError(pointer_of(key), "expected at least " + std::to_string(min_size) + " element" +
+                                          (min_size == 1 ? "" : "s") + ", got " +
                                           std::to_string(value.size()));
   }
   document_->mark_asked(pointer_of(key), "");
@@ -235,8 +243,9 @@ std::string ConfigNode::choice(std::string_view key, const std::vector<std::stri
   std::string list;
   for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
   const std::string suggestion = closest_match(value, choices);
-  throw InputError(pointer_of(key), "\"" + value + "\" is not one of " + list +
-                                        (suggestion.empty() ? "" : "; did you mean \"" + suggestion + "\"?"));
+  throw InputError(pointer_of(key),
+                   "\"" + value + "\" is not one of " + list +
+                       (suggestion.empty() ? "" : "; did you mean \"" + suggestion + "\"?"));
 }
 
 double ConfigNode::number(std::string_view key, std::string_view unit, const Bounds& bounds) const {
@@ -277,9 +286,9 @@ long ConfigNode::integer(std::string_view key, long lower, long upper) const {
   }
   const long number = value.get<long>();
   if (number < lower || number > upper) {
-    throw InputError(pointer_of(key), "value " + std::to_string(number) +
-                                          " is outside the allowed range [" +
-                                          std::to_string(lower) + ", " + std::to_string(upper) + "]");
+    throw InputError(pointer_of(key),
+                     "value " + std::to_string(number) + " is outside the allowed range [" +
+                         std::to_string(lower) + ", " + std::to_string(upper) + "]");
   }
   document_->mark_read(pointer_of(key));
   return number;

@@ -7,8 +7,8 @@ namespace tandem {
 
 bool Limit::is_set() const { return !variable.empty() || !std::isnan(value); }
 
-Limit limit(double value) { return {.value = value}; }
-Limit limit(std::string variable) { return {.variable = std::move(variable)}; }
+Limit limit(double value) { return Limit(value); }
+Limit limit(std::string variable) { return Limit(std::move(variable)); }
 
 ConstraintResult evaluate_constraint(const ConstraintSpec& spec, std::string unit, double value,
                                      double lower, double upper) {

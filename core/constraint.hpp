@@ -8,8 +8,12 @@ namespace tandem {
 // One end of a constraint: a constant, or the current value of a named variable (for example a
 // required static margin that is itself a config input). Unset when neither is given.
 struct Limit {
+  Limit() = default;
+  explicit Limit(double constant) : value(constant) {}
+  explicit Limit(std::string name) : variable(std::move(name)) {}
+
   double value = std::numeric_limits<double>::quiet_NaN();
-  std::string variable = {};
+  std::string variable;
 
   [[nodiscard]] bool is_set() const;
 };

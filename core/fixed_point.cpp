@@ -20,19 +20,26 @@ std::string FixedPointOptions::validate() const {
   if (!(aitken_min > 0.0 && aitken_min <= aitken_max)) {
     return "aitken_min must be > 0 and <= aitken_max";
   }
-  if (!(stall_tolerance >= 0.0 && stall_tolerance < 1.0)) return "stall_tolerance must be in [0, 1)";
+  if (!(stall_tolerance >= 0.0 && stall_tolerance < 1.0))
+    return "stall_tolerance must be in [0, 1)";
   if (!(divergence_factor > 1.0)) return "divergence_factor must be > 1";
   return {};
 }
 
 const char* to_string(SolveStatus status) {
   switch (status) {
-    case SolveStatus::converged: return "converged";
-    case SolveStatus::max_iterations: return "max_iterations";
-    case SolveStatus::stalled: return "stalled";
-    case SolveStatus::diverged: return "diverged";
-    case SolveStatus::non_finite: return "non_finite";
-    case SolveStatus::analysis_failed: return "analysis_failed";
+    case SolveStatus::converged:
+      return "converged";
+    case SolveStatus::max_iterations:
+      return "max_iterations";
+    case SolveStatus::stalled:
+      return "stalled";
+    case SolveStatus::diverged:
+      return "diverged";
+    case SolveStatus::non_finite:
+      return "non_finite";
+    case SolveStatus::analysis_failed:
+      return "analysis_failed";
   }
   return "unknown";
 }

@@ -33,7 +33,14 @@ struct FixedPointOptions {
   [[nodiscard]] std::string validate() const;
 };
 
-enum class SolveStatus { converged, max_iterations, stalled, diverged, non_finite, analysis_failed };
+enum class SolveStatus {
+  converged,
+  max_iterations,
+  stalled,
+  diverged,
+  non_finite,
+  analysis_failed
+};
 
 [[nodiscard]] const char* to_string(SolveStatus status);
 

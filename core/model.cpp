@@ -38,7 +38,8 @@ Model::Model(std::vector<std::unique_ptr<Component>> components)
       }
       binding.input_start.push_back(v);  // variable index for now; start below
     }
-    for (const auto& spec : components_[c]->outputs()) binding.output_start.push_back(*find(spec.name));
+    for (const auto& spec : components_[c]->outputs())
+      binding.output_start.push_back(*find(spec.name));
   }
   for (std::size_t v = 0; v < variables_.size(); ++v) {
     variables_[v].start = value_count_;
@@ -76,8 +77,8 @@ std::size_t Model::declare(const VariableSpec& spec, const std::string& componen
 }
 
 Model::ResolvedLimit Model::resolve(const Limit& limit, bool is_lower) const {
-  const double none = is_lower ? -std::numeric_limits<double>::infinity()
-                               : std::numeric_limits<double>::infinity();
+  const double none =
+      is_lower ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
   if (!limit.variable.empty()) {
     const auto v = find(limit.variable);
     if (!v) throw InputError("", "constraint limit names an unknown variable " + limit.variable);
@@ -103,7 +104,8 @@ std::vector<double> Model::make_values() const {
 }
 
 void Model::run(std::span<double> values) const {
-  for (std::size_t c = 0; c < components_.size(); ++c) components_[c]->compute(values, bindings_[c]);
+  for (std::size_t c = 0; c < components_.size(); ++c)
+    components_[c]->compute(values, bindings_[c]);
 }
 
 void Model::run_component(std::size_t index, std::span<double> values) const {

@@ -55,10 +55,11 @@ void bind_parameters(const Model& model, const ConfigNode& root, SectionLayout l
     }
     if (value == nullptr) {
       if (!info.spec.default_value) {
-        throw InputError(pointer, "missing required key \"" + key + "\" (" + describe(info.spec) +
-                                      ")");
+        throw InputError(pointer,
+                         "missing required key \"" + key + "\" (" + describe(info.spec) + ")");
       }
-      for (std::size_t k = 0; k < info.spec.size; ++k) values[info.start + k] = *info.spec.default_value;
+      for (std::size_t k = 0; k < info.spec.size; ++k)
+        values[info.start + k] = *info.spec.default_value;
       continue;
     }
     if (info.spec.size == 1) {

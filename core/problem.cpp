@@ -18,8 +18,8 @@ FixedPointOptions read_options(const ConfigNode& solver) {
       solver.number("absolute_tolerance", "-", non_negative(), defaults.absolute_tolerance);
   options.relative_tolerance =
       solver.number("relative_tolerance", "-", non_negative(), defaults.relative_tolerance);
-  options.relaxation = solver.number("relaxation", "-", {.lower = 0.0, .upper = 2.0, .lower_open = true},
-                                     defaults.relaxation);
+  options.relaxation = solver.number(
+      "relaxation", "-", {.lower = 0.0, .upper = 2.0, .lower_open = true}, defaults.relaxation);
   options.aitken = solver.boolean("aitken", defaults.aitken);
   options.aitken_min = solver.number("aitken_min", "-", positive(), defaults.aitken_min);
   options.aitken_max = solver.number("aitken_max", "-", positive(), defaults.aitken_max);
@@ -40,13 +40,15 @@ void set_starting_values(const Model& model, const ConfigNode* initial,
   for (const std::size_t v : model.coupling()) {
     const VariableInfo& info = model.variables()[v];
     if (info.spec.default_value) {
-      for (std::size_t k = 0; k < info.spec.size; ++k) values[info.start + k] = *info.spec.default_value;
+      for (std::size_t k = 0; k < info.spec.size; ++k)
+        values[info.start + k] = *info.spec.default_value;
     }
     if (initial != nullptr && initial->has(info.spec.name)) {
       if (info.spec.size == 1) {
         values[info.start] = initial->number(info.spec.name, info.spec.unit, any_value());
       } else {
-        const auto given = initial->numbers(info.spec.name, info.spec.unit, any_value(), info.spec.size);
+        const auto given =
+            initial->numbers(info.spec.name, info.spec.unit, any_value(), info.spec.size);
         std::copy(given.begin(), given.end(), values.begin() + static_cast<long>(info.start));
       }
     }

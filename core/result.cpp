@@ -29,8 +29,10 @@ std::string hint(const FixedPointResult& solve) {
     case SolveStatus::non_finite:
       return "lower solver.relaxation (for example 0.3), and check the starting values in "
              "solver.initial_values";
-    case SolveStatus::analysis_failed: return "check the inputs of " + solve.failed_component;
-    case SolveStatus::converged: return "";
+    case SolveStatus::analysis_failed:
+      return "check the inputs of " + solve.failed_component;
+    case SolveStatus::converged:
+      return "";
   }
   return "";
 }
@@ -44,7 +46,8 @@ nlohmann::json outputs_json(const Model& model, std::span<const double> values) 
       outputs[info.spec.name] = number_json(values[info.start]);
     } else {
       nlohmann::json array = nlohmann::json::array();
-      for (std::size_t k = 0; k < info.spec.size; ++k) array.push_back(number_json(values[info.start + k]));
+      for (std::size_t k = 0; k < info.spec.size; ++k)
+        array.push_back(number_json(values[info.start + k]));
       outputs[info.spec.name] = array;
     }
   }
@@ -73,7 +76,8 @@ nlohmann::json result_json(const Problem& problem, const RunResult& run) {
   result["status"] = to_string(run.solve.status);
   result["iterations"] = run.solve.iterations;
   result["residual_history"] = nlohmann::json::array();
-  for (const double r : run.solve.residual_history) result["residual_history"].push_back(number_json(r));
+  for (const double r : run.solve.residual_history)
+    result["residual_history"].push_back(number_json(r));
   result["slowest_variable"] = run.solve.worst_variable;
   result["slowest_variable_change"] = number_json(run.solve.worst_change);
   result["slowest_variable_component"] = run.solve.worst_component;
@@ -99,8 +103,8 @@ std::string summary_text(const Problem& problem, const RunResult& run) {
     if (!run.solve.message.empty()) text += "  failure: " + run.solve.message + "\n";
     if (!run.solve.worst_variable.empty()) {
       text += "  slowest variable: " + run.solve.worst_variable + " (from " +
-              run.solve.worst_component + "), last change " + format_number(run.solve.worst_change) +
-              "\n";
+              run.solve.worst_component + "), last change " +
+              format_number(run.solve.worst_change) + "\n";
     }
     text += "  hint: " + hint(run.solve) + "\n";
   }

@@ -13,6 +13,7 @@ namespace tandem {
 [[nodiscard]] std::size_t edit_distance(std::string_view a, std::string_view b);
 
 // The candidate closest to `key`, or "" when none is close enough to be a likely typo.
-[[nodiscard]] std::string closest_match(std::string_view key, std::span<const std::string> candidates);
+[[nodiscard]] std::string closest_match(std::string_view key,
+                                        std::span<const std::string> candidates);
 
 }  // namespace tandem

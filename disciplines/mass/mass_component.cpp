@@ -65,8 +65,8 @@ class MassComponent final : public Component {
       Item item;
       item.name = node.string("name");
       if (!is_identifier(item.name)) {
-        throw InputError(node.pointer_of("name"), "item name \"" + item.name +
-                                                      "\" must use only a-z, 0-9 and _");
+        throw InputError(node.pointer_of("name"),
+                         "item name \"" + item.name + "\" must use only a-z, 0-9 and _");
       }
       if (!names.insert(item.name).second) {
         throw InputError(node.pointer_of("name"), "item name \"" + item.name + "\" is used twice");
@@ -78,7 +78,8 @@ class MassComponent final : public Component {
       const std::string label = "of " + item.name;
       const bool has_mass = node.has("mass_kg") || node.has("mass_from");
       if (node.has("mtom_fraction") == has_mass) {
-        throw InputError(node.pointer(), "give exactly one of mass_kg, mass_from and mtom_fraction");
+        throw InputError(node.pointer(),
+                         "give exactly one of mass_kg, mass_from and mtom_fraction");
       }
       if (node.has("mtom_fraction")) {
         item.mtom_fraction = add_input({.name = base + "mtom_fraction",
@@ -194,7 +195,8 @@ class MassComponent final : public Component {
   std::vector<std::size_t> items_of(Category category, long row) const {
     std::vector<std::size_t> result;
     for (std::size_t i = 0; i < items_.size(); ++i) {
-      if (items_[i].category == category && (category != Category::passenger || items_[i].row == row)) {
+      if (items_[i].category == category &&
+          (category != Category::passenger || items_[i].row == row)) {
         result.push_back(i);
       }
     }
@@ -227,11 +229,11 @@ class MassComponent final : public Component {
     for (const auto& order : boarding_) {
       const std::size_t n = order.steps.size() + 1;
       const std::string prefix = "cg.loading." + order.name + ".";
-      diagrams_.push_back({out(prefix + "mass_kg", "kg",
-                               "mass after each loading step (index 0: OEM with battery)", false, n),
-                           out(prefix + "x_m", "m",
-                               "x of the CG after each loading step (index 0: OEM with battery)",
-                               false, n)});
+      diagrams_.push_back(
+          {out(prefix + "mass_kg", "kg", "mass after each loading step (index 0: OEM with battery)",
+               false, n),
+           out(prefix + "x_m", "m",
+               "x of the CG after each loading step (index 0: OEM with battery)", false, n)});
     }
   }
 

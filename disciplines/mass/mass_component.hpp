@@ -1,10 +1,10 @@
 #pragma once
 
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "core/component.hpp"
 #include "core/config.hpp"
-#include <nlohmann/json.hpp>
 
 namespace tandem::mass {
 

@@ -11,7 +11,8 @@ using tandem::testing::write_temp;
 
 namespace {
 
-const char* kItem = R"({"name": "a", "category": "empty", "mass_kg": 5, "x_m": 1, "y_m": 0, "z_m": 0})";
+const char* kItem =
+    R"({"name": "a", "category": "empty", "mass_kg": 5, "x_m": 1, "y_m": 0, "z_m": 0})";
 
 std::string mass_config(const std::string& item) {
   return std::string(R"({"mass": {"items": [)") + item + "]}}";
@@ -22,8 +23,8 @@ std::string mass_config(const std::string& item) {
 TEST_CASE("help, version and list", "[cli]") {
   const auto help = run_tandem("--help");
   CHECK(help.exit_code == 0);
-  CHECK_THAT(help.out, Catch::Contains("converge") && Catch::Contains("eval") &&
-                           Catch::Contains("list"));
+  CHECK_THAT(help.out,
+             Catch::Contains("converge") && Catch::Contains("eval") && Catch::Contains("list"));
   const auto version = run_tandem("--version");
   CHECK(version.exit_code == 0);
   CHECK_THAT(version.out, Catch::Contains("0.1.0"));
@@ -44,8 +45,8 @@ TEST_CASE("converge writes a result JSON a script can read", "[cli]") {
   CHECK(result["outputs"].contains("cg.x_fwd_m"));
   CHECK(result["residual_history"].is_array());
   // A warm start from that result converges too.
-  const auto warm = run_tandem("-q converge " + source_path("configs/wigeon.json") +
-                               " --warm-start " + out);
+  const auto warm =
+      run_tandem("-q converge " + source_path("configs/wigeon.json") + " --warm-start " + out);
   CHECK(warm.exit_code == 0);
 }
 
@@ -61,12 +62,16 @@ TEST_CASE("bad input exits 2 with the key named", "[cli][bad_input]") {
   check(R"({"name": "x"})", "the config has no discipline section");
   check(mass_config(R"({"name": "a", "category": "empty", "mass_kg": 5, "x_m": 1, "y_m": 0})"),
         "/mass/items/0/z_m: missing required key");
-  check(mass_config(R"({"name": "a", "category": "empty", "mass_kg": "5", "x_m": 1, "y_m": 0, "z_m": 0})"),
+  check(mass_config(
+            R"({"name": "a", "category": "empty", "mass_kg": "5", "x_m": 1, "y_m": 0, "z_m": 0})"),
         "/mass/items/0/mass_kg: expected a number kg, got a string");
-  check(mass_config(R"({"name": "a", "category": "empty", "mass_kg": -1, "x_m": 1, "y_m": 0, "z_m": 0})"),
+  check(mass_config(
+            R"({"name": "a", "category": "empty", "mass_kg": -1, "x_m": 1, "y_m": 0, "z_m": 0})"),
         "/mass/items/0/mass_kg: value -1 kg is outside the allowed range [0, inf) kg");
-  check(mass_config(R"({"name": "a", "category": "empty", "mass_kg": "NaN", "x_m": 1, "y_m": 0, "z_m": 0})"),
-        "/mass/items/0/mass_kg: value NaN is not a finite number");
+  check(
+      mass_config(
+          R"({"name": "a", "category": "empty", "mass_kg": "NaN", "x_m": 1, "y_m": 0, "z_m": 0})"),
+      "/mass/items/0/mass_kg: value NaN is not a finite number");
   check(mass_config(std::string(kItem) + R"(], "cg_margn_m": 0.1, "x": [)" + kItem),
         "unknown key \"cg_margn_m\"; did you mean \"cg_margin_m\"?");
   check(mass_config(kItem).insert(1, R"("solver": {"relaxation": 3}, )"),

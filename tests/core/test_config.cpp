@@ -35,8 +35,9 @@ TEST_CASE("Typed getters check type and range and name the pointer", "[config]")
   const auto doc = ConfigDocument::parse(
       R"({"wing": {"area_m2": -2, "name": 5, "count": 2.5, "flag": "yes", "ratio": 0.5}})", "t");
   const ConfigNode wing = ConfigNode::root(doc).object("wing");
-  CHECK_THAT(error_of([&] { (void)wing.number("area_m2", "m2", positive()); }),
-             Catch::Contains("/wing/area_m2: value -2 m2 is outside the allowed range (0, inf) m2"));
+  CHECK_THAT(
+      error_of([&] { (void)wing.number("area_m2", "m2", positive()); }),
+      Catch::Contains("/wing/area_m2: value -2 m2 is outside the allowed range (0, inf) m2"));
   CHECK_THAT(error_of([&] { (void)wing.string("name"); }),
              Catch::Contains("/wing/name: expected a string, got a number 5"));
   CHECK_THAT(error_of([&] { (void)wing.integer("count", 1, 10); }),

@@ -192,7 +192,8 @@ TEST_CASE("An output produced twice is rejected at assembly", "[core][model]") {
   std::vector<std::unique_ptr<Component>> c;
   c.push_back(std::make_unique<SellarDiscipline1>());
   c.push_back(std::make_unique<SellarDiscipline1>());
-  REQUIRE_THROWS_WITH(Model(std::move(c)), Catch::Contains("output y1 is produced by both d1 and d1"));
+  REQUIRE_THROWS_WITH(Model(std::move(c)),
+                      Catch::Contains("output y1 is produced by both d1 and d1"));
 }
 
 TEST_CASE("Solver options are validated", "[core][fixed_point]") {

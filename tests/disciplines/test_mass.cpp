@@ -64,7 +64,8 @@ TEST_CASE("Point-mass relations by hand", "[mass]") {
   CHECK(c.y_m == Approx(1.0));
   CHECK(c.z_m == Approx(1.0 / 3.0));
   const Inertia i = inertia_about(items, c);
-  // Ixx = 2 (1 + 1/9) + 1 (4 + 4/9); Izz = 2 (1 + 1) + 1 (4 + 4) + 5; Ixz = 2 (-1)(-1/3) + 1 (2)(2/3)
+  // Ixx = 2 (1 + 1/9) + 1 (4 + 4/9); Izz = 2 (1 + 1) + 1 (4 + 4) + 5; Ixz = 2 (-1)(-1/3) + 1
+  // (2)(2/3)
   CHECK(i.ixx_kg_m2 == Approx(2.0 * (1.0 + 1.0 / 9.0) + (4.0 + 4.0 / 9.0)));
   CHECK(i.izz_kg_m2 == Approx(4.0 + 8.0 + 5.0));
   CHECK(i.ixz_kg_m2 == Approx(2.0 / 3.0 + 4.0 / 3.0));
@@ -86,8 +87,9 @@ TEST_CASE("Loading diagram and envelope of a small aircraft, by hand", "[mass]")
   const auto& model = *s.problem.model;
   const auto diagram = [&](const char* name) {
     const auto& info = model.variable(name);
-    return std::vector<double>(s.run.values.begin() + static_cast<long>(info.start),
-                               s.run.values.begin() + static_cast<long>(info.start + info.spec.size));
+    return std::vector<double>(
+        s.run.values.begin() + static_cast<long>(info.start),
+        s.run.values.begin() + static_cast<long>(info.start + info.spec.size));
   };
   const auto ftb = diagram("cg.loading.front_to_back.x_m");
   REQUIRE(ftb.size() == 5);
@@ -215,7 +217,8 @@ TEST_CASE("tandem eval mass and converge from the command line", "[mass][cli]") 
   CHECK(json["outputs"]["mass.mtom_kg"].get<double>() == Approx(20.0));
   CHECK(json["outputs"]["cg.x_aft_m"].get<double>() == Approx(2.0));
 
-  const auto converged = run_tandem("converge " + tandem::testing::source_path("configs/wigeon_design_code.json"));
+  const auto converged =
+      run_tandem("converge " + tandem::testing::source_path("configs/wigeon_design_code.json"));
   CHECK(converged.exit_code == 0);
   CHECK_THAT(converged.out, Catch::Contains("cg.x_fwd_m") && Catch::Contains("mass.mtom_kg"));
 }

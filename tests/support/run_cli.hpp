@@ -1,6 +1,9 @@
 #pragma once
 
 // Runs the `tandem` executable from a test, as a user would, and captures what it printed.
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -8,8 +11,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace tandem::testing {
 
@@ -33,14 +34,16 @@ inline std::string read_file(const std::filesystem::path& path) {
 // `arguments` is appended to the path of the binary (CTest sets TANDEM_BIN) as shell words.
 inline CliResult run_tandem(const std::string& arguments) {
   const char* bin = std::getenv("TANDEM_BIN");
-  const std::string binary = bin != nullptr ? bin : std::string(TANDEM_SOURCE_DIR) + "/build/app/tandem";
+  const std::string binary =
+      bin != nullptr ? bin : std::string(TANDEM_SOURCE_DIR) + "/build/app/tandem";
   static int counter = 0;
   const auto dir = std::filesystem::temp_directory_path();
-  const std::string stem = "tandem_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
+  const std::string stem =
+      "tandem_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
   const auto out_path = dir / (stem + ".out");
   const auto err_path = dir / (stem + ".err");
-  const std::string command =
-      binary + " " + arguments + " > " + out_path.string() + " 2> " + err_path.string() + " < /dev/null";
+  const std::string command = binary + " " + arguments + " > " + out_path.string() + " 2> " +
+                              err_path.string() + " < /dev/null";
   const int status = std::system(command.c_str());
   CliResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -54,8 +57,9 @@ inline CliResult run_tandem(const std::string& arguments) {
 // Writes `text` to a fresh temporary file and returns its path.
 inline std::string write_temp(const std::string& text, const std::string& suffix = ".json") {
   static int counter = 0;
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("tandem_input_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + suffix);
+  const auto path =
+      std::filesystem::temp_directory_path() /
+      ("tandem_input_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + suffix);
   std::ofstream(path) << text;
   return path.string();
 }

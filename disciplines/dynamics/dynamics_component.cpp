@@ -1,0 +1,359 @@
+#include "disciplines/dynamics/dynamics_component.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/errors.hpp"
+#include "disciplines/dynamics/modes.hpp"
+#include "disciplines/dynamics/response.hpp"
+#include "disciplines/dynamics/state_space.hpp"
+#include "disciplines/dynamics/zeros.hpp"
+
+namespace tandem::dynamics {
+
+namespace {
+
+// The derivative keys in the order of the structs, with a pointer to each member.
+struct SymmetricKey {
+  const char* key;
+  double SymmetricDerivatives::*member;
+};
+struct AsymmetricKey {
+  const char* key;
+  double AsymmetricDerivatives::*member;
+};
+
+const SymmetricKey kSymmetric[] = {
+    {"CXu", &SymmetricDerivatives::CXu},       {"CXa", &SymmetricDerivatives::CXa},
+    {"CXadot", &SymmetricDerivatives::CXadot}, {"CXq", &SymmetricDerivatives::CXq},
+    {"CXde", &SymmetricDerivatives::CXde},     {"CX0", &SymmetricDerivatives::CX0},
+    {"CZu", &SymmetricDerivatives::CZu},       {"CZa", &SymmetricDerivatives::CZa},
+    {"CZadot", &SymmetricDerivatives::CZadot}, {"CZq", &SymmetricDerivatives::CZq},
+    {"CZde", &SymmetricDerivatives::CZde},     {"CZ0", &SymmetricDerivatives::CZ0},
+    {"Cmu", &SymmetricDerivatives::Cmu},       {"Cma", &SymmetricDerivatives::Cma},
+    {"Cmadot", &SymmetricDerivatives::Cmadot}, {"Cmq", &SymmetricDerivatives::Cmq},
+    {"Cmde", &SymmetricDerivatives::Cmde}};
+
+const AsymmetricKey kAsymmetric[] = {
+    {"CYb", &AsymmetricDerivatives::CYb},       {"CYbdot", &AsymmetricDerivatives::CYbdot},
+    {"CYp", &AsymmetricDerivatives::CYp},       {"CYr", &AsymmetricDerivatives::CYr},
+    {"CYda", &AsymmetricDerivatives::CYda},     {"CYdr", &AsymmetricDerivatives::CYdr},
+    {"Clb", &AsymmetricDerivatives::Clb},       {"Clp", &AsymmetricDerivatives::Clp},
+    {"Clr", &AsymmetricDerivatives::Clr},       {"Clda", &AsymmetricDerivatives::Clda},
+    {"Cldr", &AsymmetricDerivatives::Cldr},     {"Cnb", &AsymmetricDerivatives::Cnb},
+    {"Cnbdot", &AsymmetricDerivatives::Cnbdot}, {"Cnp", &AsymmetricDerivatives::Cnp},
+    {"Cnr", &AsymmetricDerivatives::Cnr},       {"Cnda", &AsymmetricDerivatives::Cnda},
+    {"Cndr", &AsymmetricDerivatives::Cndr}};
+
+struct ReferenceKey {
+  const char* key;
+  const char* unit;
+  const char* description;
+  Bounds bounds;
+  double ReferenceQuantities::*member;
+};
+
+const ReferenceKey kReference[] = {
+    {"muc", "-", "symmetric relative density m/(rho S c), Eq 77", positive(),
+     &ReferenceQuantities::muc},
+    {"mub", "-", "asymmetric relative density m/(rho S b), Eq 78", positive(),
+     &ReferenceQuantities::mub},
+    {"KX2", "-", "Ixx/(m b^2)", positive(), &ReferenceQuantities::KX2},
+    {"KY2", "-", "Iyy/(m c^2)", positive(), &ReferenceQuantities::KY2},
+    {"KZ2", "-", "Izz/(m b^2)", positive(), &ReferenceQuantities::KZ2},
+    {"KXZ", "-", "Ixz/(m b^2)", any_value(), &ReferenceQuantities::KXZ},
+    {"CL", "-", "trim lift coefficient C_L,0", any_value(), &ReferenceQuantities::CL},
+    {"V0_m_s", "m/s", "trim airspeed", positive(), &ReferenceQuantities::V0_m_s},
+    {"chord_m", "m", "reference chord c-bar (Eq 3)", positive(), &ReferenceQuantities::chord_m},
+    {"span_m", "m", "reference span b", positive(), &ReferenceQuantities::span_m}};
+
+// Reads the derivatives and reference quantities from any source of named numbers.
+template <class Get>
+void read_all(const Get& get, SymmetricDerivatives& s, AsymmetricDerivatives& a,
+              ReferenceQuantities& r) {
+  for (const auto& k : kSymmetric) s.*k.member = get(k.key, true);
+  for (const auto& k : kAsymmetric) a.*k.member = get(k.key, true);
+  for (const auto& k : kReference) r.*k.member = get(k.key, false);
+}
+
+void check_invertible(const SymmetricDerivatives& s, const AsymmetricDerivatives& a,
+                      const ReferenceQuantities& r, const std::string& pointer) {
+  if (symmetric_c1_singular(s, r)) {
+    throw InputError(pointer,
+                     "the symmetric C1 matrix (Eq 67) is singular: muc, KY2 and "
+                     "CZadot - 2 muc must be non-zero");
+  }
+  if (asymmetric_c1_singular(a, r)) {
+    throw InputError(pointer,
+                     "the asymmetric C1 matrix (Eq 70) is singular: mub, KX2, KZ2 must "
+                     "be non-zero and KX2 KZ2 > KXZ^2");
+  }
+}
+
+nlohmann::json complex_json(std::complex<double> z) {
+  return nlohmann::json::array({z.real(), z.imag()});
+}
+
+nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+nlohmann::json modes_json(const std::vector<Mode>& modes) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& m : modes) {
+    nlohmann::json mode = {{"name", m.name},
+                           {"eigenvalue", complex_json(m.eigenvalue_per_s)},
+                           {"normalised_eigenvalue", complex_json(m.normalised)},
+                           {"oscillatory", m.oscillatory},
+                           {"natural_frequency_rad_s", m.natural_frequency_rad_s},
+                           {"damping", m.damping_ratio},
+                           {"stable", m.stable}};
+    if (m.oscillatory) mode["period_s"] = m.period_s;
+    mode[m.stable ? "time_to_half_s" : "time_to_double_s"] = m.half_or_double_time_s;
+    list.push_back(mode);
+  }
+  return list;
+}
+
+nlohmann::json system_json(const StateSpace& ss, Motion motion, double reference_time_s,
+                           const std::vector<std::string>& states,
+                           const std::vector<std::string>& inputs) {
+  const auto roots = eigenvalues(ss.A);
+  nlohmann::json eigen = nlohmann::json::array();
+  for (const auto& z : roots) eigen.push_back(complex_json(z));
+  nlohmann::json zeros = nlohmann::json::array();
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    for (std::size_t j = 0; j < states.size(); ++j) {
+      nlohmann::json list = nlohmann::json::array();
+      for (const auto& z : channel_zeros(ss.A, ss.B.col(static_cast<Eigen::Index>(i)), j)) {
+        list.push_back(complex_json(z));
+      }
+      zeros.push_back({{"input", inputs[i]}, {"output", states[j]}, {"zeros", list}});
+    }
+  }
+  return {{"states", states},
+          {"inputs", inputs},
+          {"A", matrix_json(ss.A)},
+          {"B", matrix_json(ss.B)},
+          {"eigenvalues", eigen},
+          {"modes", modes_json(classify_modes(roots, motion, reference_time_s))},
+          {"zeros", zeros}};
+}
+
+// Time response table in physical units: time and each state (speed in m/s, angles in rad,
+// rates in rad/s).
+nlohmann::json response_json(const StateSpace& ss, const InputSignal& signal, double dt_s,
+                             std::size_t steps, Motion motion, const ReferenceQuantities& r) {
+  const Eigen::MatrixXd x = simulate(ss.A, ss.B, signal, dt_s, steps);
+  nlohmann::json table = {{"time_s", nlohmann::json::array()}};
+  const std::vector<std::string> columns =
+      motion == Motion::symmetric
+          ? std::vector<std::string>{"V_m_s", "alpha_rad", "theta_rad", "q_rad_s"}
+          : std::vector<std::string>{"beta_rad", "phi_rad", "p_rad_s", "r_rad_s"};
+  for (const auto& c : columns) table[c] = nlohmann::json::array();
+  for (Eigen::Index k = 0; k < x.rows(); ++k) {
+    table["time_s"].push_back(static_cast<double>(k) * dt_s);
+    if (motion == Motion::symmetric) {
+      table["V_m_s"].push_back(r.V0_m_s * (1.0 + x(k, 0)));
+      table["alpha_rad"].push_back(x(k, 1));
+      table["theta_rad"].push_back(x(k, 2));
+      table["q_rad_s"].push_back(x(k, 3) * r.V0_m_s / r.chord_m);
+    } else {
+      table["beta_rad"].push_back(x(k, 0));
+      table["phi_rad"].push_back(x(k, 1));
+      table["p_rad_s"].push_back(x(k, 2) * 2.0 * r.V0_m_s / r.span_m);
+      table["r_rad_s"].push_back(x(k, 3) * 2.0 * r.V0_m_s / r.span_m);
+    }
+  }
+  return table;
+}
+
+class DynamicsComponent final : public Component {
+ public:
+  explicit DynamicsComponent(const ConfigNode&)
+      : Component("cruise_dynamics", "open-loop cruise eigenmotions from derivatives (paper III.E)",
+                  "cruise_dynamics") {
+    for (const auto& k : kSymmetric) symmetric_.push_back(derivative(k.key));
+    for (const auto& k : kAsymmetric) asymmetric_.push_back(derivative(k.key));
+    for (const auto& k : kReference) {
+      reference_.push_back(add_input({.name = std::string("dynamics.") + k.key,
+                                      .unit = k.unit,
+                                      .description = k.description,
+                                      .bounds = k.bounds,
+                                      .config_key = k.key}));
+    }
+    min_spiral_double_ =
+        add_input({.name = "dynamics.min_spiral_time_to_double_s",
+                   .unit = "s",
+                   .description = "shortest acceptable time to double of an unstable spiral",
+                   .bounds = positive(),
+                   .config_key = "min_spiral_time_to_double_s",
+                   .default_value = 20.0});
+    min_dutch_damping_ = add_input({.name = "dynamics.min_dutch_roll_damping",
+                                    .unit = "-",
+                                    .description = "smallest acceptable Dutch-roll damping ratio",
+                                    .bounds = closed(-1.0, 1.0),
+                                    .config_key = "min_dutch_roll_damping",
+                                    .default_value = 0.0});
+    const auto out = [&](const char* name, const char* unit, const char* description, bool key,
+                         std::size_t size = 1) {
+      return add_output(
+          {.name = name, .unit = unit, .description = description, .size = size, .key = key});
+    };
+    sym_re_ =
+        out("dynamics.symmetric_eigenvalues_re_per_s", "1/s", "real parts, symmetric", false, 4);
+    sym_im_ = out("dynamics.symmetric_eigenvalues_im_per_s", "1/s", "imaginary parts, symmetric",
+                  false, 4);
+    asym_re_ =
+        out("dynamics.asymmetric_eigenvalues_re_per_s", "1/s", "real parts, asymmetric", false, 4);
+    asym_im_ = out("dynamics.asymmetric_eigenvalues_im_per_s", "1/s", "imaginary parts, asymmetric",
+                   false, 4);
+    dutch_damping_ = out("dynamics.dutch_roll_damping", "-", "Dutch-roll damping ratio", true);
+    dutch_frequency_ =
+        out("dynamics.dutch_roll_frequency_rad_s", "rad/s", "Dutch-roll natural frequency", true);
+    spiral_ =
+        out("dynamics.spiral_eigenvalue_per_s", "1/s", "spiral eigenvalue (> 0 unstable)", true);
+    roll_ = out("dynamics.roll_eigenvalue_per_s", "1/s", "aperiodic roll eigenvalue", true);
+    worst_ = out("dynamics.max_real_part_excluding_spiral_per_s", "1/s",
+                 "largest real part of every mode but the spiral", true);
+    spiral_limit_ = out("dynamics.spiral_eigenvalue_limit_per_s", "1/s",
+                        "ln 2 / min_spiral_time_to_double_s", false);
+    add_constraint({.name = "modes_stable_but_spiral",
+                    .variable = "dynamics.max_real_part_excluding_spiral_per_s",
+                    .description = "every eigenmotion but the spiral is stable",
+                    .upper = limit(0.0)});
+    add_constraint({.name = "spiral_slow",
+                    .variable = "dynamics.spiral_eigenvalue_per_s",
+                    .description = "an unstable spiral doubles no faster than the minimum time",
+                    .upper = limit("dynamics.spiral_eigenvalue_limit_per_s")});
+    add_constraint({.name = "dutch_roll_damping",
+                    .variable = "dynamics.dutch_roll_damping",
+                    .description = "Dutch-roll damping at least the minimum",
+                    .lower = limit("dynamics.min_dutch_roll_damping")});
+  }
+
+ private:
+  InputId derivative(const char* key) {
+    return add_input({.name = std::string("derivatives.") + key,
+                      .unit = "-",
+                      .description = std::string("stability or control derivative ") + key,
+                      .config_key = key,
+                      .default_value = 0.0});
+  }
+
+  void do_compute(const Inputs& in, Outputs& out) const override {
+    SymmetricDerivatives s;
+    AsymmetricDerivatives a;
+    ReferenceQuantities r;
+    for (std::size_t i = 0; i < symmetric_.size(); ++i) s.*kSymmetric[i].member = in[symmetric_[i]];
+    for (std::size_t i = 0; i < asymmetric_.size(); ++i)
+      a.*kAsymmetric[i].member = in[asymmetric_[i]];
+    for (std::size_t i = 0; i < reference_.size(); ++i) r.*kReference[i].member = in[reference_[i]];
+    if (symmetric_c1_singular(s, r) || asymmetric_c1_singular(a, r)) fail("C1 is singular");
+    const auto sym = eigenvalues(symmetric_state_space(s, r).A);
+    const auto asym = eigenvalues(asymmetric_state_space(a, r).A);
+    for (std::size_t k = 0; k < 4; ++k) {
+      out.vector(sym_re_)[k] = sym[k].real();
+      out.vector(sym_im_)[k] = sym[k].imag();
+      out.vector(asym_re_)[k] = asym[k].real();
+      out.vector(asym_im_)[k] = asym[k].imag();
+    }
+    double worst = -std::numeric_limits<double>::infinity();
+    for (const auto& root : sym) worst = std::max(worst, root.real());
+    const auto modes = classify_modes(asym, Motion::asymmetric, r.span_m / r.V0_m_s);
+    double spiral = 0.0, roll = 0.0, dutch_damping = 1.0, dutch_frequency = 0.0;
+    for (const auto& m : modes) {
+      if (m.name == "spiral") {
+        spiral = m.eigenvalue_per_s.real();
+        continue;
+      }
+      worst = std::max(worst, m.eigenvalue_per_s.real());
+      if (m.name == "aperiodic roll") roll = m.eigenvalue_per_s.real();
+      if (m.name.rfind("Dutch roll", 0) == 0 && m.oscillatory) {
+        dutch_damping = m.damping_ratio;
+        dutch_frequency = m.natural_frequency_rad_s;
+      }
+    }
+    out[dutch_damping_] = dutch_damping;
+    out[dutch_frequency_] = dutch_frequency;
+    out[spiral_] = spiral;
+    out[roll_] = roll;
+    out[worst_] = worst;
+    out[spiral_limit_] = std::log(2.0) / in[min_spiral_double_];
+  }
+
+  std::vector<InputId> symmetric_, asymmetric_, reference_;
+  InputId min_spiral_double_, min_dutch_damping_;
+  OutputId sym_re_, sym_im_, asym_re_, asym_im_, dutch_damping_, dutch_frequency_, spiral_, roll_,
+      worst_, spiral_limit_;
+};
+
+}  // namespace
+
+std::unique_ptr<Component> make_dynamics_component(const ConfigNode& section) {
+  return std::make_unique<DynamicsComponent>(section);
+}
+
+nlohmann::json evaluate_dynamics(const ConfigNode& input) {
+  SymmetricDerivatives s;
+  AsymmetricDerivatives a;
+  ReferenceQuantities r;
+  const auto bounds_of = [](const char* key) {
+    for (const auto& k : kReference) {
+      if (std::string(k.key) == key) return std::pair{k.unit, k.bounds};
+    }
+    return std::pair{"-", any_value()};
+  };
+  read_all(
+      [&](const char* key, bool optional) {
+        const auto [unit, bounds] = bounds_of(key);
+        return optional ? input.number(key, unit, bounds, 0.0) : input.number(key, unit, bounds);
+      },
+      s, a, r);
+  check_invertible(s, a, r, input.pointer());
+  nlohmann::json result = {
+      {"symmetric",
+       system_json(symmetric_state_space(s, r), Motion::symmetric, r.chord_m / r.V0_m_s,
+                   {"u_hat", "alpha", "theta", "qc/V"}, {"elevator"})},
+      {"asymmetric",
+       system_json(asymmetric_state_space(a, r), Motion::asymmetric, r.span_m / r.V0_m_s,
+                   {"beta", "phi", "pb/2V", "rb/2V"}, {"aileron", "rudder"})}};
+  if (const auto responses = input.optional_object("responses")) {
+    const double dt_s = responses->number("dt_s", "s", positive(), 0.05);
+    const double duration_s = responses->number("duration_s", "s", positive(), 100.0);
+    const auto steps = static_cast<std::size_t>(std::ceil(duration_s / dt_s));
+    if (steps > 1000000) {
+      throw InputError(responses->pointer(), "duration_s / dt_s gives more than 10^6 steps");
+    }
+    // Fig 17: step elevator -0.005 rad; Fig 18: rudder pulse 0.025 rad for 1 s; Fig 19: aileron
+    // pulse 0.025 rad for 1 s.
+    const double elevator = responses->number("elevator_step_rad", "rad", any_value(), -0.005);
+    const double rudder = responses->number("rudder_pulse_rad", "rad", any_value(), 0.025);
+    const double aileron = responses->number("aileron_pulse_rad", "rad", any_value(), 0.025);
+    const double pulse_s = responses->number("pulse_duration_s", "s", positive(), 1.0);
+    result["responses"] = {
+        {"elevator_step", response_json(symmetric_state_space(s, r), {0, elevator, -1.0}, dt_s,
+                                        steps, Motion::symmetric, r)},
+        {"rudder_pulse", response_json(asymmetric_state_space(a, r), {1, rudder, pulse_s}, dt_s,
+                                       steps, Motion::asymmetric, r)},
+        {"aileron_pulse", response_json(asymmetric_state_space(a, r), {0, aileron, pulse_s}, dt_s,
+                                        steps, Motion::asymmetric, r)}};
+  }
+  return result;
+}
+
+nlohmann::json example_section() {
+  return {{"Cma", -0.5}, {"Cmq", -10.0}, {"CZa", -4.0},  {"CXu", -0.1},     {"CZ0", -0.5},
+          {"CYb", -0.3}, {"Clb", -0.05}, {"Clp", -0.5},  {"Cnb", 0.05},     {"Cnr", -0.1},
+          {"muc", 100},  {"mub", 15},    {"KX2", 0.02},  {"KY2", 1.0},      {"KZ2", 0.04},
+          {"KXZ", 0.0},  {"CL", 0.5},    {"V0_m_s", 70}, {"chord_m", 1.25}, {"span_m", 8.2}};
+}
+
+}  // namespace tandem::dynamics

@@ -1,0 +1,266 @@
+// Open-loop cruise dynamics (paper III.E, Eq 66-78, Table 8, Appendix B).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "core/config.hpp"
+#include "core/errors.hpp"
+#include "core/problem.hpp"
+#include "disciplines/dynamics/dynamics_component.hpp"
+#include "disciplines/dynamics/modes.hpp"
+#include "disciplines/dynamics/response.hpp"
+#include "disciplines/dynamics/state_space.hpp"
+#include "disciplines/dynamics/zeros.hpp"
+#include "tests/support/run_cli.hpp"
+
+using namespace tandem;
+using namespace tandem::dynamics;
+
+namespace {
+
+nlohmann::json wigeon_input() {
+  return nlohmann::json::parse(tandem::testing::read_file(
+      tandem::testing::source_path("configs/eval/cruise_dynamics.json")));
+}
+
+nlohmann::json evaluate(const nlohmann::json& input) {
+  const auto document = ConfigDocument::from_json(input, "test");
+  auto result = evaluate_dynamics(ConfigNode::root(document));
+  document->check_unknown_keys();
+  return result;
+}
+
+const nlohmann::json& mode(const nlohmann::json& system, const std::string& name) {
+  for (const auto& m : system["modes"]) {
+    if (m["name"] == name) return m;
+  }
+  FAIL("no mode " << name);
+  return system;
+}
+
+std::string error_of(const nlohmann::json& input) {
+  try {
+    (void)evaluate(input);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST_CASE("Table 8 eigenvalues of the Wigeon from the Table 5 derivatives", "[dynamics][wigeon]") {
+  // Paper Table 8 (model eigenvalues, 1/s). wigeon.md sections 1-2: with the design-code inertias
+  // and C_Zq = -2.4294 the Table 5 derivatives give Table 8 within about 0.5 % (symmetric) and a
+  // few percent (asymmetric): the paper does not publish its exact mass and inertia inputs, so
+  // Table 8 is a loose check. Tolerances: 0.6 % symmetric; asymmetric 0.6 % except the Dutch-roll
+  // real part (-0.00736 against -0.00699, 5.3 %: it is the difference of nearly equal terms).
+  const auto r = evaluate(wigeon_input());
+  const auto& sym = r["symmetric"];
+  const auto& asym = r["asymmetric"];
+  CHECK(mode(sym, "short period (aperiodic 1)")["eigenvalue"][0].get<double>() ==
+        Approx(-2.47).epsilon(0.006));
+  CHECK(mode(sym, "short period (aperiodic 2)")["eigenvalue"][0].get<double>() ==
+        Approx(-0.89).epsilon(0.006));
+  CHECK(mode(sym, "phugoid")["eigenvalue"][0].get<double>() == Approx(-0.0226).epsilon(0.006));
+  CHECK(mode(sym, "phugoid")["eigenvalue"][1].get<double>() == Approx(0.0361).epsilon(0.006));
+  CHECK(mode(asym, "aperiodic roll")["eigenvalue"][0].get<double>() ==
+        Approx(-2.52).epsilon(0.006));
+  CHECK(mode(asym, "Dutch roll")["eigenvalue"][0].get<double>() == Approx(-0.00699).epsilon(0.06));
+  CHECK(mode(asym, "Dutch roll")["eigenvalue"][1].get<double>() == Approx(0.97).epsilon(0.006));
+  CHECK(mode(asym, "spiral")["eigenvalue"][0].get<double>() == Approx(0.0125).epsilon(0.006));
+  // The tandem's symmetric motion: two real roots and one pair (paper III.E); the spiral is the
+  // only unstable mode.
+  CHECK(sym["modes"].size() == 3);
+  CHECK_FALSE(mode(asym, "spiral")["stable"].get<bool>());
+  CHECK(mode(asym, "Dutch roll")["stable"].get<bool>());
+  // Pinned, ours (full precision), so that a change in the equations shows.
+  CHECK(mode(sym, "short period (aperiodic 1)")["eigenvalue"][0].get<double>() ==
+        Approx(-2.462541265).epsilon(1e-8));
+  CHECK(mode(asym, "Dutch roll")["eigenvalue"][1].get<double>() ==
+        Approx(0.9716949539).epsilon(1e-8));
+}
+
+TEST_CASE("Normalised eigenvalues (Appendix B) agree with the dimensional ones", "[dynamics]") {
+  // Paper Table 8, numerical model column: lambda_c = lambda c/V0, lambda_b = lambda b/V0.
+  const auto input = wigeon_input();
+  const auto r = evaluate(input);
+  const double c_over_v = input["chord_m"].get<double>() / input["V0_m_s"].get<double>();
+  const double b_over_v = input["span_m"].get<double>() / input["V0_m_s"].get<double>();
+  for (const auto& m : r["symmetric"]["modes"]) {
+    CHECK(m["normalised_eigenvalue"][0].get<double>() ==
+          Approx(m["eigenvalue"][0].get<double>() * c_over_v).epsilon(1e-12));
+  }
+  for (const auto& m : r["asymmetric"]["modes"]) {
+    CHECK(m["normalised_eigenvalue"][1].get<double>() ==
+          Approx(m["eigenvalue"][1].get<double>() * b_over_v).epsilon(1e-12));
+  }
+  // Against the published normalised values (same loose tolerances as Table 8).
+  CHECK(mode(r["symmetric"], "short period (aperiodic 1)")["normalised_eigenvalue"][0]
+            .get<double>() == Approx(-0.04332).epsilon(0.006));
+  CHECK(mode(r["asymmetric"], "spiral")["normalised_eigenvalue"][0].get<double>() ==
+        Approx(0.0014239).epsilon(0.006));
+  CHECK(mode(r["asymmetric"], "Dutch roll")["normalised_eigenvalue"][1].get<double>() ==
+        Approx(0.1103).epsilon(0.006));
+}
+
+TEST_CASE("Eigenvalues of A are the roots of its characteristic polynomial", "[dynamics]") {
+  const auto input = wigeon_input();
+  SymmetricDerivatives s{.CXu = -0.16374,
+                         .CXa = 0.2487,
+                         .CZu = -0.024899,
+                         .CZa = -3.6501,
+                         .CZadot = -3.6320,
+                         .CZq = -2.4294,
+                         .CZ0 = -0.47724344,
+                         .Cmu = 0.0061871,
+                         .Cma = -0.1320,
+                         .Cmadot = -10.0364,
+                         .Cmq = -22.9669,
+                         .Cmde = -3.8147};
+  ReferenceQuantities ref{.muc = 100.22184,
+                          .mub = 15.445368,
+                          .KX2 = 0.043676362,
+                          .KY2 = 3.9915779,
+                          .KZ2 = 0.17361904,
+                          .KXZ = 0.006137376,
+                          .CL = 0.515839,
+                          .V0_m_s = 72.18676,
+                          .chord_m = 1.26515,
+                          .span_m = 8.2093};
+  const auto ss = symmetric_state_space(s, ref);
+  const auto coefficients = characteristic_polynomial(ss.A);
+  for (const auto& root : eigenvalues(ss.A)) {
+    std::complex<double> p = 0.0;
+    for (const double c : coefficients) p = p * root + c;
+    // |p(root)| relative to the size of the terms: the polynomial's coefficients span 1 to ~0.01.
+    CHECK(std::abs(p) < 1e-10);
+  }
+  CHECK(coefficients.size() == 5);
+  CHECK(coefficients[1] == Approx(-ss.A.trace()));
+  CHECK(coefficients[4] == Approx(ss.A.determinant()));
+}
+
+TEST_CASE("Mode properties by hand", "[dynamics]") {
+  // lambda = -1 +- 2j: omega_n = sqrt 5, zeta = 1/sqrt 5, period pi, half time ln 2.
+  const auto modes =
+      classify_modes({{-1.0, 2.0}, {-1.0, -2.0}, {-5.0, 0.0}, {0.1, 0.0}}, Motion::asymmetric, 0.1);
+  REQUIRE(modes.size() == 3);
+  CHECK(modes[0].name == "aperiodic roll");
+  CHECK(modes[0].eigenvalue_per_s.real() == -5.0);
+  CHECK(modes[1].name == "Dutch roll");
+  CHECK(modes[1].natural_frequency_rad_s == Approx(std::sqrt(5.0)));
+  CHECK(modes[1].damping_ratio == Approx(1.0 / std::sqrt(5.0)));
+  CHECK(modes[1].period_s == Approx(std::numbers::pi));
+  CHECK(modes[1].half_or_double_time_s == Approx(std::log(2.0)));
+  CHECK(modes[2].name == "spiral");
+  CHECK_FALSE(modes[2].stable);
+  CHECK(modes[2].half_or_double_time_s == Approx(std::log(2.0) / 0.1));
+  // A conventional symmetric case: two pairs, the faster is the short period.
+  const auto sym =
+      classify_modes({{-2, 3}, {-2, -3}, {-0.01, 0.1}, {-0.01, -0.1}}, Motion::symmetric, 1.0);
+  CHECK(sym[0].name == "short period");
+  CHECK(sym[1].name == "phugoid");
+}
+
+TEST_CASE("Channel zeros of a system with known transfer functions", "[dynamics]") {
+  // x1' = x2, x2' = -2 x1 - 3 x2 + u: y = x1 gives 1/(s^2 + 3 s + 2), no zero; y = x2 gives
+  // s/(s^2 + 3 s + 2), a zero at 0. Both realisations are minimal.
+  Eigen::MatrixXd a(2, 2);
+  a << 0, 1, -2, -3;
+  Eigen::VectorXd b(2);
+  b << 0, 1;
+  CHECK(channel_zeros(a, b, 0).empty());
+  const auto zeros = channel_zeros(a, b, 1);
+  REQUIRE(zeros.size() == 1);
+  CHECK(std::abs(zeros[0]) < 1e-12);
+  // A mode the output cannot see appears as an invariant (decoupling) zero on top of its pole:
+  // x1' = -x1 + u, x2' = -2 x2 + u, y = x1 gives 1/(s + 1) and the invariant zero -2.
+  Eigen::MatrixXd diagonal(2, 2);
+  diagonal << -1, 0, 0, -2;
+  Eigen::VectorXd ones(2);
+  ones << 1, 1;
+  const auto decoupling = channel_zeros(diagonal, ones, 0);
+  REQUIRE(decoupling.size() == 1);
+  CHECK(decoupling[0].real() == Approx(-2.0));
+}
+
+TEST_CASE("Step response by exact discretisation matches the analytic first-order answer",
+          "[dynamics]") {
+  Eigen::MatrixXd a(1, 1);
+  a << -2.0;
+  Eigen::MatrixXd b(1, 1);
+  b << 4.0;
+  const auto x = simulate(a, b, {0, 1.0, -1.0}, 0.1, 20);
+  // x(t) = 2 (1 - e^-2t) for a unit step; exact at every sample with a zero-order hold.
+  CHECK(x(10, 0) == Approx(2.0 * (1.0 - std::exp(-2.0))).epsilon(1e-12));
+  CHECK(x(20, 0) == Approx(2.0 * (1.0 - std::exp(-4.0))).epsilon(1e-12));
+  // A pulse of 0.5 s: after it the state decays from its value at 0.5 s.
+  const auto p = simulate(a, b, {0, 1.0, 0.5}, 0.1, 20);
+  CHECK(p(10, 0) == Approx(2.0 * (1.0 - std::exp(-1.0)) * std::exp(-1.0)).epsilon(1e-12));
+}
+
+TEST_CASE("Responses are written in physical units when asked for", "[dynamics]") {
+  auto input = wigeon_input();
+  input["responses"] = {{"dt_s", 0.1}, {"duration_s", 10.0}};
+  const auto r = evaluate(input);
+  const auto& step = r["responses"]["elevator_step"];
+  REQUIRE(step["time_s"].size() == 101);
+  CHECK(step["V_m_s"][0].get<double>() == Approx(72.18676));
+  // Fig 17: a nose-down (negative) step elevator input pitches the nose up in this sign convention
+  // (C_m_de < 0): theta rises.
+  CHECK(step["theta_rad"][100].get<double>() > 0.0);
+  CHECK(r["responses"]["rudder_pulse"]["r_rad_s"].size() == 101);
+}
+
+TEST_CASE("Bad dynamics input names the key", "[dynamics][bad_input]") {
+  auto input = wigeon_input();
+  input["muc"] = 0.0;
+  CHECK_THAT(error_of(input), Catch::Contains("/muc") && Catch::Contains("(0, inf)"));
+  input = wigeon_input();
+  input["KX2"] = 0.01;
+  input["KZ2"] = 0.01;
+  input["KXZ"] = 0.01;  // KX2 KZ2 = KXZ^2: the asymmetric C1 is singular
+  CHECK_THAT(error_of(input), Catch::Contains("asymmetric C1 matrix (Eq 70) is singular"));
+  input = wigeon_input();
+  input["Cma"] = "NaN";
+  CHECK_THAT(error_of(input), Catch::Contains("/Cma") && Catch::Contains("not a finite number"));
+  input = wigeon_input();
+  input["Cmqq"] = 1.0;
+  CHECK_THAT(error_of(input), Catch::Contains("unknown key \"Cmqq\"; did you mean \"Cmq\"?"));
+  input = wigeon_input();
+  input.erase("span_m");
+  CHECK_THAT(error_of(input), Catch::Contains("/span_m: missing required key"));
+}
+
+TEST_CASE("tandem eval cruise_dynamics prints both systems", "[dynamics][cli]") {
+  const auto run = tandem::testing::run_tandem(
+      "eval cruise_dynamics " + tandem::testing::source_path("configs/eval/cruise_dynamics.json"));
+  REQUIRE(run.exit_code == 0);
+  const auto json = nlohmann::json::parse(run.out);
+  CHECK(json["symmetric"]["A"].size() == 4);
+  CHECK(json["asymmetric"]["B"][0].size() == 2);
+  CHECK(json["asymmetric"]["eigenvalues"].size() == 4);
+  const auto bad = tandem::testing::run_tandem("eval cruise_dynamics " +
+                                               tandem::testing::write_temp(R"({"muc": -1})"));
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("/muc"));
+}
+
+TEST_CASE("The cruise_dynamics component gives the handling constraints", "[dynamics]") {
+  DisciplineEntry entry{
+      .name = "cruise_dynamics", .description = "", .make = make_dynamics_component};
+  const auto problem = assemble_single(entry, ConfigDocument::from_json(wigeon_input(), "test"));
+  auto values = problem.start;
+  problem.model->run(values);
+  const auto value = [&](const char* name) { return values[problem.model->variable(name).start]; };
+  CHECK(value("dynamics.spiral_eigenvalue_per_s") == Approx(0.0125).epsilon(0.006));
+  CHECK(value("dynamics.dutch_roll_damping") == Approx(0.00699 / 0.97).epsilon(0.06));
+  CHECK(value("dynamics.roll_eigenvalue_per_s") == Approx(-2.52).epsilon(0.006));
+  const auto constraints = problem.model->evaluate_constraints(values);
+  REQUIRE(constraints.size() == 3);
+  for (const auto& c : constraints) CHECK(c.holds);
+  // Spiral time to double ln 2 / 0.01253 = 55 s against the default minimum of 20 s.
+  CHECK(constraints[1].margin == Approx(std::log(2.0) / 20.0 - 0.01253).epsilon(0.01));
+}
