@@ -2,11 +2,22 @@
 
 #include "disciplines/dynamics/dynamics_component.hpp"
 #include "disciplines/mass/mass_component.hpp"
+#include "disciplines/wing/flight_condition_component.hpp"
+#include "disciplines/wing/wing_placement_component.hpp"
 
 namespace tandem {
 
 Registry make_registry() {
   Registry registry;
+  registry.add({.name = "flight_condition",
+                .description = "ISA cruise air, Mach, dynamic pressure, V_MC (paper Table 1-2)",
+                .make = wing::make_flight_condition_component,
+                .example = wing::flight_condition_example()});
+  registry.add({.name = "wing_placement",
+                .description = "wing placement and sizing: neutral point, static margin, "
+                               "pitch-control CG limit (paper III.A-B, Eq 1-10)",
+                .make = wing::make_wing_placement_component,
+                .example = wing::wing_placement_example()});
   registry.add({.name = "mass",
                 .description = "mass, CG and loading diagram (paper II, Fig 2)",
                 .make = mass::make_mass_component,
