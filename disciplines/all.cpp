@@ -1,6 +1,7 @@
 #include "disciplines/all.hpp"
 
 #include "disciplines/dynamics/dynamics_component.hpp"
+#include "disciplines/hover/hover_component.hpp"
 #include "disciplines/mass/mass_component.hpp"
 #include "disciplines/wing/flight_condition_component.hpp"
 #include "disciplines/wing/wing_placement_component.hpp"
@@ -18,6 +19,11 @@ Registry make_registry() {
                                "pitch-control CG limit (paper III.A-B, Eq 1-10)",
                 .make = wing::make_wing_placement_component,
                 .example = wing::wing_placement_example()});
+  registry.add({.name = "hover_controllability",
+                .description = "hover ACAI with rotor failures, thrust-to-weight sizing (paper IV)",
+                .make = hover::make_hover_component,
+                .evaluate = hover::evaluate_hover,
+                .example = hover::example_section()});
   registry.add({.name = "mass",
                 .description = "mass, CG and loading diagram (paper II, Fig 2)",
                 .make = mass::make_mass_component,

@@ -1,0 +1,91 @@
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+// Available control authority index (ACAI) of a hovering multirotor with fixed rotors (paper
+// section IV, after Du, Quan, Yang, Cai, "Controllability analysis for multirotor helicopter rotor
+// degradation and failure", JGCD 38(5), 2015, the paper's ref. 22, and their Matlab toolbox,
+// ref. 23). Frame: x from the nose positive aft, y positive starboard; SI units.
+//
+// The control vector is u = F - G with F = [T L M N] (thrust N, roll, pitch, yaw moment N m) and
+// G = [m g 0 0 0] (paper Eq 81). The attainable set of F is the zonotope Bf [0, K]. The ACAI is the
+// distance from G to its boundary: positive when G is inside (the value is that distance, in the
+// mixed N / N m units of F), zero on the boundary. When G is outside, the toolbox returns minus the
+// smallest |facet distance|: the sign says "cannot hover in equilibrium with authority in every
+// direction", the magnitude is not a distance to the set and is not used for anything here.
+namespace tandem::hover {
+
+// Facet bookkeeping keeps one bit per rotor in a 32-bit mask.
+inline constexpr std::size_t kMaxRotors = 32;
+
+// One rotor. spin = +1: turns counter-clockwise seen from above, so its reaction torque yaws the
+// nose to starboard (+N); -1: clockwise. torque_coefficient_m is Du's k_mu (reaction torque per
+// newton of thrust); efficiency is Du's eta in [0, 1] (0 = failed).
+struct Rotor {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double max_thrust_n = 0.0;
+  int spin = 1;
+  double torque_coefficient_m = 0.0;
+  double efficiency = 1.0;
+};
+
+// A column of the control effectiveness matrix Bf per newton of thrust: [thrust, roll, pitch, yaw].
+using Column = std::array<double, 4>;
+
+// Du et al.'s Bf column in the paper's axes (inputs of Table 6):
+// eta [1, -(y - y_cg), x_cg - x, spin k_mu].
+// Roll is positive right wing down, pitch positive nose up, yaw positive nose to starboard. The
+// ACAI does not depend on these sign choices: flipping a moment axis mirrors the set through G.
+[[nodiscard]] Column effectiveness_column(const Rotor& rotor, double cg_x_m, double cg_y_m);
+
+// The facets of the zonotope Bf [0, K]: one per 3-subset of generators of rank 3, with the
+// subset's unit normal n (4-D generalised cross product) and every generator's contribution
+// n . b_k K_k to the support function (exactly 0 for the subset's own generators). Filled by
+// build_facets, which reuses the vectors' capacity, so a table kept between calls does not
+// allocate. Contributions are linear in K, so one table serves any common thrust scale.
+struct FacetTable {
+  std::size_t rotor_count = 0;
+  std::size_t facet_count = 0;
+  std::vector<double> thrust_normal;     // n_j[0], the component along G
+  std::vector<std::uint32_t> members;    // bit k set: generator k spans facet j
+  std::vector<double> contribution;      // n_j . b_k K_k, facet-major, rotor_count per facet
+  std::vector<double> positive_support;  // h_j(+n) = sum_k max(0, n_j . b_k K_k)
+  std::vector<double> negative_support;  // h_j(-n) = sum_k max(0, -n_j . b_k K_k)
+  double generator_norm_sum = 0.0;       // sum_k |b_k| K_k, the scale of rounding errors
+};
+
+// Builds the facets of Bf [0, K] from the columns b_k and the maximum thrusts K_k (equal sizes,
+// at most kMaxRotors). Subsets of rank < 3 are skipped (Du: no hyperplane is defined).
+void build_facets(std::span<const Column> columns, std::span<const double> max_thrust_n,
+                  FacetTable& table);
+
+// Rotors out of service, one bit per rotor (bit k: rotor k has efficiency 0).
+using RotorMask = std::uint32_t;
+
+// ACAI with every maximum thrust multiplied by thrust_scale and the rotors in `failed` removed.
+// Facet j's distance (Du's sum_{k not in S} |n.b_k| K_k/2 - |n.(Fc - G)|, Fc = Bf K/2) is
+// written as min(h_j(+n) - n.G, h_j(-n) + n.G); a failed rotor removes its generator, which
+// keeps the other facets' normals and removes its contribution. Values within rounding of 0
+// are returned as 0. No allocation.
+[[nodiscard]] double acai(const FacetTable& table, double weight_n, double thrust_scale = 1.0,
+                          RotorMask failed = 0);
+
+// acai() for each single failure in turn: result[k] has rotor k out. result.size() must equal
+// table.rotor_count. Reuses the nominal facets (no allocation).
+void single_failure_acai(const FacetTable& table, double weight_n, double thrust_scale,
+                         std::span<double> result);
+
+// The smallest common thrust scale s >= 0 with acai(table, weight_n, s, failed) >= threshold
+// (threshold > 0). Every facet distance min(s h+ - g, s h- + g) is piecewise linear and
+// non-decreasing in s, so each facet gives a closed-form lower bound on s; the answer is their
+// maximum. +infinity when no scale suffices (a facet with h+ = 0 or h- = 0 in the way, or fewer
+// than three independent generators left).
+[[nodiscard]] double required_thrust_scale(const FacetTable& table, double weight_n,
+                                           double threshold, RotorMask failed = 0);
+
+}  // namespace tandem::hover

@@ -1,0 +1,475 @@
+#include "disciplines/hover/hover_component.hpp"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "core/text.hpp"
+#include "disciplines/hover/acai.hpp"
+#include "disciplines/hover/hover_model.hpp"
+
+namespace tandem::hover {
+
+namespace {
+
+constexpr double kStandardGravity_m_s2 = 9.80665;
+constexpr long kMaxRotorsPerHalfWing = static_cast<long>(kMaxRotors / 4);
+
+// Spin of a rotor in a config: +1 or -1 (see Rotor).
+int read_spin(const ConfigNode& rotor) {
+  const long spin = rotor.integer("spin", -1, 1);
+  if (spin == 0) {
+    throw InputError(rotor.pointer_of("spin"),
+                     "spin 0 is not a direction: give +1 (counter-clockwise seen from above) or "
+                     "-1 (clockwise)");
+  }
+  return static_cast<int>(spin);
+}
+
+std::vector<ConfigNode> read_rotor_list(const ConfigNode& node) {
+  auto rotors = node.array("rotors", 4);
+  if (rotors.size() > kMaxRotors) {
+    throw InputError(node.pointer_of("rotors"), std::to_string(rotors.size()) +
+                                                    " rotors given; at most " +
+                                                    std::to_string(kMaxRotors) + " are supported");
+  }
+  return rotors;
+}
+
+// The worst (smallest) ACAI of a set of failure cases and where it occurs.
+struct WorstCase {
+  double acai = std::numeric_limits<double>::infinity();
+  RotorMask rotors = 0;
+  double cg_x_m = 0.0;
+
+  // Ties within rounding (mirror-image rotors) keep the case found first.
+  void update(double value, RotorMask failed, double cg) {
+    if (rotors == 0 || value < acai - 1e-12 * std::abs(acai)) *this = {value, failed, cg};
+  }
+};
+
+int lowest_rotor(RotorMask mask) { return std::countr_zero(mask); }
+int highest_rotor(RotorMask mask) { return 31 - std::countl_zero(mask); }
+
+enum class Layout { tandem_wing, explicit_list };
+
+class HoverComponent final : public Component {
+ public:
+  explicit HoverComponent(const ConfigNode& section)
+      : Component("hover_controllability",
+                  "hover controllability: ACAI with rotor failures, thrust-to-weight sizing "
+                  "(paper IV, Du et al. 2015)",
+                  "hover_controllability") {
+    layout_ = section.choice("layout", {"tandem_wing", "explicit"}) == "tandem_wing"
+                  ? Layout::tandem_wing
+                  : Layout::explicit_list;
+    if (layout_ == Layout::tandem_wing) {
+      read_tandem_layout(section);
+    } else {
+      read_explicit_layout(section);
+    }
+    pairs_ =
+        section.choice("failures", {"single", "single_and_pairs"}, "single") == "single_and_pairs";
+    declare_inputs();
+    declare_outputs();
+    add_constraint({.name = "hover.single_failure_controllability",
+                    .variable = "hover.worst_single_failure_acai",
+                    .description = "worst single-rotor-failure ACAI at both CG extremes at least "
+                                   "the threshold (paper VII: any one engine may fail)",
+                    .lower = limit("hover.acai_threshold")});
+  }
+
+ private:
+  void read_tandem_layout(const ConfigNode& section) {
+    front_per_half_wing_ = static_cast<std::size_t>(
+        section.integer("front_rotors_per_half_wing", 1, kMaxRotorsPerHalfWing));
+    rear_per_half_wing_ = static_cast<std::size_t>(
+        section.integer("rear_rotors_per_half_wing", 1, kMaxRotorsPerHalfWing));
+    spin_ = section.choice("spin", {"inboard", "outboard"}, "inboard") == "inboard"
+                ? SpinDirection::inboard
+                : SpinDirection::outboard;
+    rotor_count_ = 2 * (front_per_half_wing_ + rear_per_half_wing_);
+    front_x_ = add_input({.name = "wing.front_x_ac_m",
+                          .unit = "m",
+                          .description = "x of the front wing's rotors (its aerodynamic centre, "
+                                         "paper IV)"});
+    rear_x_ = add_input({.name = "wing.rear_x_ac_m",
+                         .unit = "m",
+                         .description = "x of the rear wing's rotors (its aerodynamic centre, "
+                                        "paper IV)"});
+    front_span_ = add_input({.name = "wing.front_span_m",
+                             .unit = "m",
+                             .description = "front wing span; the outermost rotor follows it",
+                             .bounds = positive()});
+    rear_span_ = add_input({.name = "wing.rear_span_m",
+                            .unit = "m",
+                            .description = "rear wing span; the outermost rotor follows it",
+                            .bounds = positive()});
+    inner_y_ = add_input({.name = "hover.inner_y_m",
+                          .unit = "m",
+                          .description = "|y| of the innermost rotor on each half wing",
+                          .bounds = non_negative(),
+                          .config_key = "inner_y_m"});
+    tip_inset_ = add_input({.name = "hover.tip_inset_m",
+                            .unit = "m",
+                            .description = "distance from the wing tip in to the outermost rotor",
+                            .bounds = non_negative(),
+                            .config_key = "tip_inset_m"});
+  }
+
+  void read_explicit_layout(const ConfigNode& section) {
+    const auto rotors = read_rotor_list(section);
+    rotor_count_ = rotors.size();
+    for (std::size_t i = 0; i < rotors.size(); ++i) {
+      const std::string base = "hover.rotors." + std::to_string(i) + ".";
+      const std::string key = "rotors/" + std::to_string(i) + "/";
+      spins_.push_back(read_spin(rotors[i]));
+      rotor_x_.push_back(add_input({.name = base + "x_m",
+                                    .unit = "m",
+                                    .description = "x of rotor " + std::to_string(i),
+                                    .config_key = key + "x_m"}));
+      rotor_y_.push_back(add_input({.name = base + "y_m",
+                                    .unit = "m",
+                                    .description = "y of rotor " + std::to_string(i),
+                                    .config_key = key + "y_m"}));
+    }
+  }
+
+  void declare_inputs() {
+    mtom_ = add_input({.name = "mass.mtom_kg",
+                       .unit = "kg",
+                       .description = "hover mass (MTOM)",
+                       .bounds = positive()});
+    cg_fwd_ = add_input({.name = "cg.x_fwd_m", .unit = "m", .description = "forward CG limit"});
+    cg_aft_ = add_input({.name = "cg.x_aft_m", .unit = "m", .description = "aft CG limit"});
+    gravity_ = add_input({.name = "flight.gravity_m_s2",
+                          .unit = "m/s2",
+                          .description = "gravitational acceleration",
+                          .bounds = positive(),
+                          .default_value = kStandardGravity_m_s2});
+    ixx_ = add_input({.name = "mass.ixx_kg_m2",
+                      .unit = "kg m2",
+                      .description = "roll inertia (hover model, Eq 79)",
+                      .bounds = positive()});
+    iyy_ = add_input({.name = "mass.iyy_kg_m2",
+                      .unit = "kg m2",
+                      .description = "pitch inertia (hover model, Eq 79)",
+                      .bounds = positive()});
+    izz_ = add_input({.name = "mass.izz_kg_m2",
+                      .unit = "kg m2",
+                      .description = "yaw inertia (hover model, Eq 79)",
+                      .bounds = positive()});
+    torque_coefficient_ = add_input({.name = "hover.torque_coefficient_m",
+                                     .unit = "m",
+                                     .description = "k_mu: rotor reaction torque per newton of "
+                                                    "thrust (paper Table 6)",
+                                     .bounds = non_negative(),
+                                     .config_key = "torque_coefficient_m"});
+    threshold_ = add_input({.name = "hover.acai_threshold",
+                            .unit = "N",
+                            .description = "smallest acceptable ACAI after a rotor failure",
+                            .bounds = positive(),
+                            .config_key = "acai_threshold"});
+    min_tw_ = add_input({.name = "hover.min_thrust_to_weight",
+                         .unit = "-",
+                         .description = "thrust-to-weight floor (other requirements); sizing "
+                                        "raises it until the failures are controllable",
+                         .bounds = non_negative(),
+                         .config_key = "min_thrust_to_weight",
+                         .default_value = 0.0});
+    max_tw_ = add_input({.name = "hover.max_thrust_to_weight",
+                         .unit = "-",
+                         .description = "thrust-to-weight ceiling of the sizing",
+                         .bounds = positive(),
+                         .config_key = "max_thrust_to_weight",
+                         .default_value = 4.0});
+    reference_mass_ = add_input({.name = "hover.rotor_group_reference_mass_kg",
+                                 .unit = "kg",
+                                 .description = "mass of one rotor + nacelle group at the "
+                                                "reference thrust",
+                                 .bounds = non_negative(),
+                                 .config_key = "rotor_group_reference_mass_kg"});
+    reference_thrust_ = add_input({.name = "hover.rotor_group_reference_thrust_n",
+                                   .unit = "N",
+                                   .description = "maximum thrust of the reference rotor group",
+                                   .bounds = positive(),
+                                   .config_key = "rotor_group_reference_thrust_n"});
+    mass_exponent_ = add_input({.name = "hover.rotor_group_mass_exponent",
+                                .unit = "-",
+                                .description = "rotor group mass ~ (max thrust)^exponent",
+                                .bounds = non_negative(),
+                                .config_key = "rotor_group_mass_exponent",
+                                .default_value = 1.0});
+  }
+
+  void declare_outputs() {
+    const auto out = [&](std::string name, std::string unit, std::string description,
+                         bool key = false, std::size_t size = 1) {
+      return add_output({.name = std::move(name),
+                         .unit = std::move(unit),
+                         .description = std::move(description),
+                         .size = size,
+                         .key = key});
+    };
+    tw_ = out("hover.thrust_to_weight", "-", "sized thrust-to-weight ratio (all rotors)", true);
+    required_tw_ = out("hover.required_thrust_to_weight", "-",
+                       "thrust-to-weight the failure cases need (capped at the ceiling)", true);
+    max_thrust_ =
+        out("hover.max_thrust_per_rotor_n", "N", "sized maximum thrust of each rotor", true);
+    acai_nominal_ = out("hover.acai_nominal", "N",
+                        "ACAI with all rotors working, worse of the two CG extremes", true);
+    worst_single_ = out("hover.worst_single_failure_acai", "N",
+                        "smallest ACAI over every single rotor failure at both CG extremes", true);
+    worst_rotor_ = out("hover.worst_failure_rotor", "-",
+                       "index (from 0, layout order) of the rotor whose failure is worst", true);
+    worst_cg_ = out("hover.worst_failure_cg_x_m", "m", "CG x at which the worst failure occurs");
+    if (pairs_) {
+      worst_pair_ =
+          out("hover.worst_pair_failure_acai", "N",
+              "smallest ACAI over every pair of rotor failures at both CG extremes", true);
+      worst_pair_rotors_ =
+          out("hover.worst_pair_failure_rotors", "-", "indices of the worst failed pair", false, 2);
+    }
+    rank_ = out("hover.controllability_rank", "-", "rank of C(A, B), Eq 82 (8: controllable)");
+    controllable_ = out("hover.controllable", "-",
+                        "1 when rank = 8 and the nominal ACAI > 0 at both CG extremes, else 0");
+    front_rotor_mass_ = out("hover.front_rotor_mass_kg", "kg",
+                            "mass of one rotor + nacelle group on the front wing");
+    rear_rotor_mass_ =
+        out("hover.rear_rotor_mass_kg", "kg", "mass of one rotor + nacelle group on the rear wing");
+    rotor_x_out_ =
+        out("hover.rotor_x_m", "m", "x of each rotor (layout order)", false, rotor_count_);
+    rotor_y_out_ =
+        out("hover.rotor_y_m", "m", "y of each rotor (layout order)", false, rotor_count_);
+  }
+
+  // The rotor positions and spins of this evaluation (no thrust yet).
+  void place_rotors(const Inputs& in, std::span<RotorPlacement> placed) const {
+    if (layout_ == Layout::explicit_list) {
+      for (std::size_t i = 0; i < rotor_count_; ++i) {
+        placed[i] = {.x_m = in[rotor_x_[i]], .y_m = in[rotor_y_[i]], .spin = spins_[i]};
+      }
+      return;
+    }
+    const std::size_t front_count = 2 * front_per_half_wing_;
+    const auto wing = [&](const char* which, InputId x, InputId span,
+                          std::span<RotorPlacement> out) {
+      const double outer_y_m = outer_rotor_y_m(in[span], in[tip_inset_]);
+      if (outer_y_m < in[inner_y_]) {
+        fail(std::string("the ") + which + " wing's outermost rotor (half span " +
+             format_number(0.5 * in[span]) + " m less tip inset " + format_number(in[tip_inset_]) +
+             " m) would lie inboard of inner_y_m = " + format_number(in[inner_y_]) + " m");
+      }
+      place_wing_rotors(in[x], in[inner_y_], outer_y_m, spin_, out);
+    };
+    wing("front", front_x_, front_span_, placed.first(front_count));
+    wing("rear", rear_x_, rear_span_, placed.subspan(front_count, 2 * rear_per_half_wing_));
+  }
+
+  void do_compute(const Inputs& in, Outputs& out) const override {
+    std::array<RotorPlacement, kMaxRotors> storage;
+    const std::span<RotorPlacement> placed(storage.data(), rotor_count_);
+    place_rotors(in, placed);
+    const double weight_n = in[mtom_] * in[gravity_];
+    if (in[min_tw_] > in[max_tw_]) {
+      fail("min_thrust_to_weight " + format_number(in[min_tw_]) +
+           " is above max_thrust_to_weight " + format_number(in[max_tw_]));
+    }
+
+    // One facet table per CG extreme, at 1 N per rotor: the thrust scale is then the maximum
+    // thrust per rotor in newtons.
+    const std::array<double, 2> cg_x = {in[cg_fwd_], in[cg_aft_]};
+    const std::size_t cg_count = cg_x[0] == cg_x[1] ? 1 : 2;
+    std::array<FacetTable, 2> tables;
+    std::array<Column, kMaxRotors> columns;
+    std::array<double, kMaxRotors> unit_thrust;
+    unit_thrust.fill(1.0);
+    for (std::size_t c = 0; c < cg_count; ++c) {
+      for (std::size_t i = 0; i < rotor_count_; ++i) {
+        const Rotor rotor{.x_m = placed[i].x_m,
+                          .y_m = placed[i].y_m,
+                          .max_thrust_n = 1.0,
+                          .spin = placed[i].spin,
+                          .torque_coefficient_m = in[torque_coefficient_],
+                          .efficiency = 1.0};
+        columns[i] = effectiveness_column(rotor, cg_x[c], 0.0);
+      }
+      build_facets(std::span<const Column>(columns.data(), rotor_count_),
+                   std::span<const double>(unit_thrust.data(), rotor_count_), tables[c]);
+    }
+
+    // Sizing (paper VII): the smallest thrust for which every failure case keeps ACAI >= the
+    // threshold at both CG extremes, closed form per facet; then the floor and the ceiling.
+    double required_n = 0.0;
+    for (std::size_t c = 0; c < cg_count; ++c) {
+      for_each_failure([&](RotorMask failed) {
+        required_n = std::max(required_n,
+                              required_thrust_scale(tables[c], weight_n, in[threshold_], failed));
+      });
+    }
+    const std::size_t n = rotor_count_;
+    const double required_tw = std::min(thrust_to_weight(required_n, n, weight_n), in[max_tw_]);
+    const double sized_tw = std::clamp(required_tw, in[min_tw_], in[max_tw_]);
+    const double thrust_n = sized_tw * weight_n / static_cast<double>(n);
+
+    double nominal = std::numeric_limits<double>::infinity();
+    WorstCase single, pair;
+    for (std::size_t c = 0; c < cg_count; ++c) {
+      nominal = std::min(nominal, acai(tables[c], weight_n, thrust_n));
+      for_each_failure([&](RotorMask failed) {
+        WorstCase& worst = std::popcount(failed) == 1 ? single : pair;
+        worst.update(acai(tables[c], weight_n, thrust_n, failed), failed, cg_x[c]);
+      });
+    }
+    const int rank =
+        controllability_rank(hover_state_space(in[mtom_], in[ixx_], in[iyy_], in[izz_]));
+
+    out[tw_] = sized_tw;
+    out[required_tw_] = required_tw;
+    out[max_thrust_] = thrust_n;
+    out[acai_nominal_] = nominal;
+    out[worst_single_] = single.acai;
+    out[worst_rotor_] = lowest_rotor(single.rotors);
+    out[worst_cg_] = single.cg_x_m;
+    if (pairs_) {
+      out[worst_pair_] = pair.acai;
+      out.vector(worst_pair_rotors_)[0] = lowest_rotor(pair.rotors);
+      out.vector(worst_pair_rotors_)[1] = highest_rotor(pair.rotors);
+    }
+    out[rank_] = rank;
+    out[controllable_] = rank == 8 && nominal > 0.0 ? 1.0 : 0.0;
+    const double group_kg = rotor_group_mass_kg(thrust_n, in[reference_mass_],
+                                                in[reference_thrust_], in[mass_exponent_]);
+    out[front_rotor_mass_] = group_kg;
+    out[rear_rotor_mass_] = group_kg;
+    auto xs = out.vector(rotor_x_out_);
+    auto ys = out.vector(rotor_y_out_);
+    for (std::size_t i = 0; i < n; ++i) {
+      xs[i] = placed[i].x_m;
+      ys[i] = placed[i].y_m;
+    }
+  }
+
+  // Calls visit(mask) for every single failure, then (when enabled) every pair.
+  template <typename Visit>
+  void for_each_failure(Visit&& visit) const {
+    for (std::size_t i = 0; i < rotor_count_; ++i) {
+      visit(RotorMask{1} << i);
+      if (!pairs_) continue;
+      for (std::size_t j = i + 1; j < rotor_count_; ++j)
+        visit((RotorMask{1} << i) | (RotorMask{1} << j));
+    }
+  }
+
+  Layout layout_ = Layout::tandem_wing;
+  bool pairs_ = false;
+  std::size_t rotor_count_ = 0;
+  // tandem_wing layout
+  std::size_t front_per_half_wing_ = 0, rear_per_half_wing_ = 0;
+  SpinDirection spin_ = SpinDirection::inboard;
+  InputId front_x_, rear_x_, front_span_, rear_span_, inner_y_, tip_inset_;
+  // explicit layout
+  std::vector<int> spins_;
+  std::vector<InputId> rotor_x_, rotor_y_;
+
+  InputId mtom_, cg_fwd_, cg_aft_, gravity_, ixx_, iyy_, izz_, torque_coefficient_, threshold_;
+  InputId min_tw_, max_tw_, reference_mass_, reference_thrust_, mass_exponent_;
+  OutputId tw_, required_tw_, max_thrust_, acai_nominal_, worst_single_, worst_rotor_, worst_cg_;
+  OutputId worst_pair_, worst_pair_rotors_, rank_, controllable_, front_rotor_mass_,
+      rear_rotor_mass_, rotor_x_out_, rotor_y_out_;
+};
+
+}  // namespace
+
+std::unique_ptr<Component> make_hover_component(const ConfigNode& section) {
+  return std::make_unique<HoverComponent>(section);
+}
+
+nlohmann::json evaluate_hover(const ConfigNode& input) {
+  const double mass_kg = input.number("mass_kg", "kg", positive());
+  const double gravity_m_s2 =
+      input.number("gravity_m_s2", "m/s2", positive(), kStandardGravity_m_s2);
+  const double cg_x_m = input.number("cg_x_m", "m", any_value());
+  const double cg_y_m = input.number("cg_y_m", "m", any_value());
+  // The rank (Eq 82) only needs non-zero inertias; 1 kg m2 stands in when none are given.
+  const double ixx = input.number("ixx_kg_m2", "kg m2", positive(), 1.0);
+  const double iyy = input.number("iyy_kg_m2", "kg m2", positive(), 1.0);
+  const double izz = input.number("izz_kg_m2", "kg m2", positive(), 1.0);
+  const bool pairs = input.boolean("pair_failures", false);
+  const auto nodes = read_rotor_list(input);
+
+  const std::size_t n = nodes.size();
+  std::vector<Column> columns(n);
+  std::vector<double> max_thrust_n(n);
+  double installed_n = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const ConfigNode& node = nodes[i];
+    const Rotor rotor{
+        .x_m = node.number("x_m", "m", any_value()),
+        .y_m = node.number("y_m", "m", any_value()),
+        .max_thrust_n = node.number("max_thrust_n", "N", non_negative()),
+        .spin = read_spin(node),
+        .torque_coefficient_m = node.number("torque_coefficient_m", "m", non_negative()),
+        .efficiency = node.number("efficiency", "-", unit_interval(), 1.0)};
+    columns[i] = effectiveness_column(rotor, cg_x_m, cg_y_m);
+    max_thrust_n[i] = rotor.max_thrust_n;
+    installed_n += rotor.efficiency * rotor.max_thrust_n;
+  }
+  FacetTable table;
+  build_facets(columns, max_thrust_n, table);
+  const double weight_n = mass_kg * gravity_m_s2;
+
+  const double nominal = acai(table, weight_n);
+  std::vector<double> singles(n);
+  single_failure_acai(table, weight_n, 1.0, singles);
+  const auto worst = std::min_element(singles.begin(), singles.end());
+  nlohmann::json single_list = nlohmann::json::array();
+  for (std::size_t i = 0; i < n; ++i) single_list.push_back({{"rotor", i}, {"acai", singles[i]}});
+  const int rank = controllability_rank(hover_state_space(mass_kg, ixx, iyy, izz));
+
+  nlohmann::json result = {{"discipline", "hover_controllability"},
+                           {"acai", nominal},
+                           {"controllable", rank == 8 && nominal > 0.0},
+                           {"controllability_rank", rank},
+                           {"thrust_to_weight", installed_n / weight_n},
+                           {"single_failures", single_list},
+                           {"worst_single_failure_acai", *worst},
+                           {"worst_single_failure_rotor", worst - singles.begin()}};
+  if (pairs) {
+    nlohmann::json pair_list = nlohmann::json::array();
+    WorstCase worst_pair;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const RotorMask failed = (RotorMask{1} << i) | (RotorMask{1} << j);
+        const double value = acai(table, weight_n, 1.0, failed);
+        worst_pair.update(value, failed, cg_x_m);
+        pair_list.push_back({{"rotors", {i, j}}, {"acai", value}});
+      }
+    }
+    result["pair_failures"] = pair_list;
+    result["worst_pair_failure_acai"] = worst_pair.acai;
+    result["worst_pair_failure_rotors"] = {lowest_rotor(worst_pair.rotors),
+                                           highest_rotor(worst_pair.rotors)};
+  }
+  return result;
+}
+
+nlohmann::json example_section() {
+  return {{"layout", "tandem_wing"},
+          {"front_rotors_per_half_wing", 3},
+          {"rear_rotors_per_half_wing", 3},
+          {"spin", "inboard"},
+          {"inner_y_m", 1.0},
+          {"tip_inset_m", 0.0046485},
+          {"torque_coefficient_m", 0.1},
+          {"acai_threshold", 1.0},
+          {"rotor_group_reference_mass_kg", 41.883},
+          {"rotor_group_reference_thrust_n", 3745.0}};
+}
+
+}  // namespace tandem::hover

@@ -1,0 +1,56 @@
+#include "disciplines/hover/hover_model.hpp"
+
+#include <cassert>
+#include <cmath>
+
+namespace tandem::hover {
+
+HoverStateSpace hover_state_space(double mass_kg, double ixx_kg_m2, double iyy_kg_m2,
+                                  double izz_kg_m2) {
+  HoverStateSpace model;
+  model.a.setZero();
+  model.a.topRightCorner<4, 4>().setIdentity();
+  model.b.setZero();
+  model.b(4, 0) = 1.0 / mass_kg;
+  model.b(5, 1) = 1.0 / ixx_kg_m2;
+  model.b(6, 2) = 1.0 / iyy_kg_m2;
+  model.b(7, 3) = 1.0 / izz_kg_m2;
+  return model;
+}
+
+int controllability_rank(const HoverStateSpace& model) {
+  Eigen::Matrix<double, 8, 32> c;
+  Eigen::Matrix<double, 8, 4> power = model.b;
+  for (int k = 0; k < 8; ++k) {
+    c.middleCols<4>(4 * k) = power;
+    power = model.a * power;
+  }
+  return static_cast<int>(Eigen::FullPivLU<Eigen::Matrix<double, 8, 32>>(c).rank());
+}
+
+void place_wing_rotors(double x_m, double inner_y_m, double outer_y_m, SpinDirection spin,
+                       std::span<RotorPlacement> out) {
+  assert(out.size() % 2 == 0 && !out.empty());
+  const std::size_t n = out.size() / 2;
+  const int port_spin = spin == SpinDirection::inboard ? 1 : -1;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double y = n == 1 ? 0.5 * (inner_y_m + outer_y_m)
+                            : inner_y_m + (outer_y_m - inner_y_m) * static_cast<double>(k) /
+                                              static_cast<double>(n - 1);
+    out[n - 1 - k] = {.x_m = x_m, .y_m = -y, .spin = port_spin};
+    out[n + k] = {.x_m = x_m, .y_m = y, .spin = -port_spin};
+  }
+}
+
+double outer_rotor_y_m(double span_m, double tip_inset_m) { return 0.5 * span_m - tip_inset_m; }
+
+double rotor_group_mass_kg(double max_thrust_n, double reference_mass_kg, double reference_thrust_n,
+                           double exponent) {
+  return reference_mass_kg * std::pow(max_thrust_n / reference_thrust_n, exponent);
+}
+
+double thrust_to_weight(double max_thrust_per_rotor_n, std::size_t rotor_count, double weight_n) {
+  return max_thrust_per_rotor_n * static_cast<double>(rotor_count) / weight_n;
+}
+
+}  // namespace tandem::hover

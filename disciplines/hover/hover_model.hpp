@@ -1,0 +1,56 @@
+#pragma once
+
+#include <Eigen/Dense>
+#include <span>
+
+// Hover model, rotor layout and rotor mass of the hover controllability discipline (paper
+// section IV). Frame: x from the nose positive aft, y positive starboard; SI units.
+namespace tandem::hover {
+
+// Eq 79-81: the 8-state linear hover model x' = A x + B (F - G) of Du et al. 2015, states
+// [h, phi, theta, psi, v_h, p, q, r], inputs [T, L, M, N] minus the weight. A = [0 I; 0 0],
+// B = [0; diag(1/m, 1/Ixx, 1/Iyy, 1/Izz)] (h positive up, so thrust enters with +1/m; the sign
+// does not change the rank). Mass and inertias must be non-zero.
+struct HoverStateSpace {
+  Eigen::Matrix<double, 8, 8> a;
+  Eigen::Matrix<double, 8, 4> b;
+};
+[[nodiscard]] HoverStateSpace hover_state_space(double mass_kg, double ixx_kg_m2, double iyy_kg_m2,
+                                                double izz_kg_m2);
+
+// Eq 82: rank of the controllability matrix C(A, B) = [B AB A^2B ... A^7B]. Condition 1 of
+// Du et al.: 8 for the hover model whenever mass and inertias are non-zero.
+[[nodiscard]] int controllability_rank(const HoverStateSpace& model);
+
+// Which way the rotors of the generated layout turn. inboard (paper IV): port rotors
+// counter-clockwise (spin +1), starboard clockwise (-1), as reference section 1 states it;
+// outboard is the reverse. The ACAI depends only on which rotors share a spin.
+enum class SpinDirection { inboard, outboard };
+
+// One rotor of a generated layout.
+struct RotorPlacement {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  int spin = 1;
+};
+
+// Paper IV: n rotors per half wing at the wing's rotor x, evenly spaced in |y| from inner_y_m to
+// outer_y_m (n = 1: one rotor half way). Written port tip to starboard tip into `out`
+// (size 2 n), y ascending.
+void place_wing_rotors(double x_m, double inner_y_m, double outer_y_m, SpinDirection spin,
+                       std::span<RotorPlacement> out);
+
+// y of a wing's outermost rotor: the half span less the tip inset (paper IV: 4.1 m on the
+// Wigeon's 8.2093 m span).
+[[nodiscard]] double outer_rotor_y_m(double span_m, double tip_inset_m);
+
+// Rotor + nacelle group mass scaling with the rotor's maximum thrust:
+// m = m_ref (K / K_ref)^exponent (Wigeon reference 41.883 kg at 3745 N).
+[[nodiscard]] double rotor_group_mass_kg(double max_thrust_n, double reference_mass_kg,
+                                         double reference_thrust_n, double exponent);
+
+// Thrust-to-weight ratio of `rotor_count` rotors of equal maximum thrust.
+[[nodiscard]] double thrust_to_weight(double max_thrust_per_rotor_n, std::size_t rotor_count,
+                                      double weight_n);
+
+}  // namespace tandem::hover
