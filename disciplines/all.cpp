@@ -1,6 +1,7 @@
 #include "disciplines/all.hpp"
 
 #include "disciplines/dynamics/dynamics_component.hpp"
+#include "disciplines/gear/gear_component.hpp"
 #include "disciplines/hover/hover_component.hpp"
 #include "disciplines/mass/mass_component.hpp"
 #include "disciplines/wing/flight_condition_component.hpp"
@@ -28,6 +29,11 @@ Registry make_registry() {
                 .description = "mass, CG and loading diagram (paper II, Fig 2)",
                 .make = mass::make_mass_component,
                 .example = mass::example_section()});
+  registry.add({.name = "landing_gear",
+                .description = "landing-gear placement: height and track width from turn-over, "
+                               "clearance and tip-back (paper VI, Eq 83-84)",
+                .make = gear::make_landing_gear_component,
+                .example = gear::example_section()});
   registry.add({.name = "cruise_dynamics",
                 .description = "open-loop cruise eigenmotions, zeros and responses (paper III.E)",
                 .make = dynamics::make_dynamics_component,

@@ -1,0 +1,458 @@
+#include "disciplines/gear/gear_component.hpp"
+
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "core/text.hpp"
+#include "disciplines/gear/gear_placement.hpp"
+
+namespace tandem::gear {
+
+namespace {
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+// A number the section gives at `key` (not marked as read: the engine binds it later), or none
+// when absent or not a number (the binder then reports the type).
+std::optional<double> given_number(const nlohmann::json& object, const std::string& key) {
+  if (!object.is_object() || !object.contains(key) || !object[key].is_number()) return std::nullopt;
+  return object[key].get<double>();
+}
+
+std::string metres(double value) { return format_number(value) + " m"; }
+
+// Relations between values that ranges cannot express, checked where the config gives both
+// values, so that `tandem eval` and a config report them as bad input naming the key (exit 2).
+// Values another discipline computes are checked in do_compute (or show as violated constraints).
+void check_given_relations(const ConfigNode& section) {
+  const nlohmann::json& json = section.json();
+  const auto nose = given_number(json, "nose_wheel_x_m");
+  const auto main_x = given_number(json, "main_wheel_x_m");
+  const auto tail = given_number(json, "fuselage_length_m");
+  if (nose && main_x && !(*nose < *main_x)) {
+    throw InputError(
+        section.pointer_of("nose_wheel_x_m"),
+        "nose_wheel_x_m = " + metres(*nose) +
+            ": the nose wheels must stand ahead of the main wheels (main_wheel_x_m = " +
+            metres(*main_x) + "), allowed (-inf, " + metres(*main_x) + ")");
+  }
+  if (main_x && tail && !(*tail > *main_x)) {
+    throw InputError(section.pointer_of("fuselage_length_m"),
+                     "fuselage_length_m = " + metres(*tail) +
+                         ": the fuselage must end behind the main wheels (main_wheel_x_m = " +
+                         metres(*main_x) + "), allowed (" + metres(*main_x) + ", inf)");
+  }
+  if (!json.contains("coupled")) return;
+  const nlohmann::json& coupled = json["coupled"];
+  const std::string coupled_pointer = section.pointer_of("coupled");
+  const auto fwd = given_number(coupled, "cg.x_fwd_m");
+  const auto aft = given_number(coupled, "cg.x_aft_m");
+  if (fwd && aft && *fwd > *aft) {
+    throw InputError(coupled_pointer + "/cg.x_fwd_m",
+                     "cg.x_fwd_m = " + metres(*fwd) +
+                         " lies behind the aft end of the CG envelope (cg.x_aft_m = " +
+                         metres(*aft) + "), allowed (-inf, " + metres(*aft) + "]");
+  }
+  const std::string wheelbase =
+      nose && main_x ? "(" + metres(*nose) + ", " + metres(*main_x) + ")" : std::string();
+  if (nose && main_x && fwd && !(*fwd > *nose && *fwd < *main_x)) {
+    throw InputError(coupled_pointer + "/cg.x_fwd_m",
+                     "cg.x_fwd_m = " + metres(*fwd) +
+                         " lies outside the wheelbase: the CG envelope must lie between the nose "
+                         "and main wheels, allowed " +
+                         wheelbase);
+  }
+  if (nose && main_x && aft && !(*aft > *nose && *aft < *main_x)) {
+    throw InputError(coupled_pointer + "/cg.x_aft_m",
+                     "cg.x_aft_m = " + metres(*aft) +
+                         " lies outside the wheelbase: the CG envelope must lie between the nose "
+                         "and main wheels, allowed " +
+                         wheelbase);
+  }
+}
+
+const Bounds kAngleDeg = open(0.0, 90.0);
+
+class LandingGearComponent final : public Component {
+ public:
+  explicit LandingGearComponent(const ConfigNode& section)
+      : Component("landing_gear",
+                  "landing-gear placement: height and track width from turn-over (Eq 83), "
+                  "wing clearance (Eq 84), rotor clearance, tip-back and nose-wheel load "
+                  "(paper VI, Fig 28)",
+                  "landing_gear") {
+    check_given_relations(section);
+    const std::size_t front_rotors = section.array("front_rotors", 1).size();
+    const std::size_t rear_rotors = section.array("rear_rotors", 1).size();
+    declare_wheels();
+    declare_criteria();
+    declare_bodies(front_rotors, rear_rotors);
+    declare_mass();
+    declare_coupled();
+    declare_outputs();
+    declare_constraints();
+  }
+
+ private:
+  InputId config(const std::string& quantity, std::string unit, std::string description,
+                 Bounds bounds, std::optional<double> fallback = std::nullopt) {
+    return add_input({.name = "gear." + quantity,
+                      .unit = std::move(unit),
+                      .description = std::move(description),
+                      .bounds = bounds,
+                      .config_key = quantity,
+                      .default_value = fallback});
+  }
+
+  InputId coupled(std::string name, std::string unit, std::string description, Bounds bounds) {
+    return add_input({.name = std::move(name),
+                      .unit = std::move(unit),
+                      .description = std::move(description),
+                      .bounds = bounds});
+  }
+
+  void declare_wheels() {
+    nose_x_ = config("nose_wheel_x_m", "m", "x of the two nose (steering) wheels", any_value());
+    main_x_ = config("main_wheel_x_m", "m", "x of the two main wheels", any_value());
+    track_ratio_ = config("nose_track_ratio", "-",
+                          "nose track width / main track width (1: one track width, paper VI; "
+                          "0: a single nose wheel)",
+                          non_negative(), 1.0);
+    max_track_ = config("max_track_width_m", "m",
+                        "widest track width allowed (nose or main); beyond it no placement exists",
+                        positive());
+    fuselage_width_ = add_input({.name = "fuselage.width_m",
+                                 .unit = "m",
+                                 .description = "fuselage width (the gear stands outboard of it)",
+                                 .bounds = positive(),
+                                 .config_key = "fuselage_width_m"});
+    fuselage_length_ =
+        add_input({.name = "fuselage.length_m",
+                   .unit = "m",
+                   .description = "fuselage length: its end is the tail-strike point",
+                   .bounds = positive(),
+                   .config_key = "fuselage_length_m"});
+  }
+
+  void declare_criteria() {
+    max_turnover_ =
+        config("max_turnover_angle_deg", "deg", "largest turn-over angle (Eq 83)", kAngleDeg, 55.0);
+    min_nose_load_ =
+        config("min_nose_load_fraction", "-",
+               "smallest share of the weight on the steering (nose) wheels", unit_interval(), 0.08);
+    min_main_load_ = config("min_main_load_fraction", "-",
+                            "smallest share of the weight on the main wheels (at the forward CG)",
+                            unit_interval(), 0.08);
+    wing_angle_ =
+        config("min_wing_clearance_angle_deg", "deg",
+               "clearance angle phi_cl of the front wing rotated vertical (Eq 84)", kAngleDeg, 5.0);
+    wing_extra_ = config("wing_extra_clearance_m", "m",
+                         "extra clearance of the rotated wing (z_f decreased by it, Eq 84)",
+                         non_negative(), 0.1);
+    rotor_angle_ = config("min_rotor_clearance_angle_deg", "deg",
+                          "roll angle about the tipping line the rotor discs must clear, wings "
+                          "horizontal",
+                          kAngleDeg, 5.0);
+    rotor_ground_ = config("rotor_ground_clearance_m", "m",
+                           "distance the rotor discs keep from the ground at that roll angle",
+                           non_negative(), 0.0);
+    tail_z_ = config("tail_strike_z_m", "m",
+                     "height of the fuselage end above the fuselage bottom (the tail-strike point)",
+                     any_value(), 0.0);
+    min_tip_back_ = config("min_tip_back_angle_deg", "deg",
+                           "smallest tip-back angle (nose-up pitch about the main wheels before "
+                           "the tail strikes) and smallest CG angle from the vertical there",
+                           kAngleDeg, 15.0);
+  }
+
+  void declare_bodies(std::size_t front_rotors, std::size_t rear_rotors) {
+    pivot_y_ = config("wing_pivot_y_m", "m",
+                      "spanwise station y_rot of the front wing's pivot (Eq 84)", non_negative());
+    chord_behind_ = config("wing_chord_behind_pivot_fraction", "-",
+                           "share of the root chord behind the pivot: r_rot / root chord, how far "
+                           "the vertical wing reaches below its pivot line (Eq 84)",
+                           unit_interval());
+    rotor_radius_ = add_input({.name = "rotor.radius_m",
+                               .unit = "m",
+                               .description = "rotor radius",
+                               .bounds = positive(),
+                               .config_key = "rotor_radius_m"});
+    const auto rotors = [&](const std::string& wing, std::size_t count) {
+      std::vector<InputId> ids;
+      for (std::size_t i = 0; i < count; ++i) {
+        ids.push_back(add_input(
+            {.name = "gear." + wing + "_rotor_" + std::to_string(i + 1) + "_y_m",
+             .unit = "m",
+             .description = "spanwise station of a " + wing + " wing rotor (mirrored to port)",
+             .bounds = non_negative(),
+             .config_key = wing + "_rotors/" + std::to_string(i) + "/y_m"}));
+      }
+      return ids;
+    };
+    front_rotor_y_ = rotors("front", front_rotors);
+    rear_rotor_y_ = rotors("rear", rear_rotors);
+  }
+
+  void declare_mass() {
+    mtom_fraction_ = config("mtom_fraction", "-", "gear mass as a fraction of MTOM",
+                            {.lower = 0.0, .upper = 1.0, .upper_open = true});
+    nose_mass_fraction_ = config("nose_mass_fraction", "-",
+                                 "share of the gear mass in the nose gears", unit_interval());
+  }
+
+  void declare_coupled() {
+    x_fwd_ = coupled("cg.x_fwd_m", "m", "forward end of the CG envelope", any_value());
+    x_aft_ = coupled("cg.x_aft_m", "m", "aft end of the CG envelope", any_value());
+    z_cg_ = coupled("cg.z_m", "m", "highest CG over the loading states, above the fuselage bottom",
+                    positive());
+    mtom_ = coupled("mass.mtom_kg", "kg", "maximum take-off mass", positive());
+    root_chord_ = coupled("wing.front_root_chord_m", "m", "front wing root chord", positive());
+    front_z_ = coupled("wing.front_z_m", "m",
+                       "z_f: front wing root chord above the fuselage bottom", any_value());
+    rear_z_ = coupled("wing.rear_z_m", "m", "rear wing root chord above the fuselage bottom",
+                      any_value());
+    front_dihedral_ = coupled("wing.front_dihedral_deg", "deg", "front wing dihedral Gamma (Eq 84)",
+                              open(-90.0, 90.0));
+    rear_dihedral_ =
+        coupled("wing.rear_dihedral_deg", "deg", "rear wing dihedral", open(-90.0, 90.0));
+    front_x_ = coupled("wing.front_x_ac_m", "m",
+                       "x of the front wing (its pivot and rotors; matters for unequal tracks)",
+                       any_value());
+    rear_x_ = coupled("wing.rear_x_ac_m", "m",
+                      "x of the rear wing (its rotors; matters for unequal tracks)", any_value());
+  }
+
+  void declare_outputs() {
+    const auto out = [&](const std::string& quantity, std::string unit, std::string description,
+                         bool key = false) {
+      return add_output({.name = "gear." + quantity,
+                         .unit = std::move(unit),
+                         .description = std::move(description),
+                         .key = key});
+    };
+    height_ = out("height_m", "m", "gear height: fuselage bottom above the ground", true);
+    track_ = out("track_width_m", "m", "main-wheel track width", true);
+    nose_track_ = out("nose_track_width_m", "m", "nose-wheel track width");
+    widest_track_ = out("widest_track_width_m", "m", "the wider of the two track widths");
+    outboard_ =
+        out("outboard_m", "m", "how far the main gears stand outboard of the fuselage side", true);
+    nose_outboard_ =
+        out("nose_outboard_m", "m", "how far the nose gears stand outboard of the fuselage side");
+    height_driver_ = out("height_driver", "-",
+                         "requirement setting the height: 0 none (fuselage on the ground), 1 wing "
+                         "clearance (Eq 84), 2 rotor clearance, 3 tail strike (tip-back angle)",
+                         true);
+    track_driver_ = out("track_driver", "-",
+                        "requirement setting the track: 1 turn-over (Eq 83), 2 tip-back (widened "
+                        "so a lower gear keeps the CG ahead), 3 maximum track (turn-over not met)",
+                        true);
+    feasible_ = out("placement_feasible", "-",
+                    "1 when the placement meets every criterion, 0 when no placement does", true);
+    cg_distance_ =
+        out("cg_distance_m", "m", "CG distance inboard of the tipping line (most critical x_cg)");
+    turnover_distance_ = out("turnover_required_distance_m", "m",
+                             "distance the maximum turn-over angle needs, (z_cg + h) / tan(psi) "
+                             "(Eq 83)");
+    turnover_angle_ = out("turnover_angle_rad", "rad", "turn-over angle (Eq 83, Fig 28)");
+    nose_load_min_ = out("nose_load_fraction_min", "-",
+                         "share of the weight on the nose wheels "
+                         "at the aft CG");
+    nose_load_max_ = out("nose_load_fraction_max", "-",
+                         "share of the weight on the nose wheels "
+                         "at the forward CG");
+    main_load_min_ = out("main_load_fraction_min", "-",
+                         "share of the weight on the main wheels "
+                         "at the forward CG");
+    wing_height_ = out("wing_clearance_height_m", "m",
+                       "gear height the front wing rotated vertical needs at this track (Eq 84)");
+    wing_outboard_ = out("wing_point_outboard_m", "m",
+                         "lowest point of the rotated wing outboard of the tipping line (<= 0: "
+                         "inboard, only its height counts)");
+    rotor_height_ = out("rotor_clearance_height_m", "m",
+                        "gear height the rotor discs need at this track, wings horizontal");
+    tail_height_ = out("tail_strike_height_m", "m", "gear height the minimum tip-back angle needs");
+    tip_back_ = out("tip_back_angle_rad", "rad",
+                    "tip-back angle: nose-up pitch about the main wheels until the tail strikes");
+    cg_angle_ = out("cg_angle_from_vertical_rad", "rad",
+                    "angle from the vertical at the main wheels to the aft, highest CG");
+    required_cg_angle_ = out("required_cg_angle_rad", "rad",
+                             "the larger of the tip-back angle and the minimum tip-back angle");
+    mass_ = out("mass_kg", "kg", "gear mass (fraction of MTOM)", true);
+    nose_mass_ = out("nose_mass_kg", "kg", "mass of the two nose gears");
+    main_mass_ = out("main_mass_kg", "kg", "mass of the two main gears");
+    nose_item_x_ = out("nose_x_m", "m", "x of the nose gears");
+    main_item_x_ = out("main_x_m", "m", "x of the main gears");
+    item_x_ = out("x_m", "m", "x of the whole gear's mass centre (mass-weighted)");
+    item_z_ = out("z_m", "m",
+                  "z of the gear's mass centre: half the gear height below the fuselage "
+                  "bottom (our assumption)");
+  }
+
+  void declare_constraints() {
+    const auto at_least = [&](std::string name, std::string variable, std::string lower,
+                              std::string description) {
+      add_constraint({.name = std::move(name),
+                      .variable = std::move(variable),
+                      .description = std::move(description),
+                      .lower = limit(std::move(lower))});
+    };
+    at_least("gear.turnover", "gear.cg_distance_m", "gear.turnover_required_distance_m",
+             "criterion 1, Eq 83: turn-over angle at most max_turnover_angle_deg (highest CG, "
+             "most critical x_cg)");
+    at_least("gear.nose_load", "gear.nose_load_fraction_min", "gear.min_nose_load_fraction",
+             "criterion 2: weight share on the steering wheels over the whole CG envelope");
+    at_least("gear.main_load", "gear.main_load_fraction_min", "gear.min_main_load_fraction",
+             "criterion 2: weight share on the main wheels at the forward CG");
+    at_least("gear.wing_clearance", "gear.height_m", "gear.wing_clearance_height_m",
+             "criterion 3, Eq 84: front wing rotated vertical clears the ground by the extra "
+             "clearance, rolled by the clearance angle");
+    at_least("gear.rotor_clearance", "gear.height_m", "gear.rotor_clearance_height_m",
+             "criterion 4: rotor discs clear the ground with the wings horizontal, rolled by the "
+             "rotor clearance angle");
+    at_least("gear.tail_strike", "gear.height_m", "gear.tail_strike_height_m",
+             "criterion 5: tip-back angle at least min_tip_back_angle_deg");
+    at_least("gear.tip_back", "gear.cg_angle_from_vertical_rad", "gear.required_cg_angle_rad",
+             "criterion 5: aft CG ahead of the main wheels by at least the tip-back angle");
+    add_constraint({.name = "gear.max_track_width",
+                    .variable = "gear.widest_track_width_m",
+                    .description = "track width within max_track_width_m",
+                    .upper = limit("gear.max_track_width_m")});
+    add_constraint({.name = "gear.placement_feasible",
+                    .variable = "gear.placement_feasible",
+                    .description = "a gear height and track width meet every criterion; when 0, "
+                                   "none does: the violated gear constraints say which",
+                    .lower = limit(1.0)});
+  }
+
+  void do_compute(const Inputs& in, Outputs& out) const override {
+    const WheelBase wheels{
+        .nose_x_m = in[nose_x_], .main_x_m = in[main_x_], .nose_track_ratio = in[track_ratio_]};
+    if (!(wheels.nose_x_m < wheels.main_x_m)) {
+      fail("the nose wheels (gear.nose_wheel_x_m = " + metres(wheels.nose_x_m) +
+           ") must stand ahead of the main wheels (gear.main_wheel_x_m = " +
+           metres(wheels.main_x_m) + ")");
+    }
+    if (!(in[x_fwd_] <= in[x_aft_])) {
+      fail("the CG envelope is reversed: cg.x_fwd_m = " + metres(in[x_fwd_]) +
+           " lies behind cg.x_aft_m = " + metres(in[x_aft_]));
+    }
+    const TailPoint tail{.x_m = in[fuselage_length_], .z_m = in[tail_z_]};
+    if (!(tail.x_m > wheels.main_x_m)) {
+      fail("the fuselage (fuselage.length_m = " + metres(tail.x_m) +
+           ") must end behind the main wheels (gear.main_wheel_x_m = " + metres(wheels.main_x_m) +
+           ")");
+    }
+
+    const ClearanceBody wing =
+        rotated_wing_lowest_point({.pivot_x_m = in[front_x_],
+                                   .pivot_y_m = in[pivot_y_],
+                                   .root_z_m = in[front_z_],
+                                   .dihedral_rad = in[front_dihedral_] * kRadPerDeg,
+                                   .chord_behind_pivot_m = in[chord_behind_] * in[root_chord_],
+                                   .extra_clearance_m = in[wing_extra_],
+                                   .clearance_angle_rad = in[wing_angle_] * kRadPerDeg});
+    const double disc_radius_m = in[rotor_radius_] + in[rotor_ground_];
+    const double rotor_angle_rad = in[rotor_angle_] * kRadPerDeg;
+    std::vector<ClearanceBody> rotors;
+    rotors.reserve(front_rotor_y_.size() + rear_rotor_y_.size());
+    for (const InputId y : front_rotor_y_) {
+      rotors.push_back(rotor_disc(in[front_x_], in[y], in[front_z_],
+                                  in[front_dihedral_] * kRadPerDeg, disc_radius_m,
+                                  rotor_angle_rad));
+    }
+    for (const InputId y : rear_rotor_y_) {
+      rotors.push_back(rotor_disc(in[rear_x_], in[y], in[rear_z_], in[rear_dihedral_] * kRadPerDeg,
+                                  disc_radius_m, rotor_angle_rad));
+    }
+
+    const GearRequirements requirements{.wheels = wheels,
+                                        .x_cg_fwd_m = in[x_fwd_],
+                                        .x_cg_aft_m = in[x_aft_],
+                                        .z_cg_m = in[z_cg_],
+                                        .max_turnover_angle_rad = in[max_turnover_] * kRadPerDeg,
+                                        .min_nose_load_fraction = in[min_nose_load_],
+                                        .min_main_load_fraction = in[min_main_load_],
+                                        .wing = wing,
+                                        .rotors = rotors,
+                                        .tail = tail,
+                                        .min_tip_back_angle_rad = in[min_tip_back_] * kRadPerDeg,
+                                        .max_track_width_m = in[max_track_]};
+    const Placement placement = place_gear(requirements);
+    const GearAssessment a = assess(requirements, placement);
+
+    const double fuselage_half_width_m = 0.5 * in[fuselage_width_];
+    out[height_] = placement.height_m;
+    out[track_] = a.track_width_m;
+    out[nose_track_] = a.nose_track_width_m;
+    out[widest_track_] = a.widest_track_width_m;
+    out[outboard_] = 0.5 * a.track_width_m - fuselage_half_width_m;
+    out[nose_outboard_] = 0.5 * a.nose_track_width_m - fuselage_half_width_m;
+    out[height_driver_] = static_cast<double>(placement.height_driver);
+    out[track_driver_] = static_cast<double>(placement.track_driver);
+    out[feasible_] = a.feasible ? 1.0 : 0.0;
+    out[cg_distance_] = a.cg_distance_m;
+    out[turnover_distance_] = a.turnover_required_distance_m;
+    out[turnover_angle_] = a.turnover_angle_rad;
+    out[nose_load_min_] = a.nose_load_fraction_min;
+    out[nose_load_max_] = a.nose_load_fraction_max;
+    out[main_load_min_] = a.main_load_fraction_min;
+    out[wing_height_] = a.wing_clearance_height_m;
+    out[wing_outboard_] = a.wing_point_distance_outboard_m;
+    out[rotor_height_] = a.rotor_clearance_height_m;
+    out[tail_height_] = a.tail_strike_height_m;
+    out[tip_back_] = a.tip_back_angle_rad;
+    out[cg_angle_] = a.cg_angle_from_vertical_rad;
+    out[required_cg_angle_] = a.required_cg_angle_rad;
+
+    const double mass_kg = in[mtom_fraction_] * in[mtom_];
+    const double nose_mass_kg = in[nose_mass_fraction_] * mass_kg;
+    out[mass_] = mass_kg;
+    out[nose_mass_] = nose_mass_kg;
+    out[main_mass_] = mass_kg - nose_mass_kg;
+    out[nose_item_x_] = wheels.nose_x_m;
+    out[main_item_x_] = wheels.main_x_m;
+    out[item_x_] =
+        wheels.nose_x_m + (1.0 - in[nose_mass_fraction_]) * (wheels.main_x_m - wheels.nose_x_m);
+    out[item_z_] = -0.5 * placement.height_m;
+  }
+
+  InputId nose_x_, main_x_, track_ratio_, max_track_, fuselage_width_, fuselage_length_;
+  InputId max_turnover_, min_nose_load_, min_main_load_, wing_angle_, wing_extra_, rotor_angle_,
+      rotor_ground_, tail_z_, min_tip_back_;
+  InputId pivot_y_, chord_behind_, rotor_radius_;
+  std::vector<InputId> front_rotor_y_, rear_rotor_y_;
+  InputId mtom_fraction_, nose_mass_fraction_;
+  InputId x_fwd_, x_aft_, z_cg_, mtom_, root_chord_, front_z_, rear_z_, front_dihedral_,
+      rear_dihedral_, front_x_, rear_x_;
+  OutputId height_, track_, nose_track_, widest_track_, outboard_, nose_outboard_, height_driver_,
+      track_driver_, feasible_, cg_distance_, turnover_distance_, turnover_angle_, nose_load_min_,
+      nose_load_max_, main_load_min_, wing_height_, wing_outboard_, rotor_height_, tail_height_,
+      tip_back_, cg_angle_, required_cg_angle_, mass_, nose_mass_, main_mass_, nose_item_x_,
+      main_item_x_, item_x_, item_z_;
+};
+
+}  // namespace
+
+std::unique_ptr<Component> make_landing_gear_component(const ConfigNode& section) {
+  return std::make_unique<LandingGearComponent>(section);
+}
+
+nlohmann::json example_section() {
+  return {{"nose_wheel_x_m", 1.36},
+          {"main_wheel_x_m", 4.76},
+          {"max_track_width_m", 3.0},
+          {"fuselage_width_m", 1.38},
+          {"fuselage_length_m", 7.348879},
+          {"wing_pivot_y_m", 0.69},
+          {"wing_chord_behind_pivot_fraction", 0.673671},
+          {"rotor_radius_m", 0.50293},
+          {"front_rotors", {{{"y_m", 1.0}}, {{"y_m", 2.55}}, {{"y_m", 4.1}}}},
+          {"rear_rotors", {{{"y_m", 1.0}}, {{"y_m", 2.55}}, {{"y_m", 4.1}}}},
+          {"mtom_fraction", 0.04},
+          {"nose_mass_fraction", 0.2602941}};
+}
+
+}  // namespace tandem::gear

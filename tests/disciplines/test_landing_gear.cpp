@@ -1,0 +1,466 @@
+// Landing-gear placement (paper VI, Eq 83-84, Fig 28): each criterion alone against hand
+// calculations, the joint solve of Eq 83 and 84, the paper's track width, monotonicity, the
+// component through `tandem eval`, and bad input.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "core/problem.hpp"
+#include "disciplines/gear/gear_component.hpp"
+#include "disciplines/gear/gear_placement.hpp"
+#include "tests/support/run_cli.hpp"
+
+using namespace tandem;
+using namespace tandem::gear;
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+// Solved placements are double-precision roots: compare them to hand closed forms at 1e-12.
+constexpr double kSolved = 1e-12;
+
+const WheelBase kWigeonWheels{.nose_x_m = 1.36, .main_x_m = 4.76, .nose_track_ratio = 1.0};
+
+// A requirement set in which only the criteria a test switches on can be active: a rotor and
+// the rotated-wing point high above the ground, a tail point far aft with a 1 deg minimum
+// tip-back angle (so neither tail strike nor tip-back binds), a generous maximum track.
+struct Case {
+  std::vector<ClearanceBody> rotors;
+  GearRequirements requirements;
+};
+
+Case quiet_case() {
+  Case c;
+  c.rotors = {rotor_disc(0.5, 1.0, 3.0, 0.0, 0.5, 5.0 * kDeg)};
+  c.requirements = {
+      .wheels = kWigeonWheels,
+      .x_cg_fwd_m = 2.541,
+      .x_cg_aft_m = 2.609,
+      .z_cg_m = 0.6575,
+      .max_turnover_angle_rad = 55.0 * kDeg,
+      .min_nose_load_fraction = 0.08,
+      .min_main_load_fraction = 0.08,
+      .wing = {.x_m = 0.5, .y_m = 0.69, .z_m = 5.0, .radius_m = 0.0, .roll_angle_rad = 5.0 * kDeg},
+      .rotors = {},
+      .tail = {.x_m = 24.76, .z_m = 0.5},
+      .min_tip_back_angle_rad = 1.0 * kDeg,
+      .max_track_width_m = 100.0};
+  return c;
+}
+
+Placement solve(Case& c) {
+  c.requirements.rotors = c.rotors;
+  return place_gear(c.requirements);
+}
+
+}  // namespace
+
+TEST_CASE("Eq 83 alone gives the paper's track width at h = 0.9278 m", "[gear][paper]") {
+  // Paper VI: h = 0.9278 m, track width 2.220 m, 0.8400 m wider than the 1.38 m fuselage, i.e.
+  // 0.4200 m outboard. z_cg = 0.6575 m is what Eq 83 implies (wigeon.md section 2).
+  const double half_track_m = turnover_required_distance_m(0.6575 + 0.9278, 55.0 * kDeg);
+  // Printed to 3 decimals: half a unit of the last digit.
+  CHECK(2.0 * half_track_m == Approx(2.220).margin(0.0005));
+  // z_cg is itself rounded to 4 decimals (+-0.00005 m moves the half track by +-0.000035 m).
+  CHECK(half_track_m - 0.69 == Approx(0.4200).margin(1e-4));
+  CHECK(2.0 * half_track_m - 1.38 == Approx(0.8400).margin(1e-4));
+  // Back to the angle: Eq 83 returns 55 deg.
+  CHECK(turnover_angle_rad(0.6575 + 0.9278, half_track_m) == Approx(55.0 * kDeg).epsilon(1e-14));
+}
+
+TEST_CASE("criterion 1: turn-over distance and track, one track and a tapering one", "[gear]") {
+  SECTION("one track width: the CG sits half the track inboard at every x") {
+    CHECK(cg_distance_to_tipping_line_m(kWigeonWheels, 1.1, 1.5, 4.5) == 1.1);
+    CHECK(turnover_half_track_m(kWigeonWheels, 2.5, 2.6, 1.25) == 1.25);
+    CHECK(distance_outboard_of_tipping_line_m(kWigeonWheels, 1.1, 0.5, 4.1) ==
+          Approx(3.0).epsilon(1e-15));
+  }
+  SECTION("single nose wheel (tricycle): Torenbeek's distance to the nose-main line") {
+    const WheelBase tricycle{.nose_x_m = 0.0, .main_x_m = 4.0, .nose_track_ratio = 0.0};
+    // Line from (0, 0) to (4, 1); the CG at (1, 0): distance |1*1 - 0*4| / sqrt(17).
+    CHECK(cg_distance_to_tipping_line_m(tricycle, 1.0, 1.0, 3.0) ==
+          Approx(1.0 / std::sqrt(17.0)).epsilon(1e-14));
+    // Required 0.2 m at x = 1 (a = 0.25): w = 0.2 / sqrt(0.25^2 - (0.2 / 4)^2).
+    const double w = turnover_half_track_m(tricycle, 1.0, 3.0, 0.2);
+    CHECK(w == Approx(0.2 / std::sqrt(0.0625 - 0.0025)).epsilon(1e-14));
+    CHECK(cg_distance_to_tipping_line_m(tricycle, w, 1.0, 3.0) >= 0.2);
+    // The distance tends to a * wheelbase = 1 m as the track grows: 1 m cannot be reached.
+    CHECK(std::isinf(turnover_half_track_m(tricycle, 1.0, 3.0, 1.0)));
+    // A CG ahead of the nose wheel is outside the tipping lines.
+    CHECK(std::isinf(turnover_half_track_m(tricycle, -0.1, 3.0, 0.2)));
+  }
+  SECTION("a narrower nose track: the forward CG is critical and Eq 83 holds there") {
+    Case c = quiet_case();
+    c.requirements.wheels.nose_track_ratio = 0.8;
+    const Placement p = solve(c);
+    const GearAssessment a = assess(c.requirements, p);
+    CHECK(a.feasible);
+    CHECK(a.nose_track_width_m == Approx(0.8 * a.track_width_m).epsilon(1e-15));
+    // Hand form at x_cg = 2.541 m: a = 0.8 + 0.2 (2.541 - 1.36) / 3.4, d = 0.6575 / tan 55 deg,
+    // w = d / sqrt(a^2 - (0.2 d / 3.4)^2).
+    const double a_fwd = 0.8 + 0.2 * (2.541 - 1.36) / 3.4;
+    const double d = 0.6575 / std::tan(55.0 * kDeg);
+    const double k = 0.2 * d / 3.4;
+    CHECK(p.main_half_track_m == Approx(d / std::sqrt(a_fwd * a_fwd - k * k)).epsilon(1e-14));
+    CHECK(a.turnover_angle_rad == Approx(55.0 * kDeg).epsilon(1e-14));
+    const double at_aft_m = -distance_outboard_of_tipping_line_m(c.requirements.wheels,
+                                                                 p.main_half_track_m, 2.609, 0.0);
+    CHECK(at_aft_m > a.cg_distance_m);
+  }
+  SECTION("the turn-over angle at and beyond the tipping line") {
+    CHECK(turnover_angle_rad(1.0, 1.0) == Approx(45.0 * kDeg).epsilon(1e-15));
+    CHECK(turnover_angle_rad(1.0, -1.0) == Approx(135.0 * kDeg).epsilon(1e-15));
+  }
+}
+
+TEST_CASE("criterion 2: load fractions", "[gear]") {
+  // (4.76 - 2.609) / 3.4 and (4.76 - 2.541) / 3.4.
+  CHECK(nose_load_fraction(kWigeonWheels, 2.609) == Approx(2.151 / 3.4).epsilon(1e-14));
+  CHECK(nose_load_fraction(kWigeonWheels, 2.541) == Approx(2.219 / 3.4).epsilon(1e-14));
+  CHECK(nose_load_fraction(kWigeonWheels, 1.36) == 1.0);
+  CHECK(nose_load_fraction(kWigeonWheels, 4.76) == 0.0);
+  Case c = quiet_case();
+  c.requirements.x_cg_aft_m = 4.6;  // nose share (4.76 - 4.6) / 3.4 = 0.047 < 0.08
+  const GearAssessment a = assess(c.requirements, solve(c));
+  CHECK(a.nose_load_fraction_min == Approx(0.16 / 3.4).epsilon(1e-12));
+  CHECK_FALSE(a.feasible);
+}
+
+TEST_CASE("criterion 3: Eq 84 with the full r_rot, outboard and inboard", "[gear]") {
+  const RotatedWing wing{.pivot_x_m = 0.5,
+                         .pivot_y_m = 2.0,
+                         .root_z_m = 0.3,
+                         .dihedral_rad = -0.5 * kDeg,
+                         .chord_behind_pivot_m = 1.2,
+                         .extra_clearance_m = 0.1,
+                         .clearance_angle_rad = 5.0 * kDeg};
+  const ClearanceBody point = rotated_wing_lowest_point(wing);
+  // z = z_f - 0.1 + y tan(Gamma) - r_rot (erratum 10: the whole length behind the pivot)
+  CHECK(point.z_m == Approx(0.2 + 2.0 * std::tan(-0.5 * kDeg) - 1.2).epsilon(1e-15));
+
+  SECTION("point outboard of the wheels: Eq 83 and 84 solved together") {
+    Case c = quiet_case();
+    c.requirements.wing = point;
+    const Placement p = solve(c);
+    const double tan_phi = std::tan(5.0 * kDeg), tan_psi = std::tan(55.0 * kDeg);
+    const double tan_gamma = std::tan(-0.5 * kDeg);
+    const double z_f = 0.3 - 0.1, r_rot = 1.2, y = 2.0, z_cg = 0.6575;
+    // Eliminating tw/2 = (z_cg + h) / tan(psi) from Eq 84:
+    const double h = (y * (tan_phi - tan_gamma) - z_cg * tan_phi / tan_psi - z_f + r_rot) /
+                     (1.0 + tan_phi / tan_psi);
+    CHECK(p.height_m == Approx(h).epsilon(kSolved));
+    CHECK(2.0 * p.main_half_track_m == Approx(2.0 * (z_cg + h) / tan_psi).epsilon(kSolved));
+    // Eq 84 as printed, with r_rot in full, holds at the solution.
+    const double tw = 2.0 * p.main_half_track_m;
+    CHECK((tan_gamma * y + p.height_m + z_f - r_rot) / (y - tw / 2.0) ==
+          Approx(tan_phi).epsilon(1e-10));
+    CHECK(p.height_driver == HeightDriver::wing_clearance);
+    CHECK(p.track_driver == TrackDriver::turnover);
+    const GearAssessment a = assess(c.requirements, p);
+    CHECK(a.feasible);
+    CHECK(a.wing_point_distance_outboard_m > 0.0);
+  }
+  SECTION("point inboard of the wheels: only its height counts") {
+    RotatedWing inboard = wing;
+    inboard.pivot_y_m = 0.69;
+    Case c = quiet_case();
+    c.requirements.wing = rotated_wing_lowest_point(inboard);
+    const Placement p = solve(c);
+    CHECK(p.height_m == Approx(1.2 + 0.1 - 0.3 - 0.69 * std::tan(-0.5 * kDeg)).epsilon(kSolved));
+    const GearAssessment a = assess(c.requirements, p);
+    CHECK(a.wing_point_distance_outboard_m < 0.0);
+    CHECK(a.feasible);
+  }
+}
+
+TEST_CASE("criterion 4: rotor disc clearance", "[gear]") {
+  const ClearanceBody disc = rotor_disc(0.5, 4.1, 0.3, -0.5 * kDeg, 0.50293, 5.0 * kDeg);
+  CHECK(disc.z_m == Approx(0.3 - 4.1 * std::tan(0.5 * kDeg)).epsilon(1e-15));
+  SECTION("outboard disc: tangent to the ground rolled by the clearance angle") {
+    const double dy = 2.99;
+    const double h = clearance_height_m(disc, dy);
+    const double phi = 5.0 * kDeg;
+    CHECK(h == Approx((0.50293 + dy * std::sin(phi)) / std::cos(phi) - disc.z_m).epsilon(1e-15));
+    // Rolled by phi about the wheel contact, the hub stands exactly one radius off the ground.
+    const double hub_m = h + disc.z_m;
+    CHECK(hub_m * std::cos(phi) - dy * std::sin(phi) == Approx(0.50293).epsilon(1e-14));
+  }
+  SECTION("inboard disc: one radius above the ground at the level attitude") {
+    CHECK(clearance_height_m(disc, -0.3) == Approx(0.50293 - disc.z_m).epsilon(1e-15));
+  }
+  SECTION("rotor clearance alone sets the height, jointly with Eq 83") {
+    Case c = quiet_case();
+    c.rotors = {disc};
+    const Placement p = solve(c);
+    CHECK(p.height_driver == HeightDriver::rotor_clearance);
+    // h = (R + (y - (z_cg + h)/tan psi) sin phi) / cos phi - z, linear in h:
+    const double s = std::sin(5.0 * kDeg), co = std::cos(5.0 * kDeg), t = std::tan(55.0 * kDeg);
+    const double h = ((0.50293 + (4.1 - 0.6575 / t) * s) / co - disc.z_m) / (1.0 + s / (co * t));
+    CHECK(p.height_m == Approx(h).epsilon(kSolved));
+    CHECK(assess(c.requirements, p).feasible);
+  }
+}
+
+TEST_CASE("criterion 5: tip-back", "[gear]") {
+  const TailPoint tail{.x_m = 7.348879, .z_m = 0.0};
+  CHECK(tip_back_angle_rad(0.9278, 4.76, tail) ==
+        Approx(std::atan(0.9278 / 2.588879)).epsilon(1e-15));
+  CHECK(tail_strike_height_m(4.76, tail, 15.0 * kDeg) ==
+        Approx(2.588879 * std::tan(15.0 * kDeg)).epsilon(1e-15));
+  CHECK(cg_angle_from_vertical_rad(0.9278, 4.76, 2.609, 0.6575) ==
+        Approx(std::atan(2.151 / 1.5853)).epsilon(1e-15));
+
+  SECTION("the tail-strike angle sets the height") {
+    Case c = quiet_case();
+    c.requirements.tail = tail;
+    c.requirements.min_tip_back_angle_rad = 15.0 * kDeg;
+    const Placement p = solve(c);
+    CHECK(p.height_driver == HeightDriver::tail_strike);
+    CHECK(p.height_m == Approx(2.588879 * std::tan(15.0 * kDeg)).epsilon(kSolved));
+    CHECK(tip_back_angle_rad(p.height_m, 4.76, tail) == Approx(15.0 * kDeg).epsilon(1e-12));
+    CHECK(assess(c.requirements, p).feasible);
+  }
+  SECTION("a CG close to the main wheels: widen the track so a lower gear keeps it ahead") {
+    Case c = quiet_case();
+    c.requirements.x_cg_fwd_m = 2.0;
+    c.requirements.x_cg_aft_m = 4.4;  // nose share 0.106 still >= 0.08
+    c.requirements.tail = tail;
+    c.requirements.min_tip_back_angle_rad = 10.0 * kDeg;
+    // The CG angle atan(0.36 / (0.6575 + h)) is at least the tip-back angle atan(h / 2.588879)
+    // for h <= 0.691 m. A wing point outboard of the wheels asks for 0.763 m of gear at the
+    // turn-over track; widened to about 3.63 m the track lets the gear drop to 0.691 m.
+    c.requirements.wing = {.x_m = 0.5, .y_m = 4.0, .z_m = -0.5, .roll_angle_rad = 5.0 * kDeg};
+    c.requirements.max_track_width_m = 8.0;
+    const Placement p = solve(c);
+    CHECK(p.track_driver == TrackDriver::tip_back);
+    const GearAssessment a = assess(c.requirements, p);
+    CHECK(a.feasible);
+    // On the boundary: the CG angle equals the required angle (to the bisection's resolution).
+    CHECK(a.cg_angle_from_vertical_rad == Approx(a.required_cg_angle_rad).epsilon(1e-9));
+    CHECK(a.cg_distance_m > a.turnover_required_distance_m);
+    const double h_up = (-0.6575 + std::sqrt(0.6575 * 0.6575 + 4.0 * 0.36 * 2.588879)) / 2.0;
+    CHECK(p.height_m == Approx(h_up).epsilon(1e-9));
+    CHECK(p.main_half_track_m == Approx(4.0 - (h_up - 0.5) / std::tan(5.0 * kDeg)).epsilon(1e-9));
+    SECTION("and no placement when the maximum track does not allow it") {
+      c.requirements.max_track_width_m = 3.0;
+      const Placement q = solve(c);
+      CHECK(q.track_driver == TrackDriver::turnover);
+      const GearAssessment b = assess(c.requirements, q);
+      CHECK_FALSE(b.feasible);
+      CHECK(b.cg_angle_from_vertical_rad < b.required_cg_angle_rad);
+    }
+  }
+}
+
+TEST_CASE("a required track beyond the maximum: no placement, flagged", "[gear]") {
+  Case c = quiet_case();
+  c.requirements.wing = {.x_m = 0.5, .y_m = 2.0, .z_m = -1.0, .roll_angle_rad = 5.0 * kDeg};
+  c.requirements.max_track_width_m = 2.0;
+  const Placement p = solve(c);
+  CHECK(p.track_driver == TrackDriver::max_track_width);
+  CHECK(2.0 * p.main_half_track_m == 2.0);
+  const GearAssessment a = assess(c.requirements, p);
+  CHECK_FALSE(a.feasible);
+  CHECK(a.cg_distance_m < a.turnover_required_distance_m);
+  // The height is the one the wing needs at the maximum track (it meets its own criterion).
+  CHECK(p.height_m >= a.wing_clearance_height_m);
+  CHECK(p.height_m == Approx(1.0 + (2.0 - 1.0) * std::tan(5.0 * kDeg)).epsilon(kSolved));
+}
+
+TEST_CASE("nothing needs a gear: the fuselage stands on the ground", "[gear]") {
+  Case c = quiet_case();
+  const Placement p = solve(c);
+  CHECK(p.height_m == 0.0);
+  CHECK(p.height_driver == HeightDriver::none);
+  CHECK(2.0 * p.main_half_track_m == Approx(2.0 * 0.6575 / std::tan(55.0 * kDeg)).epsilon(1e-15));
+}
+
+TEST_CASE("monotonicity: higher CG, wider track; larger clearance angle, taller gear", "[gear]") {
+  Case c = quiet_case();
+  c.requirements.wing = rotated_wing_lowest_point({.pivot_x_m = 0.5,
+                                                   .pivot_y_m = 2.0,
+                                                   .root_z_m = 0.3,
+                                                   .dihedral_rad = -0.5 * kDeg,
+                                                   .chord_behind_pivot_m = 1.2,
+                                                   .extra_clearance_m = 0.1,
+                                                   .clearance_angle_rad = 5.0 * kDeg});
+  double previous_track_m = 0.0;
+  for (const double z_cg : {0.4, 0.6, 0.8, 1.0, 1.2}) {
+    c.requirements.z_cg_m = z_cg;
+    const double track_m = 2.0 * solve(c).main_half_track_m;
+    CHECK(track_m > previous_track_m);
+    previous_track_m = track_m;
+  }
+  c.requirements.z_cg_m = 0.6575;
+  double previous_height_m = 0.0;
+  for (const double phi_deg : {2.0, 5.0, 10.0, 20.0}) {
+    c.requirements.wing.roll_angle_rad = phi_deg * kDeg;
+    const double height_m = solve(c).height_m;
+    CHECK(height_m > previous_height_m);
+    previous_height_m = height_m;
+  }
+  // With the wing point inboard of the wheels the angle no longer matters (Wigeon case).
+  c.requirements.wing.y_m = 0.69;
+  c.requirements.wing.roll_angle_rad = 2.0 * kDeg;
+  const double low_angle_m = solve(c).height_m;
+  c.requirements.wing.roll_angle_rad = 20.0 * kDeg;
+  CHECK(solve(c).height_m == low_angle_m);
+}
+
+namespace {
+
+struct Evaluated {
+  std::map<std::string, double> outputs;
+  std::map<std::string, bool> holds;
+};
+
+Evaluated evaluate(const nlohmann::json& section) {
+  const DisciplineEntry entry{
+      .name = "landing_gear", .description = "landing gear", .make = make_landing_gear_component};
+  const Problem problem = assemble_single(entry, ConfigDocument::from_json(section, "test"));
+  std::vector<double> values = problem.start;
+  problem.model->run(values);
+  Evaluated result;
+  for (const auto& variable : problem.model->variables()) {
+    result.outputs[variable.spec.name] = values[variable.start];
+  }
+  for (const auto& c : problem.model->evaluate_constraints(values)) result.holds[c.name] = c.holds;
+  return result;
+}
+
+nlohmann::json wigeon_section() {
+  return nlohmann::json::parse(
+      testing::read_file(testing::source_path("configs/eval/landing_gear.json")));
+}
+
+}  // namespace
+
+TEST_CASE("the component on the Wigeon eval example", "[gear][component]") {
+  const Evaluated e = evaluate(wigeon_section());
+  // Height: reproduces the paper's 0.9278 m BY CALIBRATION of wing_chord_behind_pivot_fraction
+  // (the paper does not publish r_rot, wigeon.md section 2), so this pins the calibration.
+  // The fraction is given to 7 decimals: +-5e-8 x the root chord is 8e-8 m.
+  CHECK(e.outputs.at("gear.height_m") == Approx(0.9278).margin(1e-7));
+  CHECK(e.outputs.at("gear.height_driver") == 1.0);
+  // Track: Eq 83 at z_cg = 0.6575 m and that height, paper VI: 2.220 m (3 decimals printed).
+  CHECK(e.outputs.at("gear.track_width_m") == Approx(2.220).margin(0.0005));
+  CHECK(e.outputs.at("gear.track_width_m") ==
+        Approx(2.0 * (0.6575 + e.outputs.at("gear.height_m")) / std::tan(55.0 * kDeg))
+            .epsilon(1e-14));
+  CHECK(e.outputs.at("gear.track_driver") == 1.0);
+  // Paper VI: 0.4200 m outboard of the fuselage (z_cg rounded: 1e-4).
+  CHECK(e.outputs.at("gear.outboard_m") == Approx(0.4200).margin(1e-4));
+  CHECK(e.outputs.at("gear.turnover_angle_rad") == Approx(55.0 * kDeg).epsilon(1e-14));
+  CHECK(e.outputs.at("gear.placement_feasible") == 1.0);
+  for (const auto& [name, holds] : e.holds) {
+    INFO(name);
+    CHECK(holds);
+  }
+  // Mass item: 0.04 MTOM (wigeon.md section 1) at the design code's x = 3.875 m.
+  CHECK(e.outputs.at("gear.mass_kg") == Approx(0.04 * 2790.1).epsilon(1e-15));
+  CHECK(e.outputs.at("gear.x_m") == Approx(3.875).epsilon(1e-7));
+  CHECK(e.outputs.at("gear.nose_mass_kg") + e.outputs.at("gear.main_mass_kg") ==
+        Approx(e.outputs.at("gear.mass_kg")).epsilon(1e-15));
+  CHECK(e.outputs.at("gear.z_m") == Approx(-0.5 * 0.9278).margin(1e-7));
+  // The other criteria have room. Outer front rotor (y 4.1 m, hub 0.3 - 4.1 tan 0.5 deg), 2.98996
+  // m outboard of the tipping line: (R + dy sin 5 deg) / cos 5 deg - z_hub = 0.502219 m (hand
+  // calculation to 6 decimals); tail strike 2.588879 tan 15 deg = 0.693688 m; nose share at the
+  // aft CG 2.151 / 3.4.
+  CHECK(e.outputs.at("gear.rotor_clearance_height_m") == Approx(0.502219).margin(1e-6));
+  CHECK(e.outputs.at("gear.tail_strike_height_m") == Approx(0.693688).margin(1e-6));
+  CHECK(e.outputs.at("gear.nose_load_fraction_min") == Approx(2.151 / 3.4).epsilon(1e-14));
+}
+
+TEST_CASE("the component: infeasible designs are violated constraints", "[gear][component]") {
+  SECTION("track width beyond the maximum") {
+    nlohmann::json section = wigeon_section();
+    section["max_track_width_m"] = 2.0;
+    const Evaluated e = evaluate(section);
+    CHECK(e.outputs.at("gear.placement_feasible") == 0.0);
+    CHECK(e.outputs.at("gear.track_driver") == 3.0);
+    CHECK_FALSE(e.holds.at("gear.turnover"));
+    CHECK_FALSE(e.holds.at("gear.placement_feasible"));
+    CHECK(e.holds.at("gear.max_track_width"));
+  }
+  SECTION("too little weight on the nose wheels") {
+    nlohmann::json section = wigeon_section();
+    section["min_nose_load_fraction"] = 0.7;
+    const Evaluated e = evaluate(section);
+    CHECK_FALSE(e.holds.at("gear.nose_load"));
+    CHECK_FALSE(e.holds.at("gear.placement_feasible"));
+  }
+}
+
+TEST_CASE("bad input is rejected naming the key", "[gear][input]") {
+  const auto rejects = [](nlohmann::json section, const std::string& key) {
+    INFO(key);
+    CHECK_THROWS_WITH(evaluate(section), Catch::Contains(key));
+    CHECK_THROWS_AS(evaluate(section), InputError);
+  };
+  nlohmann::json section = wigeon_section();
+  section["nose_wheel_x_m"] = 5.0;
+  rejects(section, "nose_wheel_x_m");
+  section = wigeon_section();
+  section["coupled"]["cg.x_aft_m"] = 4.9;
+  rejects(section, "cg.x_aft_m");
+  section = wigeon_section();
+  section["coupled"]["cg.x_fwd_m"] = 1.2;
+  rejects(section, "cg.x_fwd_m");
+  section = wigeon_section();
+  section["coupled"]["cg.x_fwd_m"] = 2.7;
+  rejects(section, "cg.x_fwd_m");
+  section = wigeon_section();
+  section["fuselage_length_m"] = 4.0;
+  rejects(section, "fuselage_length_m");
+  for (const char* angle : {"max_turnover_angle_deg", "min_wing_clearance_angle_deg",
+                            "min_rotor_clearance_angle_deg", "min_tip_back_angle_deg"}) {
+    for (const double value : {0.0, 90.0, -5.0, 95.0}) {
+      section = wigeon_section();
+      section[angle] = value;
+      rejects(section, angle);
+    }
+  }
+  section = wigeon_section();
+  section.erase("wing_pivot_y_m");
+  rejects(section, "wing_pivot_y_m");
+  section = wigeon_section();
+  section["front_rotors"] = nlohmann::json::array();
+  rejects(section, "front_rotors");
+  section = wigeon_section();
+  section["rear_rotors"][1]["y_m"] = "far";
+  rejects(section, "rear_rotors/1/y_m");
+  section = wigeon_section();
+  section["rear_rotors"][2]["y_m"] = -4.1;
+  rejects(section, "rear_rotors/2/y_m");
+  section = wigeon_section();
+  section["rear_rotors"][0]["z_m"] = 1.0;
+  rejects(section, "rear_rotors/0/z_m");
+  section = wigeon_section();
+  section["coupled"]["cg.z_m"] = -0.1;
+  rejects(section, "cg.z_m");
+}
+
+TEST_CASE("tandem eval landing_gear", "[gear][cli]") {
+  const auto ok = testing::run_tandem("eval landing_gear " +
+                                      testing::source_path("configs/eval/landing_gear.json"));
+  CHECK(ok.exit_code == 0);
+  CHECK_THAT(ok.out, Catch::Contains("gear.track_width_m"));
+
+  nlohmann::json section = wigeon_section();
+  section["max_track_width_m"] = 2.0;
+  const auto infeasible =
+      testing::run_tandem("eval landing_gear " + testing::write_temp(section.dump()));
+  CHECK(infeasible.exit_code == 4);
+  CHECK_THAT(infeasible.out, Catch::Contains("gear.placement_feasible"));
+
+  section = wigeon_section();
+  section["nose_wheel_x_m"] = 5.0;
+  const auto bad = testing::run_tandem("eval landing_gear " + testing::write_temp(section.dump()));
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err + bad.out, Catch::Contains("nose_wheel_x_m"));
+}
