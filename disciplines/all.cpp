@@ -4,6 +4,7 @@
 #include "disciplines/gear/gear_component.hpp"
 #include "disciplines/hover/hover_component.hpp"
 #include "disciplines/mass/mass_component.hpp"
+#include "disciplines/tail/components.hpp"
 #include "disciplines/wing/flight_condition_component.hpp"
 #include "disciplines/wing/wing_placement_component.hpp"
 
@@ -34,6 +35,21 @@ Registry make_registry() {
                                "clearance and tip-back (paper VI, Eq 83-84)",
                 .make = gear::make_landing_gear_component,
                 .example = gear::example_section()});
+  registry.add({.name = "vertical_tail",
+                .description = "vertical tail and rudder sizing: C_n_beta target and engine-out "
+                               "yaw trim (paper III.C.1, Eq 11-28)",
+                .make = tail::make_vertical_tail_component,
+                .example = tail::vertical_tail_example_section()});
+  registry.add({.name = "elevon",
+                .description = "elevon sizing: pitch-up at stall at the forward CG "
+                               "(paper III.C.2, Eq 29-31, 37)",
+                .make = tail::make_elevon_component,
+                .example = tail::elevon_example_section()});
+  registry.add({.name = "aileron",
+                .description = "aileron sizing inside the elevon: roll rate at V_MC "
+                               "(paper III.C.3, Eq 32-38)",
+                .make = tail::make_aileron_component,
+                .example = tail::aileron_example_section()});
   registry.add({.name = "cruise_dynamics",
                 .description = "open-loop cruise eigenmotions, zeros and responses (paper III.E)",
                 .make = dynamics::make_dynamics_component,

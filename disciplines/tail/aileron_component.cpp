@@ -1,0 +1,239 @@
+#include <algorithm>
+#include <numbers>
+#include <optional>
+#include <string>
+
+#include "disciplines/tail/aileron.hpp"
+#include "disciplines/tail/components.hpp"
+#include "disciplines/tail/effectiveness.hpp"
+#include "disciplines/tail/requirement_search.hpp"
+
+namespace tandem::tail {
+
+namespace {
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+struct WingSide {
+  InputId area, span, root_chord, taper, lift_slope, airfoil_lift_slope, airfoil_cd0;
+  InputId elevon_chord;
+  OutputId inner_edge_y, aileron_span;
+};
+
+// The aileron at one inner edge (a fraction of each wing's half span).
+struct AileronPoint {
+  double area_ratio;          // S_a / S_i
+  double area_in_elevon;      // Eq 38: the area ratio the elevon offers between b1 and b2
+  double effectiveness;       // Eq 37
+  double derivative_per_rad;  // Eq 34 + 36
+  double roll_rate_rad_s;     // Eq 33
+};
+
+class AileronComponent final : public Component {
+ public:
+  explicit AileronComponent(const ConfigNode& section)
+      : Component("aileron",
+                  "ailerons inside the elevons: inner edge and area ratio for 60 deg of bank in "
+                  "1.3 s at V_MC (Eq 32-38)",
+                  "aileron") {
+    given_area_ = section.choice("sizing", {"intersection", "given_area_ratio"}, "intersection") ==
+                  "given_area_ratio";
+    exposed_front_ = section.choice("front_roll_damping", {"exposed_span", "full_span"},
+                                    "exposed_span") == "exposed_span";
+    if (given_area_) {
+      area_ratio_ = config("aileron.given_area_ratio", "-", "aileron area ratio S_a / S_i (given)",
+                           open_unit_interval(), "area_ratio", std::nullopt);
+    }
+    max_deflection_ = config("aileron.max_deflection_deg", "deg",
+                             "maximum aileron deflection (30 deg, paper III.C.3)", open(0.0, 90.0),
+                             "max_deflection_deg", 30.0);
+    bank_angle_ = config(
+        "aileron.bank_angle_deg", "deg", "bank angle of the roll requirement (60 deg, Eq 33)",
+        {.lower = 0.0, .upper = 180.0, .lower_open = true}, "bank_angle_deg", 60.0);
+    bank_time_ = config("aileron.bank_time_s", "s", "time to reach it (1.3 s, Eq 33)", positive(),
+                        "bank_time_s", 1.3);
+    front_ = declare_wing("front");
+    rear_ = declare_wing("rear");
+    velocity_ratio_ =
+        coupled("wing.rear_velocity_ratio", "-", "V_r / V at the rear wing (Eq 36)", positive());
+    fuselage_width_ = coupled("fuselage.width_m", "m",
+                              "fuselage width: the front wing's roll damping counts its exposed "
+                              "span",
+                              positive());
+    speed_ = coupled("flight.min_control_speed_m_s", "m/s",
+                     "V_MC: the slowest controlled roll (Eq 33)", positive());
+    outer_edge_ = coupled("elevon.outer_edge_fraction", "-",
+                          "outer edge of the elevon, and of the aileron, over the half span",
+                          {.lower = 0.0, .upper = 1.0, .lower_open = true});
+    clearance_ =
+        coupled("elevon.fuselage_clearance_m", "m",
+                "inner edge of the elevon: the aileron's innermost possible edge", non_negative());
+    declare_outputs();
+  }
+
+ private:
+  InputId config(std::string name, std::string unit, std::string description, Bounds bounds,
+                 std::string key, std::optional<double> fallback) {
+    return add_input({.name = std::move(name),
+                      .unit = std::move(unit),
+                      .description = std::move(description),
+                      .bounds = bounds,
+                      .config_key = std::move(key),
+                      .default_value = fallback});
+  }
+
+  InputId coupled(std::string name, std::string unit, std::string description, Bounds bounds) {
+    return add_input({.name = std::move(name),
+                      .unit = std::move(unit),
+                      .description = std::move(description),
+                      .bounds = bounds});
+  }
+
+  WingSide declare_wing(const std::string& side) {
+    const std::string p = "wing." + side + "_";
+    const std::string of = " of the " + side + " wing";
+    WingSide w{};
+    w.area = coupled(p + "area_m2", "m2", "area" + of, positive());
+    w.span = coupled(p + "span_m", "m", "span" + of, positive());
+    w.root_chord = coupled(p + "root_chord_m", "m", "root chord" + of, positive());
+    w.taper = coupled(p + "taper", "-", "taper ratio" + of,
+                      {.lower = 0.0, .upper = 1.0, .lower_open = true});
+    w.lift_slope = coupled(p + "cl_alpha_per_rad", "1/rad", "lift slope (Eq 10)" + of, positive());
+    w.airfoil_lift_slope = coupled(p + "airfoil_cl_alpha_per_rad", "1/rad",
+                                   "aerofoil lift slope (Eq 35)" + of, positive());
+    w.airfoil_cd0 = config(p + "airfoil_cd0", "-", "aerofoil zero-lift drag (Eq 35)" + of,
+                           non_negative(), side + "_airfoil_cd0", std::nullopt);
+    w.elevon_chord =
+        coupled("elevon." + side + "_chord_m", "m",
+                "elevon chord" + of + ": the aileron is part of the elevon", positive());
+    return w;
+  }
+
+  void declare_outputs() {
+    const auto out = [&](std::string quantity, std::string unit, std::string description,
+                         bool key = false) {
+      return add_output({.name = "aileron." + quantity,
+                         .unit = std::move(unit),
+                         .description = std::move(description),
+                         .key = key});
+    };
+    area_ratio_out_ = out("area_ratio", "-", "aileron area ratio S_a / S_i", true);
+    inner_edge_ = out("inner_edge_fraction", "-", "inner edge b1 over the half span", true);
+    outer_edge_out_ = out("outer_edge_fraction", "-", "outer edge b2 over the half span");
+    effectiveness_ = out("effectiveness", "-", "aileron effectiveness tau_a (Eq 37)", true);
+    derivative_ = out("cl_delta_a_per_rad", "1/rad", "roll control derivative (Eq 34, 36)", true);
+    damping_ = out("roll_damping_cl_p", "-", "roll damping C_l_p (Eq 35, 36)");
+    roll_rate_ =
+        out("roll_rate_rad_s", "rad/s", "steady roll rate at full aileron, V_MC (Eq 33)", true);
+    required_rate_ = out("required_roll_rate_rad_s", "rad/s",
+                         "roll rate of the requirement: bank angle over time (Eq 33)");
+    area_in_elevon_ = out("max_area_ratio_in_elevon", "-",
+                          "area ratio the elevon offers between b1 and b2 (Eq 38)");
+    front_.inner_edge_y = out("front_inner_edge_y_m", "m", "inner edge b1 on the front wing");
+    front_.aileron_span = out("front_span_m", "m", "aileron span b2 - b1 on the front wing");
+    rear_.inner_edge_y = out("rear_inner_edge_y_m", "m", "inner edge b1 on the rear wing");
+    rear_.aileron_span = out("rear_span_m", "m", "aileron span b2 - b1 on the rear wing");
+    add_constraint({.name = "aileron.roll_rate",
+                    .variable = "aileron.roll_rate_rad_s",
+                    .description = "rolls through the bank angle in the time at V_MC (Eq 33)",
+                    .lower = limit("aileron.required_roll_rate_rad_s")});
+    add_constraint({.name = "aileron.inside_elevon",
+                    .variable = "aileron.area_ratio",
+                    .description = "the aileron fits inside the elevon (Eq 38)",
+                    .upper = limit("aileron.max_area_ratio_in_elevon")});
+  }
+
+  RollWing roll_wing(const Inputs& in, const WingSide& w) const {
+    return {.area_m2 = in[w.area],
+            .span_m = in[w.span],
+            .root_chord_m = in[w.root_chord],
+            .taper = in[w.taper],
+            .lift_slope_per_rad = in[w.lift_slope],
+            .airfoil_lift_slope_per_rad = in[w.airfoil_lift_slope],
+            .airfoil_zero_lift_drag = in[w.airfoil_cd0]};
+  }
+
+  void do_compute(const Inputs& in, Outputs& out) const override {
+    const RollWing front = roll_wing(in, front_);
+    const RollWing rear = roll_wing(in, rear_);
+    const double outer = in[outer_edge_];
+    const double span_m = std::max(front.span_m, rear.span_m);
+    // The aileron's inner edge cannot pass the elevon's, on either wing.
+    const double innermost =
+        std::max(2.0 * in[clearance_] / front.span_m, 2.0 * in[clearance_] / rear.span_m);
+    if (!(innermost < outer)) {
+      fail(
+          "the elevon leaves no span for the aileron: elevon.fuselage_clearance_m is outside "
+          "elevon.outer_edge_fraction of the half span");
+    }
+    // Eq 35 and 36; the front wing counts the span outside the fuselage it passes through
+    // (reference section 4 item 3, the design code's choice), or its full span as printed.
+    const double front_exposed = exposed_front_ ? 1.0 - in[fuselage_width_] / front.span_m : 1.0;
+    const double damping =
+        tandem_roll_coefficient(front_exposed * wing_roll_damping(front), front,
+                                wing_roll_damping(rear), rear, in[velocity_ratio_]);
+    const double required = required_roll_rate_rad_s(in[bank_angle_] * kRadPerDeg, in[bank_time_]);
+    const double max_deflection_rad = in[max_deflection_] * kRadPerDeg;
+
+    const auto at = [&](double inner) {
+      const auto in_elevon = [&](const RollWing& wing, const WingSide& w) {
+        return aileron_area_ratio(in[w.elevon_chord], in[w.elevon_chord], inner * wing.span_m / 2.0,
+                                  outer * wing.span_m / 2.0, wing.area_m2);
+      };
+      AileronPoint p{};
+      p.area_in_elevon = std::min(in_elevon(front, front_), in_elevon(rear, rear_));
+      p.area_ratio = given_area_ ? in[*area_ratio_] : p.area_in_elevon;
+      p.effectiveness = area_ratio_effectiveness(p.area_ratio);
+      const auto wing_derivative = [&](const RollWing& wing) {
+        return wing_aileron_derivative_per_rad(wing, p.effectiveness, inner * wing.span_m / 2.0,
+                                               outer * wing.span_m / 2.0);
+      };
+      p.derivative_per_rad = tandem_roll_coefficient(
+          wing_derivative(front), front, wing_derivative(rear), rear, in[velocity_ratio_]);
+      p.roll_rate_rad_s = steady_roll_rate_rad_s(in[speed_], span_m, p.derivative_per_rad, damping,
+                                                 max_deflection_rad);
+      return p;
+    };
+    // Fig 12: moving the inner edge in rolls faster (a longer aileron, and in the intersection a
+    // larger one). The outermost inner edge that meets Eq 33, else the elevon's inner edge with
+    // the roll-rate constraint violated.
+    const double inner = closest_meeting(outer, innermost, [&](double edge) {
+                           return at(edge).roll_rate_rad_s >= required;
+                         }).value_or(innermost);
+    const AileronPoint p = at(inner);
+    out[area_ratio_out_] = p.area_ratio;
+    out[inner_edge_] = inner;
+    out[outer_edge_out_] = outer;
+    out[effectiveness_] = p.effectiveness;
+    out[derivative_] = p.derivative_per_rad;
+    out[damping_] = damping;
+    out[roll_rate_] = p.roll_rate_rad_s;
+    out[required_rate_] = required;
+    out[area_in_elevon_] = p.area_in_elevon;
+    for (const auto& [wing, w] : {std::pair{front, front_}, std::pair{rear, rear_}}) {
+      out[w.inner_edge_y] = inner * wing.span_m / 2.0;
+      out[w.aileron_span] = (outer - inner) * wing.span_m / 2.0;
+    }
+  }
+
+  bool given_area_ = false;
+  bool exposed_front_ = true;
+  std::optional<InputId> area_ratio_;
+  InputId max_deflection_, bank_angle_, bank_time_, velocity_ratio_, fuselage_width_, speed_;
+  InputId outer_edge_, clearance_;
+  WingSide front_{}, rear_{};
+  OutputId area_ratio_out_, inner_edge_, outer_edge_out_, effectiveness_, derivative_, damping_;
+  OutputId roll_rate_, required_rate_, area_in_elevon_;
+};
+
+}  // namespace
+
+std::unique_ptr<Component> make_aileron_component(const ConfigNode& section) {
+  return std::make_unique<AileronComponent>(section);
+}
+
+nlohmann::json aileron_example_section() {
+  return {{"front_airfoil_cd0", 0.00347}, {"rear_airfoil_cd0", 0.00347}};
+}
+
+}  // namespace tandem::tail

@@ -1,0 +1,240 @@
+#include <numbers>
+#include <optional>
+#include <string>
+
+#include "disciplines/tail/components.hpp"
+#include "disciplines/tail/effectiveness.hpp"
+#include "disciplines/tail/elevon.hpp"
+#include "disciplines/tail/requirement_search.hpp"
+
+namespace tandem::tail {
+
+namespace {
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+// The wing inputs and the elevon outputs of one wing ("front" or "rear").
+struct WingSide {
+  InputId area, span, mac, lift_slope, x_ac, z, cl_max, cd0, aspect_ratio, oswald, cm_ac;
+  OutputId span_ratio, area_ratio, effectiveness, chord, elevon_span, lift_derivative, delta_cl;
+};
+
+// The elevon of one wing at a chord ratio.
+struct ElevonOnWing {
+  double span_ratio;
+  double chord_m;
+  double area_ratio;
+  double effectiveness;
+  double lift_derivative_per_rad;
+  double delta_cl;
+};
+
+class ElevonComponent final : public Component {
+ public:
+  explicit ElevonComponent(const ConfigNode& section)
+      : Component("elevon",
+                  "elevons on both wings: the smallest chord ratio that pitches the aircraft up at "
+                  "stall at the forward CG (Eq 29-31, 37, 1)",
+                  "elevon") {
+    fixed_ = section.choice("sizing", {"smallest_chord_ratio", "fixed_chord_ratio"},
+                            "smallest_chord_ratio") == "fixed_chord_ratio";
+    if (fixed_) {
+      chord_ratio_ = add_input({.name = "elevon.selected_chord_ratio",
+                                .unit = "-",
+                                .description = "elevon chord over the wing MAC, c_e / c-bar "
+                                               "(0.25, paper III.C.2)",
+                                .bounds = open_unit_interval(),
+                                .config_key = "chord_ratio"});
+    } else {
+      chord_ratio_ = config("max_chord_ratio", "-",
+                            "largest chord ratio the wing box leaves (paper III.C.2: 0.25)",
+                            open_unit_interval(), 0.25);
+    }
+    max_deflection_ =
+        config("max_deflection_deg", "deg", "maximum elevon deflection (10 deg, paper III.C.2)",
+               open(0.0, 90.0), 10.0);
+    outer_edge_ = config("outer_edge_fraction", "-",
+                         "outer edge of the elevon over the half span (0.99, paper III.C.2)",
+                         {.lower = 0.0, .upper = 1.0, .lower_open = true}, 0.99);
+    clearance_ = config("fuselage_clearance_m", "m",
+                        "inner edge of the elevon from the plane of symmetry (0.5 m, III.C.2)",
+                        non_negative(), 0.5);
+    required_cm_ = config("required_stall_cm", "-",
+                          "least C_m at stall, forward CG, full elevon (Eq 1; 0: trim limit)",
+                          any_value(), 0.0);
+    front_ = declare_wing("front");
+    rear_ = declare_wing("rear");
+    velocity_ratio_ =
+        coupled("wing.rear_velocity_ratio", "-", "V_r / V at the rear wing", positive());
+    x_cg_ = coupled("cg.x_fwd_m", "m", "forward CG: the hardest to pitch up", any_value());
+    z_cg_ = coupled("cg.z_m", "m", "z of the CG (the highest of the loading states)", any_value());
+    chord_ratio_out_ = add_output({.name = "elevon.chord_ratio",
+                                   .unit = "-",
+                                   .description = "elevon chord over the wing MAC, c_e / c-bar",
+                                   .key = true});
+    stall_cm_ = add_output({.name = "elevon.stall_cm",
+                            .unit = "-",
+                            .description = "C_m at stall, forward CG, full elevon (Eq 1)",
+                            .key = true});
+    declare_outputs(front_, "front");
+    declare_outputs(rear_, "rear");
+    add_constraint({.name = "elevon.pitch_up_at_stall",
+                    .variable = "elevon.stall_cm",
+                    .description = "the elevons trim and still pitch up at stall at the forward "
+                                   "CG (C_m > 0, Eq 1), within the wing-box chord limit",
+                    .lower = limit("elevon.required_stall_cm")});
+  }
+
+ private:
+  InputId config(std::string quantity, std::string unit, std::string description, Bounds bounds,
+                 std::optional<double> fallback) {
+    return add_input({.name = "elevon." + quantity,
+                      .unit = std::move(unit),
+                      .description = std::move(description),
+                      .bounds = bounds,
+                      .config_key = quantity,
+                      .default_value = fallback});
+  }
+
+  InputId coupled(std::string name, std::string unit, std::string description, Bounds bounds) {
+    return add_input({.name = std::move(name),
+                      .unit = std::move(unit),
+                      .description = std::move(description),
+                      .bounds = bounds});
+  }
+
+  WingSide declare_wing(const std::string& side) {
+    const std::string p = "wing." + side + "_";
+    const std::string of = " of the " + side + " wing";
+    WingSide w{};
+    w.area = coupled(p + "area_m2", "m2", "area" + of, positive());
+    w.span = coupled(p + "span_m", "m", "span" + of, positive());
+    w.mac = coupled(p + "mac_m", "m", "mean aerodynamic chord" + of, positive());
+    w.lift_slope = coupled(p + "cl_alpha_per_rad", "1/rad", "lift slope (Eq 10)" + of, positive());
+    w.x_ac = coupled(p + "x_ac_m", "m", "x of the aerodynamic centre" + of, any_value());
+    w.z = coupled(p + "z_m", "m", "z of the aerodynamic centre" + of, any_value());
+    w.cl_max = coupled(p + "cl_max", "-", "lift coefficient at stall" + of, positive());
+    w.cd0 = coupled(p + "cd0", "-", "zero-lift drag coefficient" + of, non_negative());
+    w.aspect_ratio = coupled(p + "aspect_ratio", "-", "aspect ratio" + of, positive());
+    w.oswald = coupled(p + "oswald_factor", "-", "Oswald factor" + of,
+                       {.lower = 0.0, .upper = 1.0, .lower_open = true});
+    w.cm_ac = coupled(p + "cm_ac", "-", "moment coefficient about the aerodynamic centre" + of,
+                      any_value());
+    return w;
+  }
+
+  void declare_outputs(WingSide& w, const std::string& side) {
+    const std::string p = "elevon." + side + "_";
+    const std::string on = " of the " + side + " elevon";
+    const auto out = [&](std::string quantity, std::string unit, std::string description,
+                         bool key = false) {
+      return add_output({.name = p + quantity,
+                         .unit = std::move(unit),
+                         .description = std::move(description),
+                         .key = key});
+    };
+    w.span_ratio = out("span_ratio", "-", "span ratio b_e / b (both sides)" + on, side == "front");
+    w.area_ratio = out("area_ratio", "-", "area ratio S_e / S_i" + on, side == "front");
+    w.effectiveness =
+        out("effectiveness", "-", "effectiveness tau_e (Eq 37)" + on, side == "front");
+    w.chord = out("chord_m", "m", "chord" + on);
+    w.elevon_span = out("span_m", "m", "span b_e (both sides)" + on);
+    w.lift_derivative = out("cl_delta_per_rad", "1/rad", "C_L_delta_e (Eq 31)" + on);
+    // Read by the wing placement before this component runs: a coupling variable; the starting
+    // value is about the Wigeon's (reference section 1: 0.30).
+    w.delta_cl =
+        add_output({.name = p + "delta_cl",
+                    .unit = "-",
+                    .description = "lift change at full deflection (Eq 30), magnitude" + on,
+                    .default_value = 0.3,
+                    .key = true});
+  }
+
+  ElevonOnWing elevon_on(const Inputs& in, const WingSide& w, double chord_ratio) const {
+    ElevonOnWing e{};
+    e.span_ratio = elevon_span_ratio(in[w.span], {.outer_edge_fraction = in[outer_edge_],
+                                                  .fuselage_clearance_m = in[clearance_]});
+    e.chord_m = chord_ratio * in[w.mac];
+    e.area_ratio = elevon_area_ratio(e.chord_m, e.span_ratio, in[w.span], in[w.area]);
+    e.effectiveness = area_ratio_effectiveness(e.area_ratio);
+    e.lift_derivative_per_rad =
+        elevon_lift_derivative_per_rad(e.effectiveness, e.span_ratio, in[w.lift_slope]);
+    e.delta_cl = elevon_lift_change(e.lift_derivative_per_rad, in[max_deflection_] * kRadPerDeg);
+    return e;
+  }
+
+  static StallWing stall_wing(const Inputs& in, const WingSide& w) {
+    return {.max_lift_coefficient = in[w.cl_max],
+            .zero_lift_drag = in[w.cd0],
+            .aspect_ratio = in[w.aspect_ratio],
+            .oswald_factor = in[w.oswald],
+            .moment_ac = in[w.cm_ac]};
+  }
+
+  static void write(Outputs& out, const WingSide& w, const ElevonOnWing& e, double span_m) {
+    out[w.span_ratio] = e.span_ratio;
+    out[w.area_ratio] = e.area_ratio;
+    out[w.effectiveness] = e.effectiveness;
+    out[w.chord] = e.chord_m;
+    out[w.elevon_span] = e.span_ratio * span_m;
+    out[w.lift_derivative] = e.lift_derivative_per_rad;
+    out[w.delta_cl] = e.delta_cl;
+  }
+
+  void do_compute(const Inputs& in, Outputs& out) const override {
+    for (const WingSide* w : {&front_, &rear_}) {
+      if (!(in[outer_edge_] * in[w->span] > 2.0 * in[clearance_])) {
+        fail(
+            "the fuselage clearance elevon.fuselage_clearance_m leaves no span for the elevon "
+            "inside elevon.outer_edge_fraction of the half span");
+      }
+    }
+    const aero::TandemGeometry geometry{.front = {.area_m2 = in[front_.area],
+                                                  .mac_m = in[front_.mac],
+                                                  .x_ac_m = in[front_.x_ac],
+                                                  .z_ac_m = in[front_.z]},
+                                        .rear = {.area_m2 = in[rear_.area],
+                                                 .mac_m = in[rear_.mac],
+                                                 .x_ac_m = in[rear_.x_ac],
+                                                 .z_ac_m = in[rear_.z]},
+                                        .z_cg_m = in[z_cg_],
+                                        .rear_velocity_ratio = in[velocity_ratio_]};
+    const StallWing front_stall = stall_wing(in, front_);
+    const StallWing rear_stall = stall_wing(in, rear_);
+    const auto stall_cm = [&](double chord_ratio) {
+      return stall_pitch_moment(geometry, in[x_cg_], front_stall, rear_stall,
+                                elevon_on(in, front_, chord_ratio).delta_cl,
+                                elevon_on(in, rear_, chord_ratio).delta_cl);
+    };
+    // The given ratio, or the smallest that meets the requirement: C_m grows with the chord
+    // ratio while tau_e does (S_e/S_i below about 0.7). When even the wing-box limit does not
+    // meet it, the limit, with the constraint violated.
+    double chord_ratio = in[chord_ratio_];
+    if (!fixed_) {
+      chord_ratio = closest_meeting(0.0, chord_ratio, [&](double ratio) {
+                      return stall_cm(ratio) >= in[required_cm_];
+                    }).value_or(chord_ratio);
+    }
+    out[chord_ratio_out_] = chord_ratio;
+    out[stall_cm_] = stall_cm(chord_ratio);
+    write(out, front_, elevon_on(in, front_, chord_ratio), in[front_.span]);
+    write(out, rear_, elevon_on(in, rear_, chord_ratio), in[rear_.span]);
+  }
+
+  bool fixed_ = false;
+  InputId chord_ratio_;  // the given ratio, or the wing-box limit when sizing
+  InputId max_deflection_, outer_edge_, clearance_, required_cm_;
+  InputId velocity_ratio_, x_cg_, z_cg_;
+  WingSide front_{}, rear_{};
+  OutputId chord_ratio_out_, stall_cm_;
+};
+
+}  // namespace
+
+std::unique_ptr<Component> make_elevon_component(const ConfigNode& section) {
+  return std::make_unique<ElevonComponent>(section);
+}
+
+nlohmann::json elevon_example_section() { return nlohmann::json::object(); }
+
+}  // namespace tandem::tail

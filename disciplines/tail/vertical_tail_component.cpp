@@ -1,0 +1,304 @@
+#include <algorithm>
+#include <numbers>
+#include <optional>
+#include <string>
+
+#include "disciplines/tail/components.hpp"
+#include "disciplines/tail/effectiveness.hpp"
+#include "disciplines/tail/vertical_tail.hpp"
+
+namespace tandem::tail {
+
+namespace {
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+class VerticalTailComponent final : public Component {
+ public:
+  explicit VerticalTailComponent(const ConfigNode& section)
+      : Component("vertical_tail",
+                  "vertical tail and rudder: stability (Eq 17-21) and engine-out control "
+                  "(Eq 22-28) sizing with the arm of the sized tail (Eq 11-16)",
+                  "vertical_tail") {
+    class_one_arm_ = section.choice("arm", {"solved", "class_one"}, "solved") == "class_one";
+    arm_chord_ = section.choice("arm_chord", {"mac", "mean_chord"}, "mac") == "mac"
+                     ? ArmChord::mac
+                     : ArmChord::mean_chord;
+    engine_wings_ = static_cast<double>(section.integer("failed_engine_wings", 1, 2, 2));
+    engine_count_ = section.array("failed_engine_y_m", 1).size();
+    declare_shape(section);
+    declare_requirements();
+    declare_coupled();
+    declare_outputs();
+  }
+
+ private:
+  InputId config(std::string quantity, std::string unit, std::string description, Bounds bounds,
+                 std::optional<double> fallback, std::size_t size = 1) {
+    return add_input({.name = "tail." + quantity,
+                      .unit = std::move(unit),
+                      .description = std::move(description),
+                      .size = size,
+                      .bounds = bounds,
+                      .config_key = quantity,
+                      .default_value = fallback});
+  }
+
+  void declare_shape(const ConfigNode& section) {
+    volume_coefficient_ =
+        config("volume_coefficient", "-", "class-I vertical tail volume coefficient (Eq 11)",
+               positive(), 0.04);
+    aspect_ratio_ = config("aspect_ratio", "-", "AR_v = b_v^2 / S_v of the tail (a half wing)",
+                           positive(), 1.4);
+    taper_ = config("taper", "-", "tail taper ratio c_t / c_r",
+                    {.lower = 0.0, .upper = 1.0, .lower_open = true}, 0.4);
+    sweep_te_ = config("sweep_trailing_edge_deg", "deg", "tail trailing-edge sweep",
+                       open(-90.0, 90.0), 25.0);
+    if (section.has("sweep_conversion_taper")) {
+      sweep_conversion_taper_ =
+          config("sweep_conversion_taper", "-",
+                 "taper used to convert the trailing-edge sweep instead of the tail's own (the "
+                 "design code's 0.45, reference section 4 item 7)",
+                 {.lower = 0.0, .upper = 1.0, .lower_open = true}, std::nullopt);
+    }
+    airfoil_slope_ = config("airfoil_lift_slope_per_rad", "1/rad",
+                            "tail aerofoil lift slope in Eq 10 (2 pi, reference section 4 item 4)",
+                            positive(), 2.0 * std::numbers::pi);
+    efficiency_ = config("lift_slope_efficiency", "-", "aerofoil efficiency eta of Eq 10",
+                         {.lower = 0.0, .upper = 1.0, .lower_open = true}, 0.95);
+    mass_per_area_ = config("mass_per_area_kg_m2", "kg/m2",
+                            "tail mass per m2 of tail area (Raymer Table 15.2: 5.5 lb/ft2)",
+                            non_negative(), 26.85);
+  }
+
+  void declare_requirements() {
+    sidewash_ = config("sidewash_gradient", "-", "sidewash gradient d(sigma)/d(beta) of Eq 20",
+                       {.upper = 1.0, .upper_open = true}, 0.0);
+    velocity_ratio_ = config("velocity_ratio", "-", "V_v / V at the tail (Eq 20)", positive(), 1.0);
+    target_ =
+        config("cn_beta_target_per_rad", "1/rad", "required C_n_beta (Eq 21)", positive(), 0.0571);
+    rudder_span_ratio_ = config("rudder_span_ratio", "-", "b_r / b_v (Table 2)",
+                                {.lower = 0.0, .upper = 1.0, .lower_open = true}, 1.0);
+    rudder_chord_ratio_ =
+        config("rudder_chord_ratio", "-", "c_r / c_v (Table 2)", open_unit_interval(), 0.24);
+    rudder_deflection_ = config("max_rudder_deflection_deg", "deg",
+                                "maximum rudder deflection (Table 2)", open(0.0, 90.0), 25.0);
+    engine_y_ = config("failed_engine_y_m", "m",
+                       "lateral arms y_i of the engines of one side (Eq 23), one wing", positive(),
+                       std::nullopt, engine_count_);
+    engine_thrust_ =
+        config("failed_engine_thrust_n", "N", "thrust T of each engine of the working side (Eq 23)",
+               positive(), std::nullopt);
+    drag_factor_ = config("engine_drag_moment_factor", "-",
+                          "N_D / N_E of the failed engines (Eq 24)", non_negative(), 0.25);
+  }
+
+  void declare_coupled() {
+    const auto coupled = [&](std::string name, std::string unit, std::string description,
+                             Bounds bounds) {
+      return add_input({.name = std::move(name),
+                        .unit = std::move(unit),
+                        .description = std::move(description),
+                        .bounds = bounds});
+    };
+    front_area_ = coupled("wing.front_area_m2", "m2", "front wing area", positive());
+    rear_area_ = coupled("wing.rear_area_m2", "m2", "rear wing area", positive());
+    front_span_ = coupled("wing.front_span_m", "m", "front wing span", positive());
+    rear_span_ = coupled("wing.rear_span_m", "m", "rear wing span", positive());
+    front_cl_ = coupled("wing.front_cruise_cl", "-", "front wing cruise lift coefficient (Eq 17)",
+                        any_value());
+    rear_cl_ = coupled("wing.rear_cruise_cl", "-", "rear wing cruise lift coefficient (Eq 17)",
+                       any_value());
+    fuselage_length_ = coupled("fuselage.length_m", "m", "fuselage length", positive());
+    fuselage_width_ =
+        coupled("fuselage.width_m", "m", "fuselage maximum width (Eq 19)", positive());
+    fuselage_height_ = add_input({.name = "fuselage.height_m",
+                                  .unit = "m",
+                                  .description = "fuselage height: the tail root sits on top",
+                                  .bounds = positive(),
+                                  .config_key = "fuselage_height_m"});
+    mach_ = coupled("flight.mach", "-", "cruise Mach number (Eq 10)",
+                    {.lower = 0.0, .upper = 1.0, .upper_open = true});
+    density_ = coupled("flight.density_kg_m3", "kg/m3", "air density (Eq 28)", positive());
+    vmc_ = coupled("flight.min_control_speed_m_s", "m/s",
+                   "minimum control speed V_MC (1.2 V_stall, Table 2)", positive());
+    x_cg_ = coupled("cg.x_aft_m", "m", "aft CG: the shortest tail arm", any_value());
+  }
+
+  void declare_outputs() {
+    const auto out = [&](std::string quantity, std::string unit, std::string description,
+                         bool key = false) {
+      return add_output({.name = "tail." + quantity,
+                         .unit = std::move(unit),
+                         .description = std::move(description),
+                         .key = key});
+    };
+    area_ = out("vertical_area_m2", "m2", "vertical tail area S_v: the larger requirement", true);
+    stability_area_ = out("stability_area_m2", "m2",
+                          "area the C_n_beta target needs, with the arm of that tail (Eq 21)");
+    control_area_ = out("control_area_m2", "m2",
+                        "area the engine-out yaw trim at V_MC needs, with its arm (Eq 28)");
+    sizing_ =
+        out("sizing_requirement", "-",
+            "requirement that sizes the tail: 0 stability (Eq 21), 1 engine-out (Eq 28)", true);
+    class_one_area_ = out("class_one_area_m2", "m2", "class-I estimate with x_v = l_fus (Eq 11)");
+    span_ = out("span_m", "m", "tail span (height) b_v", true);
+    root_chord_ = out("root_chord_m", "m", "tail root chord (Eq 13)", true);
+    tip_chord_ = out("tip_chord_m", "m", "tail tip chord", true);
+    mac_ = out("mac_m", "m", "tail mean aerodynamic chord (Eq 12)");
+    z_mac_ = out("z_mac_m", "m",
+                 "z of the tail's MAC: fuselage height + b_v/3 (1+2l)/(1+l) (erratum 12)");
+    sweep_le_ = out("sweep_leading_edge_rad", "rad", "tail leading-edge sweep");
+    arm_ = out("arm_m", "m", "tail arm l_v the sizing used (Eq 14 with erratum 11)", true);
+    x_ac_ = out("x_ac_m", "m", "x of the sized tail's aerodynamic centre (Eq 14)");
+    lift_slope_ = out("lift_slope_per_rad", "1/rad", "tail lift slope CL_alpha_v (Eq 10)");
+    rudder_span_ = out("rudder_span_m", "m", "rudder span b_r");
+    rudder_chord_ = out("rudder_chord_m", "m", "rudder mean chord (c_r/c_v) MAC_v");
+    rudder_tau_ = out("rudder_effectiveness", "-", "rudder effectiveness tau_r (Eq 27)");
+    cn_delta_r_ = out("cn_delta_r_per_rad", "1/rad", "C_n_delta_r of the sized tail (Eq 26)");
+    mass_ = out("mass_kg", "kg", "vertical tail mass (area times mass per area)");
+    cn_beta_ = out("cn_beta_per_rad", "1/rad", "C_n_beta with the sized tail (Eq 17-20)", true);
+    cn_wings_ = out("cn_beta_wings_per_rad", "1/rad", "C_n_beta of both wings (Eq 17)");
+    cn_fuselage_ = out("cn_beta_fuselage_per_rad", "1/rad", "C_n_beta of the fuselage (Eq 18)");
+    cn_tail_ = out("cn_beta_tail_per_rad", "1/rad", "C_n_beta of the sized tail (Eq 20)");
+    oei_moment_ = out("oei_yaw_moment_n_m", "N m",
+                      "yaw moment N_a = N_E + N_D with one side's engines out (Eq 22-24)");
+    rudder_moment_ = out("rudder_yaw_moment_n_m", "N m",
+                         "yaw moment the rudder holds at full deflection and V_MC (Eq 25-28)");
+    add_constraint({.name = "tail.cn_beta_target",
+                    .variable = "tail.cn_beta_per_rad",
+                    .description = "directional stability reaches the C_n_beta target (Eq 21)",
+                    .lower = limit("tail.cn_beta_target_per_rad")});
+    add_constraint({.name = "tail.oei_yaw_trim",
+                    .variable = "tail.rudder_yaw_moment_n_m",
+                    .description = "the rudder trims the yaw of one side's engines out at V_MC "
+                                   "(Eq 28)",
+                    .lower = limit("tail.oei_yaw_moment_n_m")});
+  }
+
+  void do_compute(const Inputs& in, Outputs& out) const override {
+    const double fuselage_length_m = in[fuselage_length_];
+    const double x_cg_m = in[x_cg_];
+    if (!(x_cg_m < fuselage_length_m)) {
+      fail("the aft CG (cg.x_aft_m) lies behind the fuselage end, so the tail has no arm");
+    }
+    const LateralReference reference{.area_m2 = in[front_area_] + in[rear_area_],
+                                     .span_m = std::max(in[front_span_], in[rear_span_])};
+    const VerticalTailShape shape{.aspect_ratio = in[aspect_ratio_],
+                                  .taper = in[taper_],
+                                  .sweep_trailing_edge_rad = in[sweep_te_] * kRadPerDeg,
+                                  .sweep_conversion_taper = sweep_conversion_taper_
+                                                                ? in[*sweep_conversion_taper_]
+                                                                : in[taper_]};
+    const double lift_slope =
+        vertical_tail_lift_slope_per_rad(shape, in[airfoil_slope_], in[mach_], in[efficiency_]);
+
+    // Stability, Eq 17-21.
+    const double cn_wings =
+        wing_yaw_stiffness_per_rad(in[front_cl_], in[front_area_], in[front_span_], reference) +
+        wing_yaw_stiffness_per_rad(in[rear_cl_], in[rear_area_], in[rear_span_], reference);
+    const double cn_fuselage = fuselage_yaw_stiffness_per_rad(
+        fuselage_effective_volume_m3(fuselage_length_m, in[fuselage_width_]), reference);
+    const double cn_per_volume = tail_yaw_stiffness_per_volume(
+        lift_slope, {.sidewash_gradient = in[sidewash_], .velocity_ratio = in[velocity_ratio_]},
+        reference);
+    const double stability_volume =
+        stability_tail_volume_m3(in[target_], cn_wings + cn_fuselage, cn_per_volume);
+
+    // Engine-out controllability at V_MC, Eq 22-28.
+    const RudderDesign rudder{.span_ratio = in[rudder_span_ratio_],
+                              .chord_ratio = in[rudder_chord_ratio_],
+                              .max_deflection_rad = in[rudder_deflection_] * kRadPerDeg};
+    const double vmc_m_s = in[vmc_];
+    const double tau_r = rudder_effectiveness(rudder.chord_ratio);
+    const double oei_moment = asymmetric_yaw_moment_n_m(
+        engine_out_yaw_moment_n_m(in.vector(engine_y_), in[engine_thrust_], engine_wings_),
+        in[drag_factor_]);
+    const double moment_per_volume = rudder_yaw_moment_per_volume(
+        0.5 * in[density_] * vmc_m_s * vmc_m_s, lift_slope, tau_r, rudder);
+    const double control_volume = oei_moment / moment_per_volume;
+
+    // Eq 11 with x_v = l_fus, then the arm of either that class-I tail (Eq 14, the paper's one
+    // refinement) or of the tail each requirement sizes (solved).
+    const double class_one_area =
+        class_one_area_m2(in[volume_coefficient_], reference, fuselage_length_m - x_cg_m);
+    SizedTail stability, control;
+    if (class_one_arm_) {
+      const double arm_m =
+          vertical_tail_geometry(class_one_area, shape, fuselage_length_m, arm_chord_).x_ac_m -
+          x_cg_m;
+      if (!(arm_m > 0.0)) fail("the class-I tail's aerodynamic centre lies ahead of the aft CG");
+      stability = area_at_fixed_arm(stability_volume, arm_m);
+      control = area_at_fixed_arm(control_volume, arm_m);
+    } else {
+      const TailPlacement placement{.shape = shape,
+                                    .fuselage_length_m = fuselage_length_m,
+                                    .x_cg_m = x_cg_m,
+                                    .arm_chord = arm_chord_};
+      stability = area_with_own_arm(stability_volume, placement);
+      control = area_with_own_arm(control_volume, placement);
+    }
+    const bool control_sizes = control.area_m2 >= stability.area_m2;
+    const SizedTail& sized = control_sizes ? control : stability;
+    const VerticalTailGeometry tail =
+        vertical_tail_geometry(sized.area_m2, shape, fuselage_length_m, arm_chord_);
+
+    out[area_] = sized.area_m2;
+    out[stability_area_] = stability.area_m2;
+    out[control_area_] = control.area_m2;
+    out[sizing_] = control_sizes ? 1.0 : 0.0;
+    out[class_one_area_] = class_one_area;
+    out[span_] = tail.span_m;
+    out[root_chord_] = tail.root_chord_m;
+    out[tip_chord_] = tail.tip_chord_m;
+    out[mac_] = tail.mac_m;
+    out[z_mac_] = in[fuselage_height_] + tail.y_mac_m;
+    out[sweep_le_] = tail.sweep_leading_edge_rad;
+    out[arm_] = sized.arm_m;
+    out[x_ac_] = tail.x_ac_m;
+    out[lift_slope_] = lift_slope;
+    out[rudder_span_] = rudder.span_ratio * tail.span_m;
+    out[rudder_chord_] = rudder.chord_ratio * tail.mac_m;
+    out[rudder_tau_] = tau_r;
+    out[cn_delta_r_] = rudder_control_derivative_per_rad(lift_slope, sized.volume_m3, tau_r,
+                                                         rudder.span_ratio, reference);
+    out[mass_] = in[mass_per_area_] * sized.area_m2;
+    out[cn_wings_] = cn_wings;
+    out[cn_fuselage_] = cn_fuselage;
+    out[cn_tail_] = cn_per_volume * sized.volume_m3;
+    // The totals, written as the requirement plus the tail's surplus volume over it: the same
+    // sums (Eq 17-20 and Eq 25-26), but exactly at the requirement, not a rounding error below
+    // it, for the requirement that sizes the tail (whose volume meets it by construction).
+    out[cn_beta_] = in[target_] + (sized.volume_m3 - stability_volume) * cn_per_volume;
+    out[oei_moment_] = oei_moment;
+    out[rudder_moment_] = oei_moment + (sized.volume_m3 - control_volume) * moment_per_volume;
+  }
+
+  bool class_one_arm_ = false;
+  ArmChord arm_chord_ = ArmChord::mac;
+  double engine_wings_ = 2.0;
+  std::size_t engine_count_ = 0;
+  InputId volume_coefficient_, aspect_ratio_, taper_, sweep_te_, airfoil_slope_, efficiency_;
+  std::optional<InputId> sweep_conversion_taper_;
+  InputId mass_per_area_, sidewash_, velocity_ratio_, target_, rudder_span_ratio_;
+  InputId rudder_chord_ratio_, rudder_deflection_, engine_y_, engine_thrust_;
+  InputId drag_factor_, front_area_, rear_area_, front_span_, rear_span_, front_cl_, rear_cl_;
+  InputId fuselage_length_, fuselage_width_, fuselage_height_, mach_, density_, vmc_, x_cg_;
+  OutputId area_, stability_area_, control_area_, sizing_, class_one_area_, span_, root_chord_;
+  OutputId tip_chord_, mac_, z_mac_, sweep_le_, arm_, x_ac_, lift_slope_, rudder_span_;
+  OutputId rudder_chord_, rudder_tau_, cn_delta_r_, mass_, cn_beta_, cn_wings_, cn_fuselage_;
+  OutputId cn_tail_, oei_moment_, rudder_moment_;
+};
+
+}  // namespace
+
+std::unique_ptr<Component> make_vertical_tail_component(const ConfigNode& section) {
+  return std::make_unique<VerticalTailComponent>(section);
+}
+
+nlohmann::json vertical_tail_example_section() {
+  return {{"failed_engine_y_m", {4.1046485, 2.7987885, 1.4929285}},
+          {"failed_engine_thrust_n", 153.634}};
+}
+
+}  // namespace tandem::tail

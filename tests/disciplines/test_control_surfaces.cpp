@@ -1,0 +1,402 @@
+// Elevon (paper III.C.2, Eq 29-31 with Eq 37 and Eq 1) and aileron (III.C.3, Eq 32-38) sizing: the
+// Eq 37 fit at its published points, hand-computed strip theory, the Wigeon's published elevon and
+// aileron (reference section 1), the Fig 12 trend, unreachable requirements, bad input and
+// `tandem eval`.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "core/problem.hpp"
+#include "disciplines/aero/drag.hpp"
+#include "disciplines/aero/pitching_moment.hpp"
+#include "disciplines/tail/aileron.hpp"
+#include "disciplines/tail/components.hpp"
+#include "disciplines/tail/effectiveness.hpp"
+#include "disciplines/tail/elevon.hpp"
+#include "tests/support/run_cli.hpp"
+
+using namespace tandem;
+using namespace tandem::tail;
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// Wigeon wing, reference section 1 (both wings identical).
+constexpr double kArea = 9.910671;
+constexpr double kSpan = 8.209297;
+constexpr double kMac = 1.265148;
+constexpr double kRootChord = 1.665172;
+constexpr double kLiftSlope = 4.416021;
+const RollWing kWing{.area_m2 = kArea,
+                     .span_m = kSpan,
+                     .root_chord_m = kRootChord,
+                     .taper = 0.45,
+                     .lift_slope_per_rad = kLiftSlope,
+                     .airfoil_lift_slope_per_rad = 6.028232,
+                     .airfoil_zero_lift_drag = 0.00347};
+const StallWing kFrontStall{.max_lift_coefficient = 1.90449,
+                            .zero_lift_drag = 0.0085589,
+                            .aspect_ratio = 6.8,
+                            .oswald_factor = 0.65,
+                            .moment_ac = -0.002867};
+const StallWing kRearStall{.max_lift_coefficient = 1.25697,
+                           .zero_lift_drag = 0.0085589,
+                           .aspect_ratio = 6.8,
+                           .oswald_factor = 0.65,
+                           .moment_ac = -0.002867};
+const aero::TandemGeometry kGeometry{
+    .front = {.area_m2 = kArea, .mac_m = kMac, .x_ac_m = 0.5, .z_ac_m = 0.3},
+    .rear = {.area_m2 = kArea, .mac_m = kMac, .x_ac_m = 6.1, .z_ac_m = 1.705},
+    .z_cg_m = 0.70,
+    .rear_velocity_ratio = 1.0};
+
+const std::string kElevonPath = testing::source_path("configs/eval/elevon.json");
+const std::string kAileronPath = testing::source_path("configs/eval/aileron.json");
+
+nlohmann::json example(const std::string& path,
+                       const nlohmann::json& changes = nlohmann::json::object()) {
+  nlohmann::json json = nlohmann::json::parse(testing::read_file(path));
+  json.merge_patch(changes);
+  return json;
+}
+
+struct Evaluated {
+  Problem problem;
+  std::vector<double> values;
+  [[nodiscard]] double operator[](const std::string& name) const {
+    return values[problem.model->variable(name).start];
+  }
+  [[nodiscard]] bool holds(const std::string& constraint) const {
+    for (const auto& c : problem.model->evaluate_constraints(values)) {
+      if (c.name == constraint) return c.holds;
+    }
+    FAIL("no constraint " << constraint);
+    return false;
+  }
+};
+
+Evaluated evaluate(const DisciplineEntry& entry, const nlohmann::json& section) {
+  Evaluated e{assemble_single(entry, ConfigDocument::from_json(section, "test")), {}};
+  e.values = e.problem.start;
+  e.problem.model->run(e.values);
+  return e;
+}
+
+const DisciplineEntry kElevon{.name = "elevon", .description = "", .make = make_elevon_component};
+const DisciplineEntry kAileron{
+    .name = "aileron", .description = "", .make = make_aileron_component};
+
+Evaluated elevon(const nlohmann::json& changes = nlohmann::json::object()) {
+  return evaluate(kElevon, example(kElevonPath, changes));
+}
+Evaluated aileron(const nlohmann::json& changes = nlohmann::json::object()) {
+  return evaluate(kAileron, example(kAileronPath, changes));
+}
+
+std::string input_error(const DisciplineEntry& entry, const nlohmann::json& section) {
+  try {
+    (void)evaluate(entry, section);
+  } catch (const InputError& error) {
+    return error.path() + ": " + error.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST_CASE("Eq 37 effectiveness at its published points", "[tail][elevon][aileron]") {
+  // Reference section 1, printed to 6 digits.
+  CHECK(area_ratio_effectiveness(0.227407) == Approx(0.449666).epsilon(2e-6));
+  CHECK(area_ratio_effectiveness(0.115423) == Approx(0.292175).epsilon(2e-6));
+  CHECK(area_ratio_effectiveness(0.0) == 0.004942);
+  CHECK(area_ratio_effectiveness(1.0) == Approx(-6.624 + 12.07 - 8.292 + 3.295 + 0.004942));
+  for (double x = 0.0; x < 0.6; x += 0.05) {
+    CHECK(area_ratio_effectiveness(x + 0.05) > area_ratio_effectiveness(x));
+  }
+}
+
+TEST_CASE("Elevon planform and Eq 30-31", "[tail][elevon]") {
+  const ElevonLayout layout{.outer_edge_fraction = 0.99, .fuselage_clearance_m = 0.5};
+  const double span_ratio = elevon_span_ratio(kSpan, layout);
+  CHECK(span_ratio == Approx((0.99 * kSpan - 1.0) / kSpan).epsilon(1e-15));
+  CHECK(span_ratio == Approx(0.868).epsilon(5e-4));  // paper III.C.2, 3 digits
+  // Reference section 1: 0.25 x 0.868 x 1.265148 x 8.209297 / 9.910671 = 0.227407.
+  CHECK(elevon_area_ratio(0.25 * kMac, 0.868, kSpan, kArea) == Approx(0.227407).epsilon(2e-6));
+  const double derivative = elevon_lift_derivative_per_rad(0.449666, 0.868, kLiftSlope);
+  CHECK(derivative == Approx(0.449666 * 0.868 * kLiftSlope).epsilon(1e-15));
+  CHECK(elevon_lift_change(derivative, 10.0 * kDeg) ==
+        Approx(derivative * 10.0 * kDeg).epsilon(1e-15));
+}
+
+TEST_CASE("Eq 1 at stall with full elevon", "[tail][elevon]") {
+  // By hand, Eq 1 without thrust on S = 2 S_i, c = MAC: front at CL_max + dCL, rear at
+  // CL_max - dCL, drag of the polar at those C_L.
+  const double dcl = 0.3;
+  const double x_cg = 2.5;
+  const double cl_f = 1.90449 + dcl, cl_r = 1.25697 - dcl;
+  const double k = 1.0 / (std::numbers::pi * 6.8 * 0.65);
+  const double cd_f = 0.0085589 + cl_f * cl_f * k, cd_r = 0.0085589 + cl_r * cl_r * k;
+  const double s = 0.5 / kMac;  // S_i / (S c)
+  const double by_hand = -0.002867 * 0.5 - cd_f * 0.40 * s + cl_f * (x_cg - 0.5) * s +
+                         cd_r * 1.005 * s - cl_r * (6.1 - x_cg) * s - 0.002867 * 0.5;
+  CHECK(stall_pitch_moment(kGeometry, x_cg, kFrontStall, kRearStall, dcl, dcl) ==
+        Approx(by_hand).epsilon(1e-12));
+  // It vanishes at the wing placement's Eq 4 limit: the loop through wing.cg_limit_fwd_x_m closes.
+  const auto coefficients = [&](const StallWing& w, double cl) {
+    return aero::WingCoefficients{
+        .lift = cl,
+        .drag = aero::wing_drag_coefficient(w.zero_lift_drag, cl, w.aspect_ratio, w.oswald_factor),
+        .moment_ac = w.moment_ac};
+  };
+  const double x_limit = aero::controllability_limit_x_m(kGeometry, coefficients(kFrontStall, cl_f),
+                                                         coefficients(kRearStall, cl_r));
+  CHECK(stall_pitch_moment(kGeometry, x_limit, kFrontStall, kRearStall, dcl, dcl) ==
+        Approx(0.0).margin(1e-12));
+  // Reference section 1: the limit is about 2.22 m with the Wigeon's full elevons (dCL = 0.30).
+  CHECK(x_limit == Approx(2.22).epsilon(5e-3));
+  // Further aft, more nose-up moment.
+  CHECK(stall_pitch_moment(kGeometry, 2.6, kFrontStall, kRearStall, dcl, dcl) >
+        stall_pitch_moment(kGeometry, 2.5, kFrontStall, kRearStall, dcl, dcl));
+}
+
+TEST_CASE("Wigeon elevon: c_e/c = 0.25 (paper III.C.2, reference section 1)",
+          "[tail][elevon][wigeon]") {
+  const Evaluated e = elevon();
+  CHECK(e["elevon.chord_ratio"] == 0.25);
+  CHECK(e["elevon.front_span_ratio"] == Approx(0.868).epsilon(5e-4));  // 3 digits printed
+  // The design code rounds b_e/b to 0.868 (0.227407, 0.449666); from the 0.5 m clearance exactly
+  // b_e/b = 0.868187, so S_e/S_i and tau_e differ from the published 4 digits by 2e-4 and 1e-4.
+  CHECK(e["elevon.front_area_ratio"] == Approx(0.2274).epsilon(3e-4));
+  CHECK(e["elevon.front_area_ratio"] == Approx(0.227407 * 0.8681869 / 0.868).epsilon(1e-6));
+  CHECK(e["elevon.front_effectiveness"] == Approx(0.4497).epsilon(1e-4));
+  CHECK(e["elevon.front_chord_m"] == Approx(0.25 * kMac).epsilon(1e-15));
+  CHECK(e["elevon.front_span_m"] == Approx(0.99 * kSpan - 1.0).epsilon(1e-14));
+  CHECK(e["elevon.front_delta_cl"] ==
+        Approx(e["elevon.front_effectiveness"] * e["elevon.front_span_ratio"] * kLiftSlope * 10.0 *
+               kDeg)
+            .epsilon(1e-14));
+  CHECK(e["elevon.front_delta_cl"] == Approx(0.3009).epsilon(1e-3));
+  CHECK(e["elevon.rear_delta_cl"] == e["elevon.front_delta_cl"]);  // identical wings
+  CHECK(e["elevon.stall_cm"] > 0.0);
+  CHECK(e.holds("elevon.pitch_up_at_stall"));
+}
+
+TEST_CASE("Elevon sized to the smallest chord ratio", "[tail][elevon]") {
+  const nlohmann::json smallest = {{"sizing", "smallest_chord_ratio"}, {"chord_ratio", nullptr}};
+  const Evaluated e = elevon(smallest);
+  const double ratio = e["elevon.chord_ratio"];
+  CHECK(ratio > 0.0);
+  CHECK(ratio < 0.25);
+  CHECK(e["elevon.stall_cm"] >= 0.0);  // exactly, at the trim limit
+  CHECK(e["elevon.stall_cm"] == Approx(0.0).margin(1e-12));
+  CHECK(e.holds("elevon.pitch_up_at_stall"));
+  // The next smaller ratio cannot pitch up.
+  const auto stall_cm_at = [&](double chord_ratio) {
+    return elevon({{"chord_ratio", chord_ratio}})["elevon.stall_cm"];
+  };
+  CHECK(stall_cm_at(std::nextafter(ratio, 0.0)) < 0.0);
+  // A C_m margin needs more elevon.
+  nlohmann::json margin = smallest;
+  margin["required_stall_cm"] = 0.1;
+  const Evaluated m = elevon(margin);
+  CHECK(m["elevon.chord_ratio"] > ratio);
+  CHECK(m["elevon.stall_cm"] >= 0.1);
+  // A forward CG no elevon within the wing box can reach: the limit, with the constraint violated.
+  nlohmann::json far_forward = smallest;
+  far_forward["coupled"] = {{"cg.x_fwd_m", 1.8}};
+  const Evaluated f = elevon(far_forward);
+  CHECK(f["elevon.chord_ratio"] == 0.25);
+  CHECK(f["elevon.stall_cm"] < 0.0);
+  CHECK_FALSE(f.holds("elevon.pitch_up_at_stall"));
+  // A forward CG aft enough needs no elevon at all.
+  nlohmann::json aft = smallest;
+  aft["coupled"] = {{"cg.x_fwd_m", 2.9}};
+  CHECK(elevon(aft)["elevon.chord_ratio"] == 0.0);
+}
+
+TEST_CASE("More elevon chord, more lift change and more nose-up moment", "[tail][elevon]") {
+  double previous_dcl = 0.0, previous_cm = -INFINITY;
+  for (const double ratio : {0.05, 0.1, 0.15, 0.2, 0.25, 0.3}) {
+    const Evaluated e = elevon({{"chord_ratio", ratio}});
+    CHECK(e["elevon.front_delta_cl"] > previous_dcl);
+    CHECK(e["elevon.stall_cm"] > previous_cm);
+    previous_dcl = e["elevon.front_delta_cl"];
+    previous_cm = e["elevon.stall_cm"];
+  }
+}
+
+TEST_CASE("Bad elevon input names the key", "[tail][elevon][input]") {
+  using Catch::Contains;
+  CHECK_THAT(input_error(kElevon, example(kElevonPath, {{"chord_ratio", 1.0}})),
+             Contains("/chord_ratio") && Contains("(0, 1)"));
+  CHECK_THAT(input_error(kElevon, example(kElevonPath, {{"max_deflection_deg", 0.0}})),
+             Contains("/max_deflection_deg") && Contains("(0, 90)"));
+  CHECK_THAT(input_error(kElevon, example(kElevonPath, {{"max_deflection_deg", 120.0}})),
+             Contains("/max_deflection_deg"));
+  CHECK_THAT(input_error(kElevon, example(kElevonPath, {{"outer_edge_fraction", 1.2}})),
+             Contains("/outer_edge_fraction"));
+  CHECK_THAT(input_error(kElevon, example(kElevonPath, {{"sizing", "largest"}})),
+             Contains("/sizing") && Contains("smallest_chord_ratio"));
+  CHECK_THAT(input_error(kElevon, example(kElevonPath, {{"chord_ratio", nullptr}})),
+             Contains("/chord_ratio"));
+  // max_chord_ratio belongs to the sizing, not to a fixed ratio: an unknown key there.
+  CHECK_THAT(input_error(kElevon, example(kElevonPath, {{"max_chord_ratio", 0.3}})),
+             Contains("max_chord_ratio"));
+  CHECK_THAT(input_error(kElevon, example(kElevonPath, {{"coupled", {{"cg.z_m", nullptr}}}})),
+             Contains("/coupled/cg.z_m"));
+  CHECK_THROWS_AS(elevon({{"fuselage_clearance_m", 5.0}}), AnalysisError);
+}
+
+TEST_CASE("Eq 34-36 strip theory for the Wigeon", "[tail][aileron]") {
+  // Eq 35 by hand: -(6.028232 + 0.00347) c_r b (1 + 3 x 0.45) / (24 S) = -0.8146 (reference
+  // section 4 item 3).
+  const double damping = wing_roll_damping(kWing);
+  CHECK(damping ==
+        Approx(-(6.028232 + 0.00347) * kRootChord * kSpan * 2.35 / (24.0 * kArea)).epsilon(1e-14));
+  CHECK(damping == Approx(-0.8146).epsilon(1e-4));
+  // Eq 36 with equal wings: each counts half.
+  CHECK(tandem_roll_coefficient(damping, kWing, damping, kWing, 1.0) ==
+        Approx(damping).epsilon(1e-15));
+  CHECK(tandem_roll_coefficient(1.0, kWing, 0.0, kWing, 1.0) == Approx(0.5).epsilon(1e-15));
+  CHECK(tandem_roll_coefficient(0.0, kWing, 1.0, kWing, 0.9) == Approx(0.5 * 0.81).epsilon(1e-15));
+  // The design code's front wing counts its exposed span: -0.7462 as in Table 5.
+  const double exposed = 1.0 - 1.38 / kSpan;
+  const double aircraft_damping =
+      tandem_roll_coefficient(exposed * damping, kWing, damping, kWing, 1.0);
+  CHECK(aircraft_damping == Approx(-0.7462).epsilon(1e-4));
+  // Eq 34 by hand at the published aileron: b1 = 0.470294 b/2, b2 = 0.99 b/2, tau_a = 0.292175.
+  const double b1 = 0.470294 * kSpan / 2.0, b2 = 0.99 * kSpan / 2.0;
+  const auto integral = [&](double y) {
+    return y * y / 2.0 + 2.0 / 3.0 * (0.45 - 1.0) / kSpan * y * y * y;
+  };
+  const double derivative = wing_aileron_derivative_per_rad(kWing, 0.292175, b1, b2);
+  CHECK(derivative == Approx(-kLiftSlope * 0.292175 * kRootChord / (kArea * kSpan) *
+                             (integral(b2) - integral(b1)))
+                          .epsilon(1e-14));
+  CHECK(derivative == Approx(-0.09817).epsilon(1e-4));  // reference section 1
+  // Eq 33 at V_MC = 48 m/s, 30 deg: the published aileron meets 60 deg in 1.3 s (reference
+  // section 1: exactly, to the digits printed).
+  const double rate =
+      steady_roll_rate_rad_s(48.0, kSpan, derivative, aircraft_damping, 30.0 * kDeg);
+  CHECK(rate ==
+        Approx(2.0 * 48.0 / kSpan * derivative / aircraft_damping * 30.0 * kDeg).epsilon(1e-14));
+  CHECK(required_roll_rate_rad_s(60.0 * kDeg, 1.3) == Approx(std::numbers::pi / 3.0 / 1.3));
+  CHECK(rate == Approx(required_roll_rate_rad_s(60.0 * kDeg, 1.3)).epsilon(1e-4));
+  // Eq 38 for a constant chord, and a tapered one.
+  CHECK(aileron_area_ratio(0.3, 0.3, 1.0, 3.0, 10.0) == Approx(0.3 * 2.0 * 2.0 / 10.0));
+  CHECK(aileron_area_ratio(0.4, 0.2, 1.0, 3.0, 10.0) == Approx(0.3 * 2.0 * 2.0 / 10.0));
+}
+
+TEST_CASE("Wigeon aileron: published S_a/S_i, inner edge from Eq 33 (reference section 1)",
+          "[tail][aileron][wigeon]") {
+  const Evaluated e = aileron();
+  CHECK(e["aileron.area_ratio"] == 0.115423);
+  // Published b1 = 0.470294 b/2 rolls 4e-5 faster than required: ours meets it exactly.
+  CHECK(e["aileron.inner_edge_fraction"] == Approx(0.470294).epsilon(1e-4));
+  CHECK(e["aileron.inner_edge_fraction"] == Approx(0.4703).epsilon(1e-4));  // paper III.C.3
+  CHECK(e["aileron.effectiveness"] == Approx(0.292175).epsilon(2e-6));
+  CHECK(e["aileron.effectiveness"] == Approx(0.2922).epsilon(1e-4));
+  CHECK(e["aileron.cl_delta_a_per_rad"] == Approx(-0.09817).epsilon(1e-4));
+  CHECK(e["aileron.roll_damping_cl_p"] == Approx(-0.7462).epsilon(1e-4));
+  CHECK(e["aileron.roll_rate_rad_s"] >= e["aileron.required_roll_rate_rad_s"]);
+  CHECK(e["aileron.roll_rate_rad_s"] == Approx(std::numbers::pi / 3.0 / 1.3).epsilon(1e-12));
+  CHECK(e["aileron.outer_edge_fraction"] == 0.99);
+  CHECK(e["aileron.front_inner_edge_y_m"] ==
+        Approx(e["aileron.inner_edge_fraction"] * kSpan / 2.0).epsilon(1e-15));
+  CHECK(e["aileron.front_span_m"] ==
+        Approx((0.99 - e["aileron.inner_edge_fraction"]) * kSpan / 2.0).epsilon(1e-14));
+  // Eq 38: the elevon strip (chord 0.25 MAC) between b1 and b2 offers 0.136 > 0.1154.
+  CHECK(e["aileron.max_area_ratio_in_elevon"] ==
+        Approx(2.0 * 0.316287 * e["aileron.front_span_m"] / kArea).epsilon(1e-14));
+  CHECK(e.holds("aileron.roll_rate"));
+  CHECK(e.holds("aileron.inside_elevon"));
+}
+
+TEST_CASE("Aileron at the intersection of Eq 38 and Eq 33 (paper Fig 12)", "[tail][aileron]") {
+  const Evaluated e = aileron({{"sizing", "intersection"}, {"area_ratio", nullptr}});
+  CHECK(e["aileron.area_ratio"] == e["aileron.max_area_ratio_in_elevon"]);
+  CHECK(e["aileron.roll_rate_rad_s"] >= e["aileron.required_roll_rate_rad_s"]);
+  CHECK(e["aileron.roll_rate_rad_s"] == Approx(std::numbers::pi / 3.0 / 1.3).epsilon(1e-12));
+  // Ours, with the aileron the whole elevon chord (0.25 MAC) between b1 and b2: S_a/S_i = 0.1262
+  // at b1 = 0.5083 b/2. The paper's 0.115 at 0.4703 lies on the Eq 33 curve but not on this Eq 38
+  // line (reference section 1: how the design code's Eq 38 gives 0.1154 is not clear).
+  CHECK(e["aileron.area_ratio"] == Approx(0.126213).epsilon(1e-5));
+  CHECK(e["aileron.inner_edge_fraction"] == Approx(0.508250).epsilon(1e-5));
+  CHECK(e["aileron.cl_delta_a_per_rad"] == Approx(-0.09817).epsilon(1e-4));
+  CHECK(e.holds("aileron.roll_rate"));
+  CHECK(e.holds("aileron.inside_elevon"));
+}
+
+TEST_CASE("A larger aileron rolls faster (paper Fig 12)", "[tail][aileron]") {
+  // At a fixed inner edge the roll rate grows with S_a/S_i through tau_a ...
+  double previous = 0.0;
+  for (const double ratio : {0.05, 0.1, 0.15, 0.2}) {
+    const double tau = area_ratio_effectiveness(ratio);
+    const double rate = steady_roll_rate_rad_s(
+        48.0, kSpan,
+        wing_aileron_derivative_per_rad(kWing, tau, 0.47 * kSpan / 2.0, 0.99 * kSpan / 2.0),
+        -0.7462, 30.0 * kDeg);
+    CHECK(rate > previous);
+    previous = rate;
+  }
+  // ... so a larger given area ratio meets the requirement with a shorter aileron.
+  double previous_edge = 0.0;
+  for (const double ratio : {0.08, 0.1, 0.12, 0.14}) {
+    const double edge = aileron({{"area_ratio", ratio}})["aileron.inner_edge_fraction"];
+    CHECK(edge > previous_edge);
+    previous_edge = edge;
+  }
+  // Roll damping of the whole front wing (Eq 35 as printed) needs a longer aileron.
+  const Evaluated full = aileron({{"front_roll_damping", "full_span"}});
+  CHECK(full["aileron.roll_damping_cl_p"] == Approx(-0.8146).epsilon(1e-4));
+  CHECK(full["aileron.inner_edge_fraction"] < aileron()["aileron.inner_edge_fraction"]);
+}
+
+TEST_CASE("An unreachable roll requirement is a violated constraint", "[tail][aileron]") {
+  const Evaluated e = aileron({{"bank_time_s", 0.3}});
+  CHECK(e["aileron.inner_edge_fraction"] == Approx(2.0 * 0.5 / kSpan).epsilon(1e-15));
+  CHECK(e["aileron.roll_rate_rad_s"] < e["aileron.required_roll_rate_rad_s"]);
+  CHECK_FALSE(e.holds("aileron.roll_rate"));
+  // A given area ratio larger than the elevon strip offers breaks Eq 38.
+  const Evaluated big = aileron({{"area_ratio", 0.3}});
+  CHECK_FALSE(big.holds("aileron.inside_elevon"));
+  CHECK(big.holds("aileron.roll_rate"));
+}
+
+TEST_CASE("Bad aileron input names the key", "[tail][aileron][input]") {
+  using Catch::Contains;
+  CHECK_THAT(input_error(kAileron, example(kAileronPath, {{"area_ratio", 1.2}})),
+             Contains("/area_ratio") && Contains("(0, 1)"));
+  CHECK_THAT(input_error(kAileron, example(kAileronPath, {{"max_deflection_deg", 90.0}})),
+             Contains("/max_deflection_deg") && Contains("(0, 90)"));
+  CHECK_THAT(input_error(kAileron, example(kAileronPath, {{"bank_time_s", 0.0}})),
+             Contains("/bank_time_s"));
+  CHECK_THAT(input_error(kAileron, example(kAileronPath, {{"front_roll_damping", "half"}})),
+             Contains("/front_roll_damping") && Contains("exposed_span"));
+  CHECK_THAT(input_error(kAileron, example(kAileronPath, {{"front_airfoil_cd0", nullptr}})),
+             Contains("/front_airfoil_cd0"));
+  CHECK_THAT(input_error(kAileron, example(kAileronPath,
+                                           {{"coupled", {{"elevon.outer_edge_fraction", 1.5}}}})),
+             Contains("/coupled/elevon.outer_edge_fraction"));
+  CHECK_THROWS_AS(aileron({{"coupled", {{"elevon.fuselage_clearance_m", 4.1}}}}), AnalysisError);
+}
+
+TEST_CASE("tandem eval elevon and aileron", "[tail][elevon][aileron][cli]") {
+  for (const auto& [name, path] :
+       {std::pair{"elevon", kElevonPath}, std::pair{"aileron", kAileronPath}}) {
+    const auto ok = testing::run_tandem(std::string("eval ") + name + " " + path);
+    CHECK(ok.exit_code == 0);
+    CHECK_THAT(ok.out, Catch::Contains(std::string("\"") + name + "."));
+  }
+  const auto bad = testing::run_tandem(
+      "eval aileron " + testing::write_temp(example(kAileronPath, {{"area_ratio", -0.1}}).dump()));
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err + bad.out, Catch::Contains("area_ratio"));
+  const auto violated = testing::run_tandem(
+      "eval aileron " + testing::write_temp(example(kAileronPath, {{"bank_time_s", 0.3}}).dump()));
+  CHECK(violated.exit_code == 4);
+}
