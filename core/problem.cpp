@@ -1,5 +1,6 @@
 #include "core/problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/errors.hpp"
@@ -94,9 +95,16 @@ Problem assemble_problem(const Registry& registry, std::shared_ptr<ConfigDocumen
   problem.options = solver ? read_options(*solver) : FixedPointOptions{};
   const auto initial = solver ? solver->optional_object("initial_values") : std::nullopt;
   if (initial) {
+    const auto& coupling = problem.model->coupling();
     for (const auto& [key, value] : initial->json().items()) {
-      if (!problem.model->find(key) && key != "note") {
-        throw InputError(initial->pointer_of(key), "unknown variable \"" + key + "\"");
+      if (key == "note") continue;
+      const auto v = problem.model->find(key);
+      if (!v) throw InputError(initial->pointer_of(key), "unknown variable \"" + key + "\"");
+      if (std::find(coupling.begin(), coupling.end(), *v) == coupling.end()) {
+        throw InputError(initial->pointer_of(key),
+                         key +
+                             " is not a coupling variable (it is computed before any discipline "
+                             "reads it), so it takes no starting value");
       }
     }
   }

@@ -36,6 +36,8 @@ struct Item {
   // Either a mass input, or a fixed fraction of MTOM (Raymer-style), one of the two.
   std::optional<InputId> mass;
   std::optional<InputId> mtom_fraction;
+  // With mass_from: the part of that mass another item already carries (the change is added).
+  std::optional<InputId> baseline;
   InputId x, y, z;
   std::optional<InputId> ixx, iyy, izz, ixz;
 };
@@ -92,6 +94,15 @@ class MassComponent final : public Component {
                                .unit = "kg",
                                .description = "mass " + label + ", from its sizing discipline",
                                .bounds = non_negative()});
+        if (node.has("baseline_mass_kg")) {
+          item.baseline = add_input({.name = base + "baseline_mass_kg",
+                                     .unit = "kg",
+                                     .description = "mass " + label +
+                                                    " already counted in another item; only the "
+                                                    "change from it is added here",
+                                     .bounds = non_negative(),
+                                     .config_key = key + "baseline_mass_kg"});
+        }
       } else {
         item.mass = add_input({.name = base + "mass_kg",
                                .unit = "kg",
@@ -243,7 +254,8 @@ class MassComponent final : public Component {
     for (std::size_t i = 0; i < items_.size(); ++i) {
       const Item& item = items_[i];
       const auto own = [&](const std::optional<InputId>& id) { return id ? in[*id] : 0.0; };
-      points[i] = {.mass_kg = item.mass ? in[*item.mass] : 0.0,
+      const double baseline_kg = item.baseline ? in[*item.baseline] : 0.0;
+      points[i] = {.mass_kg = item.mass ? in[*item.mass] - baseline_kg : 0.0,
                    .x_m = in[item.x],
                    .y_m = in[item.y],
                    .z_m = in[item.z],

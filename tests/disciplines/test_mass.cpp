@@ -124,7 +124,7 @@ TEST_CASE("Wigeon reference masses and design-code CG envelope", "[mass][wigeon]
   // wigeon.md section 1: the design-code positions add up to OEM about 1423 kg and MTOM about
   // 2784 kg (paper Table 1: 1428.9 / 2790.1 kg) and give a loading envelope of 2.162-2.395 m,
   // 2.112 m with nothing loaded. Tolerance 5e-4: the reference quotes 3-4 digits.
-  const Solved s = solve_file("configs/wigeon_design_code.json");
+  const Solved s = solve_file("tests/data/wigeon_mass_design_code.json");
   REQUIRE(s.run.solve.converged());
   CHECK(s["mass.oem_kg"] == Approx(1423.0).epsilon(5e-4));
   CHECK(s["mass.mtom_kg"] == Approx(2784.0).epsilon(5e-4));
@@ -140,7 +140,7 @@ TEST_CASE("Wigeon calibrated config reproduces the paper's CG envelope", "[mass]
   // Paper section II: a 7 cm range; wigeon.md section 1 calibration gives 2.541-2.609 m.
   // Tolerance 5e-4 (3-4 digits quoted). The reference also quotes an MTOM CG of 2.609 m; our sum of
   // its masses gives 2.6053 m at MTOM, 2.6090 m being the back-row-first state (pinned, ours).
-  const Solved s = solve_file("configs/wigeon.json");
+  const Solved s = solve_file("tests/data/wigeon_mass_calibrated.json");
   REQUIRE(s.run.solve.converged());
   CHECK(s["cg.x_fwd_m"] == Approx(2.541).epsilon(5e-4));
   CHECK(s["cg.x_aft_m"] == Approx(2.609).epsilon(5e-4));
@@ -217,8 +217,22 @@ TEST_CASE("tandem eval mass and converge from the command line", "[mass][cli]") 
   CHECK(json["outputs"]["mass.mtom_kg"].get<double>() == Approx(20.0));
   CHECK(json["outputs"]["cg.x_aft_m"].get<double>() == Approx(2.0));
 
-  const auto converged =
-      run_tandem("converge " + tandem::testing::source_path("configs/wigeon_design_code.json"));
+  const auto converged = run_tandem(
+      "converge " + tandem::testing::source_path("tests/data/wigeon_mass_design_code.json"));
   CHECK(converged.exit_code == 0);
   CHECK_THAT(converged.out, Catch::Contains("cg.x_fwd_m") && Catch::Contains("mass.mtom_kg"));
+}
+
+TEST_CASE("A sized part can replace the share another item already carries", "[mass]") {
+  // The tail is inside the fuselage mass at its baseline 40 kg; sized to 50 kg, only the extra
+  // 10 kg is added, at the tail's position.
+  const Solved s = solve_config(R"({"mass": {"items": [
+      {"name": "fuselage", "category": "empty", "mass_kg": 1000, "x_m": 3, "y_m": 0, "z_m": 1},
+      {"name": "tail_change", "category": "empty", "mass_from": "tail.mass_kg",
+       "baseline_mass_kg": 40, "x_from": "tail.x_m", "y_m": 0, "z_m": 2}],
+      "loading_order": [],
+      "coupled": {"tail.mass_kg": 50, "tail.x_m": 7}}})");
+  REQUIRE(s.run.solve.converged());
+  CHECK(s["mass.oem_kg"] == Approx(1010.0));
+  CHECK(s["cg.x_oem_m"] == Approx((3000.0 + 70.0) / 1010.0));
 }

@@ -1,0 +1,125 @@
+// The coupled design convergence of the whole Wigeon (paper section VII): every discipline in the
+// paper's order, masses following their sized parts, iterated to a fixed point.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/problem.hpp"
+#include "disciplines/all.hpp"
+#include "tests/support/run_cli.hpp"
+
+using namespace tandem;
+
+namespace {
+
+nlohmann::json wigeon_json() {
+  return nlohmann::json::parse(
+      tandem::testing::read_file(tandem::testing::source_path("configs/wigeon.json")));
+}
+
+struct Converged {
+  Problem problem;
+  RunResult run;
+  double operator[](const char* name) const {
+    return run.values[problem.model->variable(name).start];
+  }
+};
+
+Converged converge_json(const nlohmann::json& config) {
+  Problem problem = assemble_problem(make_registry(), ConfigDocument::from_json(config, "test"));
+  RunResult run = converge(problem, problem.start);
+  return {std::move(problem), std::move(run)};
+}
+
+// The design's defining outputs, compared between runs.
+const char* const kDesign[] = {"mass.mtom_kg",
+                               "cg.x_fwd_m",
+                               "cg.x_aft_m",
+                               "cg.z_m",
+                               "wing.neutral_point_x_m",
+                               "hover.max_thrust_per_rotor_n",
+                               "gear.track_width_m",
+                               "tail.vertical_area_m2",
+                               "gear.mass_kg"};
+
+}  // namespace
+
+TEST_CASE("The Wigeon converges with every constraint holding", "[integration][wigeon]") {
+  const Converged c = converge_json(wigeon_json());
+  REQUIRE(c.run.solve.status == SolveStatus::converged);
+  CHECK(c.run.all_constraints_hold());
+  CHECK(c.run.constraints.size() >= 17);
+  // The fixed point is real: masses follow the sized gear, rotors and tail, so more than one
+  // pass is needed (pinned; tolerance 1e-9 of solver.relative_tolerance).
+  CHECK(c.run.solve.iterations > 2);
+  CHECK(c.run.solve.iterations <= 15);
+  // Design values at the converged point (ours, pinned to 1e-6 relative: the solver tolerance is
+  // 1e-9 absolute and relative). MTOM near the reference's 2784 kg (gear 4 % of it, rotors
+  // following the sized thrust); the CG envelope the calibrated 2.541-2.609 m.
+  CHECK(c["mass.mtom_kg"] == Approx(2782.956718).epsilon(1e-6));
+  CHECK(c["cg.x_fwd_m"] == Approx(2.54096).epsilon(1e-5));
+  CHECK(c["cg.x_aft_m"] == Approx(2.60908).epsilon(1e-5));
+  CHECK(c["gear.mass_kg"] == Approx(0.04 * c["mass.mtom_kg"]).epsilon(1e-9));
+}
+
+TEST_CASE("Perturbed starting values converge to the same design", "[integration][wigeon]") {
+  const Converged base = converge_json(wigeon_json());
+  auto config = wigeon_json();
+  auto& initial = config["solver"]["initial_values"];
+  initial["mass.mtom_kg"] = 3300.0;
+  initial["cg.x_fwd_m"] = 2.3;
+  initial["cg.x_aft_m"] = 2.9;
+  initial["cg.z_m"] = 0.5;
+  initial["gear.mass_kg"] = 200.0;
+  initial["tail.mass_kg"] = 80.0;
+  const Converged perturbed = converge_json(config);
+  REQUIRE(perturbed.run.solve.converged());
+  // Both runs stop within the solver tolerance of the fixed point (1e-9 relative), so they agree
+  // to well within 1e-6.
+  for (const char* name : kDesign) {
+    INFO(name);
+    CHECK(perturbed[name] == Approx(base[name]).epsilon(1e-6));
+  }
+  SECTION("Aitken acceleration reaches the same design") {
+    config["solver"]["aitken"] = true;
+    const Converged aitken = converge_json(config);
+    REQUIRE(aitken.run.solve.converged());
+    for (const char* name : kDesign) CHECK(aitken[name] == Approx(base[name]).epsilon(1e-6));
+  }
+}
+
+TEST_CASE("One iteration is not enough: exit 3 with the diagnosis", "[integration][cli]") {
+  auto config = wigeon_json();
+  config["solver"]["max_iterations"] = 1;
+  const auto run =
+      tandem::testing::run_tandem("converge " + tandem::testing::write_temp(config.dump()));
+  CHECK(run.exit_code == 3);
+  CHECK_THAT(run.out, Catch::Contains("max_iterations after 1 iteration") &&
+                          Catch::Contains("slowest variable") && Catch::Contains("hint:"));
+}
+
+TEST_CASE("A static margin the geometry cannot reach: exit 4 naming the constraint",
+          "[integration][cli]") {
+  auto config = wigeon_json();
+  config["wing_placement"]["required_static_margin"] = 0.2;
+  const auto run =
+      tandem::testing::run_tandem("converge " + tandem::testing::write_temp(config.dump()));
+  CHECK(run.exit_code == 4);
+  CHECK_THAT(run.out,
+             Catch::Contains("FAIL") && Catch::Contains("violated: wing.static_stability"));
+}
+
+TEST_CASE("The design-code positions do not close: the forward CG is ahead of the limit",
+          "[integration][wigeon]") {
+  // wigeon.md section 1: with the published positions the forward CG (2.162 m) falls ahead of the
+  // pitch-controllability limit at stall (about 2.22 m), so the design would not close.
+  const Converged c = converge_json(nlohmann::json::parse(
+      tandem::testing::read_file(tandem::testing::source_path("configs/wigeon_design_code.json"))));
+  REQUIRE(c.run.solve.converged());
+  CHECK_FALSE(c.run.all_constraints_hold());
+  bool controllability_violated = false;
+  for (const auto& constraint : c.run.constraints) {
+    if (constraint.name == "wing.pitch_controllability")
+      controllability_violated = !constraint.holds;
+  }
+  CHECK(controllability_violated);
+}
