@@ -7,8 +7,10 @@
 
 namespace tandem {
 
-Model::Model(std::vector<std::unique_ptr<Component>> components)
-    : components_(std::move(components)) {
+Model::Model(std::vector<std::unique_ptr<Component>> components,
+             std::optional<std::size_t> loop_size)
+    : components_(std::move(components)),
+      loop_size_(std::min(loop_size.value_or(components_.size()), components_.size())) {
   // Outputs first, so that a component may read what a later one produces (feedback).
   for (std::size_t c = 0; c < components_.size(); ++c) {
     for (const auto& spec : components_[c]->outputs()) {
@@ -32,7 +34,12 @@ Model::Model(std::vector<std::unique_ptr<Component>> components)
         info.first_consumer = c;
         if (!info.producer) info.spec = spec;
       }
-      if (info.producer && *info.producer >= c &&
+      if (info.producer && c < loop_size_ && *info.producer >= loop_size_) {
+        throw InputError("", components_[c]->name() + " reads " + spec.name + ", which only the " +
+                                 "post-convergence analysis " +
+                                 components_[*info.producer]->name() + " produces");
+      }
+      if (info.producer && *info.producer >= c && c < loop_size_ &&
           std::find(coupling_.begin(), coupling_.end(), v) == coupling_.end()) {
         coupling_.push_back(v);
       }
@@ -104,8 +111,13 @@ std::vector<double> Model::make_values() const {
 }
 
 void Model::run(std::span<double> values) const {
-  for (std::size_t c = 0; c < components_.size(); ++c)
+  for (std::size_t c = 0; c < loop_size_; ++c) components_[c]->compute(values, bindings_[c]);
+}
+
+void Model::run_post(std::span<double> values) const {
+  for (std::size_t c = loop_size_; c < components_.size(); ++c) {
     components_[c]->compute(values, bindings_[c]);
+  }
 }
 
 void Model::run_component(std::size_t index, std::span<double> values) const {

@@ -28,7 +28,10 @@ struct VariableInfo {
 // sizes, is rejected. The model holds no values: callers own value vectors (one per thread).
 class Model {
  public:
-  explicit Model(std::vector<std::unique_ptr<Component>> components);
+  // The first `loop_size` components are iterated to the fixed point; the rest are
+  // post-convergence analyses that run once on the converged design (default: all iterate).
+  explicit Model(std::vector<std::unique_ptr<Component>> components,
+                 std::optional<std::size_t> loop_size = std::nullopt);
 
   [[nodiscard]] std::span<const std::unique_ptr<Component>> components() const {
     return components_;
@@ -45,8 +48,11 @@ class Model {
   // Outputs read by a component that runs before (or is) their producer: the fixed-point unknowns.
   [[nodiscard]] std::span<const std::size_t> coupling() const { return coupling_; }
 
-  // Runs every component once, in order (one Gauss-Seidel pass).
+  // Runs every iterated component once, in order (one Gauss-Seidel pass).
   void run(std::span<double> values) const;
+  // Runs the post-convergence analyses once.
+  void run_post(std::span<double> values) const;
+  [[nodiscard]] std::size_t loop_size() const { return loop_size_; }
   void run_component(std::size_t index, std::span<double> values) const;
 
   [[nodiscard]] std::vector<ConstraintResult> evaluate_constraints(
@@ -75,6 +81,7 @@ class Model {
   std::vector<std::size_t> coupling_;
   std::vector<ResolvedConstraint> constraints_;
   std::size_t value_count_ = 0;
+  std::size_t loop_size_ = 0;
 };
 
 }  // namespace tandem

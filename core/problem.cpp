@@ -79,8 +79,11 @@ Problem assemble_problem(const Registry& registry, std::shared_ptr<ConfigDocumen
   problem.document = document;
   problem.name = root.string("name", "unnamed");
   std::vector<std::unique_ptr<Component>> components;
+  std::optional<std::size_t> loop_size;
   for (const auto& entry : registry.entries()) {
-    if (root.has(entry.name)) components.push_back(entry.make(root.object(entry.name)));
+    if (!root.has(entry.name)) continue;
+    if (entry.post_convergence && !loop_size) loop_size = components.size();
+    components.push_back(entry.make(root.object(entry.name)));
   }
   if (components.empty()) {
     document->check_unknown_keys();  // a misspelt section name gets its suggestion first
@@ -88,7 +91,7 @@ Problem assemble_problem(const Registry& registry, std::shared_ptr<ConfigDocumen
     for (const auto& n : registry.names()) names += (names.empty() ? "" : ", ") + n;
     throw InputError("", "the config has no discipline section; expected one or more of " + names);
   }
-  problem.model = std::make_unique<Model>(std::move(components));
+  problem.model = std::make_unique<Model>(std::move(components), loop_size);
   problem.start = problem.model->make_values();
   bind_parameters(*problem.model, root, SectionLayout::nested, problem.start);
   const auto solver = root.optional_object("solver");
@@ -138,6 +141,15 @@ bool RunResult::all_constraints_hold() const {
 RunResult converge(const Problem& problem, std::vector<double> values) {
   RunResult result;
   result.solve = solve_fixed_point(*problem.model, values, problem.options);
+  if (result.solve.converged()) {
+    try {
+      problem.model->run_post(values);
+    } catch (const AnalysisError& error) {
+      result.solve.status = SolveStatus::analysis_failed;
+      result.solve.failed_component = error.component();
+      result.solve.message = error.what();
+    }
+  }
   if (result.solve.status != SolveStatus::analysis_failed) {
     result.constraints = problem.model->evaluate_constraints(values);
   }

@@ -21,6 +21,9 @@ struct DisciplineEntry {
   // `tandem eval` for disciplines whose stand-alone input differs from their config section;
   // empty: the generic evaluation (section keys plus a "coupled" object) is used.
   std::function<nlohmann::json(const ConfigNode& input)> evaluate = {};
+  // Runs once on the converged design instead of in every pass (derivatives, dynamics, control);
+  // such disciplines come after every iterated one.
+  bool post_convergence = false;
   // A small valid config section, so `tandem list` can show the variables without a config.
   nlohmann::json example = nlohmann::json::object();
 };

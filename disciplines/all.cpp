@@ -1,5 +1,6 @@
 #include "disciplines/all.hpp"
 
+#include "disciplines/derivatives/derivatives_component.hpp"
 #include "disciplines/dynamics/dynamics_component.hpp"
 #include "disciplines/gear/gear_component.hpp"
 #include "disciplines/hover/hover_component.hpp"
@@ -50,10 +51,17 @@ Registry make_registry() {
                                "(paper III.C.3, Eq 32-38)",
                 .make = tail::make_aileron_component,
                 .example = tail::aileron_example_section()});
+  registry.add({.name = "stability_derivatives",
+                .description = "stability and control derivatives of Table 5, lateral criteria "
+                               "(paper III.D, Eq 39-65)",
+                .make = derivatives::make_derivatives_component,
+                .post_convergence = true,
+                .example = derivatives::example_section()});
   registry.add({.name = "cruise_dynamics",
                 .description = "open-loop cruise eigenmotions, zeros and responses (paper III.E)",
                 .make = dynamics::make_dynamics_component,
                 .evaluate = dynamics::evaluate_dynamics,
+                .post_convergence = true,
                 .example = dynamics::example_section()});
   return registry;
 }

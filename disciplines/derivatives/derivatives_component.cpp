@@ -1,0 +1,281 @@
+#include "disciplines/derivatives/derivatives_component.hpp"
+
+#include <numbers>
+
+#include "disciplines/derivatives/lateral_criteria.hpp"
+#include "disciplines/derivatives/stability_derivatives.hpp"
+
+namespace tandem::derivatives {
+
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+// Output names of the derivatives, in the order of the dynamics structs (cruise_dynamics reads
+// them as derivatives.<name>).
+const char* const kSymmetricNames[] = {"CXu", "CXa", "CXadot", "CXq", "CXde", "CX0",
+                                       "CZu", "CZa", "CZadot", "CZq", "CZde", "CZ0",
+                                       "Cmu", "Cma", "Cmadot", "Cmq", "Cmde"};
+const char* const kAsymmetricNames[] = {"CYb",    "CYbdot", "CYp", "CYr",  "CYda", "CYdr",
+                                        "Clb",    "Clp",    "Clr", "Clda", "Cldr", "Cnb",
+                                        "Cnbdot", "Cnp",    "Cnr", "Cnda", "Cndr"};
+const char* const kReferenceNames[] = {"muc", "mub", "KX2",    "KY2",     "KZ2",
+                                       "KXZ", "CL",  "V0_m_s", "chord_m", "span_m"};
+
+void write(const dynamics::SymmetricDerivatives& d, double* out) {
+  const double values[] = {d.CXu, d.CXa,  d.CXadot, d.CXq, d.CXde, d.CX0,    d.CZu, d.CZa, d.CZadot,
+                           d.CZq, d.CZde, d.CZ0,    d.Cmu, d.Cma,  d.Cmadot, d.Cmq, d.Cmde};
+  std::copy(std::begin(values), std::end(values), out);
+}
+
+void write(const dynamics::AsymmetricDerivatives& d, double* out) {
+  const double values[] = {d.CYb,  d.CYbdot, d.CYp, d.CYr,    d.CYda, d.CYdr, d.Clb,  d.Clp, d.Clr,
+                           d.Clda, d.Cldr,   d.Cnb, d.Cnbdot, d.Cnp,  d.Cnr,  d.Cnda, d.Cndr};
+  std::copy(std::begin(values), std::end(values), out);
+}
+
+class DerivativesComponent final : public Component {
+ public:
+  explicit DerivativesComponent(const ConfigNode& section)
+      : Component("stability_derivatives",
+                  "stability and control derivatives of Table 5 (paper III.D, Eq 39-65)",
+                  "stability_derivatives") {
+    cg_ = section.choice("cg", {"mtom", "aft", "forward", "given"}, "mtom");
+    inertia_given_ = section.choice("inertia", {"mass_model", "given"}, "mass_model") == "given";
+    front_exposed_ = section.choice("front_roll_damping", {"exposed_span", "full_span"},
+                                    "exposed_span") == "exposed_span";
+    declare_wing("front", front_);
+    declare_wing("rear", rear_);
+    const auto coupled = [&](const std::string& name, const char* unit, const char* description) {
+      return add_input({.name = name, .unit = unit, .description = description});
+    };
+    const auto config = [&](const std::string& name, const char* unit, const char* description,
+                            Bounds bounds, const char* key, std::optional<double> fallback) {
+      return add_input({.name = name,
+                        .unit = unit,
+                        .description = description,
+                        .bounds = bounds,
+                        .config_key = key,
+                        .default_value = fallback});
+    };
+    downwash_ = coupled("wing.downwash_gradient", "-", "d(eps)/d(alpha) at the rear wing");
+    rear_velocity_ratio_ = coupled("wing.rear_velocity_ratio", "-", "V_r / V");
+    mach_ = coupled("flight.mach", "-", "cruise Mach number");
+    density_ = coupled("flight.density_kg_m3", "kg/m3", "cruise air density");
+    speed_ = coupled("flight.cruise_speed_m_s", "m/s", "cruise speed V0");
+    gravity_ = coupled("flight.gravity_m_s2", "m/s2", "gravity");
+    fuselage_length_ = coupled("fuselage.length_m", "m", "fuselage length");
+    fuselage_width_ = coupled("fuselage.width_m", "m", "fuselage width");
+    fuselage_height_ = coupled("fuselage.height_m", "m", "fuselage height");
+    tail_area_ = coupled("tail.vertical_area_m2", "m2", "vertical tail area S_v");
+    tail_span_ = coupled("tail.span_m", "m", "vertical tail span b_v");
+    tail_x_ac_ = coupled("tail.x_ac_m", "m", "x of the tail's aerodynamic centre");
+    tail_z_mac_ = coupled("tail.z_mac_m", "m", "z of the tail's MAC");
+    tail_slope_ = coupled("tail.lift_slope_per_rad", "1/rad", "tail lift slope CL_alpha,v");
+    rudder_tau_ = coupled("tail.rudder_effectiveness", "-", "rudder effectiveness tau_r");
+    rudder_span_ = coupled("tail.rudder_span_ratio", "-", "rudder span ratio b_r / b_v");
+    aileron_tau_ = coupled("aileron.effectiveness", "-", "aileron effectiveness tau_a");
+    aileron_outer_ = coupled("aileron.outer_edge_fraction", "-", "aileron outer edge b2 / (b/2)");
+    mass_ = coupled("mass.mtom_kg", "kg", "mass the derivatives are taken at (MTOM)");
+    if (cg_ == "given") {
+      x_cg_ = config("derivatives.x_cg_m", "m", "x of the CG", any_value(), "x_cg_m", std::nullopt);
+      z_cg_ = config("derivatives.z_cg_m", "m", "z of the CG", any_value(), "z_cg_m", std::nullopt);
+    } else {
+      x_cg_ = coupled(cg_ == "mtom" ? "cg.x_mtom_m"
+                                    : "cg.x_" + std::string(cg_ == "aft" ? "aft" : "fwd") + "_m",
+                      "m", "x of the CG the derivatives are taken at");
+      z_cg_ = coupled(cg_ == "mtom" ? "cg.z_mtom_m" : "cg.z_m", "m", "z of the CG");
+    }
+    for (const char* axis : {"ixx", "iyy", "izz", "ixz"}) {
+      const std::string key = std::string(axis) + "_kg_m2";
+      const Bounds bounds = std::string(axis) == "ixz" ? any_value() : positive();
+      inertia_.push_back(
+          inertia_given_
+              ? add_input({.name = "derivatives." + key,
+                           .unit = "kg m2",
+                           .description = "given moment of inertia about the CG",
+                           .bounds = bounds,
+                           .config_key = key})
+              : add_input({.name = "mass." + key,
+                           .unit = "kg m2",
+                           .description = "moment of inertia about the MTOM CG (mass model)",
+                           .bounds = bounds}));
+    }
+    drag_ = config("derivatives.cruise_drag_coefficient", "-",
+                   "total cruise drag coefficient of the aircraft (C_X_u = -3 C_D, Eq 43)",
+                   positive(), "cruise_drag_coefficient", std::nullopt);
+    tail_q_ = config("derivatives.tail_dynamic_pressure_ratio", "-",
+                     "(V_v/V)^2 at the vertical tail in Eq 57-61 and the rudder terms",
+                     {.lower = 0.0, .upper = 1.5, .lower_open = true},
+                     "tail_dynamic_pressure_ratio", 1.0);
+    theta0_ = config("derivatives.theta0_deg", "deg", "initial pitch angle (Eq 75-76)",
+                     open(-90.0, 90.0), "theta0_deg", 0.0);
+    declare_outputs();
+  }
+
+ private:
+  struct WingInputs {
+    InputId area, span, mac, root_chord, taper, x_ac, z, cl_alpha, cl, cd0, oswald, airfoil_slope,
+        airfoil_cd0, dihedral, elevon_tau, elevon_span_ratio, aileron_inner_y;
+  };
+
+  void declare_wing(const std::string& side, WingInputs& w) {
+    const auto in = [&](const std::string& quantity, const char* unit) {
+      return add_input({.name = quantity, .unit = unit, .description = "of the " + side + " wing"});
+    };
+    const std::string p = "wing." + side + "_";
+    w.area = in(p + "area_m2", "m2");
+    w.span = in(p + "span_m", "m");
+    w.mac = in(p + "mac_m", "m");
+    w.root_chord = in(p + "root_chord_m", "m");
+    w.taper = in(p + "taper", "-");
+    w.x_ac = in(p + "x_ac_m", "m");
+    w.z = in(p + "z_m", "m");
+    w.cl_alpha = in(p + "cl_alpha_per_rad", "1/rad");
+    w.cl = in(p + "cruise_cl", "-");
+    w.cd0 = in(p + "cd0", "-");
+    w.oswald = in(p + "oswald_factor", "-");
+    w.airfoil_slope = in(p + "airfoil_cl_alpha_per_rad", "1/rad");
+    w.airfoil_cd0 = in(p + "airfoil_cd0", "-");
+    w.dihedral = in(p + "dihedral_rad", "rad");
+    w.elevon_tau = in("elevon." + side + "_effectiveness", "-");
+    w.elevon_span_ratio = in("elevon." + side + "_span_ratio", "-");
+    w.aileron_inner_y = in("aileron." + side + "_inner_edge_y_m", "m");
+  }
+
+  void declare_outputs() {
+    for (const char* name : kSymmetricNames) symmetric_.push_back(derivative(name));
+    for (const char* name : kAsymmetricNames) asymmetric_.push_back(derivative(name));
+    for (const char* name : kReferenceNames) {
+      reference_.push_back(add_output({.name = std::string("dynamics.") + name,
+                                       .unit = "-",
+                                       .description = "reference quantity of Eq 66-78"}));
+    }
+    spiral_ =
+        add_output({.name = "derivatives.spiral_criterion",
+                    .unit = "-",
+                    .description = "Eq 64 E = C_L (C_l_beta C_n_r - C_n_beta C_l_r), > 0 stable",
+                    .key = true});
+    routh_ = add_output({.name = "derivatives.routh_discriminant",
+                         .unit = "-",
+                         .description = "Eq 65 Routh's discriminant, > 0: Dutch roll converges",
+                         .key = true});
+  }
+
+  OutputId derivative(const char* name) {
+    return add_output({.name = std::string("derivatives.") + name,
+                       .unit = "-",
+                       .description = std::string("derivative ") + name + " (Table 5)",
+                       .key = std::string(name) == "Cma" || std::string(name) == "Cnb" ||
+                              std::string(name) == "Clb"});
+  }
+
+  Wing wing(const Inputs& in, const WingInputs& w, bool exposed) const {
+    const double span_m = in[w.span];
+    return {.area_m2 = in[w.area],
+            .span_m = span_m,
+            .mac_m = in[w.mac],
+            .root_chord_m = in[w.root_chord],
+            .taper = in[w.taper],
+            .x_ac_m = in[w.x_ac],
+            .z_m = in[w.z],
+            .lift_slope_per_rad = in[w.cl_alpha],
+            .lift_coefficient = in[w.cl],
+            .zero_lift_drag = in[w.cd0],
+            .oswald = in[w.oswald],
+            .airfoil_lift_slope_per_rad = in[w.airfoil_slope],
+            .airfoil_zero_lift_drag = in[w.airfoil_cd0],
+            .dihedral_rad = in[w.dihedral],
+            // Reference section 4 item 5: Z_wf = z - h_fus/2 (front below, rear on top).
+            .wing_fuselage_height_m = in[w.z] - 0.5 * in[fuselage_height_],
+            // Reference section 4 item 3.
+            .roll_damping_span_share = exposed ? 1.0 - in[fuselage_width_] / span_m : 1.0};
+  }
+
+  WingControls controls(const Inputs& in, const WingInputs& w) const {
+    return {.elevon_effectiveness = in[w.elevon_tau],
+            .elevon_span_ratio = in[w.elevon_span_ratio],
+            .aileron_effectiveness = in[aileron_tau_],
+            .aileron_inner_y_m = in[w.aileron_inner_y],
+            .aileron_outer_y_m = in[aileron_outer_] * 0.5 * in[w.span]};
+  }
+
+  void do_compute(const Inputs& in, Outputs& out) const override {
+    Aircraft a;
+    a.front = wing(in, front_, front_exposed_);
+    a.rear = wing(in, rear_, false);
+    const double x_cg_m = in[x_cg_];
+    const double z_cg_m = in[z_cg_];
+    a.tail = {.area_m2 = in[tail_area_],
+              .span_m = in[tail_span_],
+              .arm_m = in[tail_x_ac_] - x_cg_m,      // erratum 11
+              .height_m = in[tail_z_mac_] - z_cg_m,  // section 4 item 10
+              .lift_slope_per_rad = in[tail_slope_],
+              .dynamic_pressure_ratio = in[tail_q_],
+              .rudder_effectiveness = in[rudder_tau_],
+              .rudder_span_ratio = in[rudder_span_]};
+    a.controls = {controls(in, front_), controls(in, rear_)};
+    a.fuselage = {in[fuselage_length_], in[fuselage_width_], in[fuselage_height_]};
+    a.state = {.mach = in[mach_],
+               .drag_coefficient = in[drag_],
+               .x_cg_m = x_cg_m,
+               .z_cg_m = z_cg_m,
+               .downwash_gradient = in[downwash_],
+               .rear_velocity_ratio = in[rear_velocity_ratio_]};
+    if (!(a.state.mach < 1.0)) fail("the cruise Mach number must be below 1 (Eq 43-45)");
+    auto sym = symmetric_derivatives(a);
+    const auto asym = asymmetric_derivatives(a);
+    const Reference ref = reference_of(a);
+    const double mass_kg = in[mass_];
+    const double q_pa = 0.5 * in[density_] * in[speed_] * in[speed_];
+    const double weight_n = mass_kg * in[gravity_];
+    const double theta0 = in[theta0_] * kDegree;
+    sym.CX0 = dynamics::cx0(weight_n, q_pa, ref.area_m2, theta0);  // Eq 75
+    sym.CZ0 = dynamics::cz0(weight_n, q_pa, ref.area_m2, theta0);  // Eq 76
+    const double b = ref.span_m, c = ref.mac_m;
+    const dynamics::ReferenceQuantities r{
+        .muc = dynamics::mu_c(mass_kg, in[density_], ref.area_m2, c),  // Eq 77
+        .mub = dynamics::mu_b(mass_kg, in[density_], ref.area_m2, b),  // Eq 78
+        .KX2 = in[inertia_[0]] / (mass_kg * b * b),
+        .KY2 = in[inertia_[1]] / (mass_kg * c * c),
+        .KZ2 = in[inertia_[2]] / (mass_kg * b * b),
+        .KXZ = in[inertia_[3]] / (mass_kg * b * b),
+        .CL = aircraft_lift_coefficient(a),
+        .V0_m_s = in[speed_],
+        .chord_m = c,
+        .span_m = b};
+    double values[17];
+    write(sym, values);
+    for (std::size_t i = 0; i < symmetric_.size(); ++i) out[symmetric_[i]] = values[i];
+    write(asym, values);
+    for (std::size_t i = 0; i < asymmetric_.size(); ++i) out[asymmetric_[i]] = values[i];
+    const double reference[] = {r.muc, r.mub, r.KX2,    r.KY2,     r.KZ2,
+                                r.KXZ, r.CL,  r.V0_m_s, r.chord_m, r.span_m};
+    for (std::size_t i = 0; i < reference_.size(); ++i) out[reference_[i]] = reference[i];
+    const LateralCriteria criteria = lateral_criteria(asym, r);
+    out[spiral_] = criteria.spiral_e;
+    out[routh_] = criteria.routh_discriminant;
+  }
+
+  std::string cg_;
+  bool inertia_given_ = false;
+  bool front_exposed_ = true;
+  WingInputs front_{}, rear_{};
+  InputId downwash_, rear_velocity_ratio_, mach_, density_, speed_, gravity_, fuselage_length_,
+      fuselage_width_, fuselage_height_, tail_area_, tail_span_, tail_x_ac_, tail_z_mac_,
+      tail_slope_, rudder_tau_, rudder_span_, aileron_tau_, aileron_outer_, mass_, x_cg_, z_cg_,
+      drag_, tail_q_, theta0_;
+  std::vector<InputId> inertia_;
+  std::vector<OutputId> symmetric_, asymmetric_, reference_;
+  OutputId spiral_, routh_;
+};
+
+}  // namespace
+
+std::unique_ptr<Component> make_derivatives_component(const ConfigNode& section) {
+  return std::make_unique<DerivativesComponent>(section);
+}
+
+nlohmann::json example_section() { return {{"cruise_drag_coefficient", 0.05}}; }
+
+}  // namespace tandem::derivatives

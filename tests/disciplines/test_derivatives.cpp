@@ -1,0 +1,233 @@
+// Stability and control derivatives of the tandem wing (paper III.D, Table 4, Table 5).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "core/problem.hpp"
+#include "disciplines/derivatives/derivatives_component.hpp"
+#include "disciplines/derivatives/stability_derivatives.hpp"
+#include "tests/support/run_cli.hpp"
+
+using namespace tandem::derivatives;
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// The Wigeon design point of wigeon.md section 1 with the modelling choices of section 4
+// (items 3-10), at x_cg = 2.604 m, z_cg = 0.70 m, W = 2793.79 kg (section 2).
+Aircraft wigeon() {
+  Wing wing{.area_m2 = 9.910671,
+            .span_m = 8.209297,
+            .mac_m = 1.265148,
+            .root_chord_m = 1.665172,
+            .taper = 0.45,
+            .lift_slope_per_rad = 4.416021,
+            .lift_coefficient = 0.515839,
+            .zero_lift_drag = 0.0085589,
+            .oswald = 0.65,
+            .airfoil_lift_slope_per_rad = 6.028232,
+            .airfoil_zero_lift_drag = 0.00347};
+  Aircraft a;
+  a.front = wing;
+  a.front.x_ac_m = 0.5;
+  a.front.z_m = 0.3;
+  a.front.dihedral_rad = -0.5 * kDeg;
+  a.front.wing_fuselage_height_m = 0.3 - 1.705 / 2.0;       // item 5
+  a.front.roll_damping_span_share = 1.0 - 1.38 / 8.209297;  // item 3
+  a.rear = wing;
+  a.rear.x_ac_m = 6.1;
+  a.rear.z_m = 1.705;
+  a.rear.dihedral_rad = -4.0 * kDeg;
+  a.rear.wing_fuselage_height_m = 1.705 / 2.0;
+  a.tail = {.area_m2 = 1.61397,
+            .span_m = 1.50318,
+            .arm_m = 4.17703,
+            .height_m = 1.6492,
+            .lift_slope_per_rad = 1.86590,
+            .dynamic_pressure_ratio = 0.95,
+            .rudder_effectiveness = 0.45674,
+            .rudder_span_ratio = 1.0};
+  const WingControls controls{.elevon_effectiveness = 0.449666,
+                              .elevon_span_ratio = 0.868,
+                              .aileron_effectiveness = 0.292175,
+                              .aileron_inner_y_m = 0.470294 * 8.209297 / 2.0,
+                              .aileron_outer_y_m = 0.99 * 8.209297 / 2.0};
+  a.controls = {controls, controls};
+  a.fuselage = {.length_m = 7.348879, .width_m = 1.38, .height_m = 1.705};
+  a.state = {.mach = 0.21458,
+             .drag_coefficient = 0.054582,
+             .x_cg_m = 2.604,
+             .z_cg_m = 0.70,
+             .downwash_gradient = 0.37162};
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("Table 5 symmetric derivatives of the Wigeon", "[derivatives][wigeon]") {
+  // Paper Table 5, printed to 4-5 digits; tolerance 2e-3 relative (the inputs of wigeon.md are
+  // given to 6-7 digits; x_cg = 2.604 m is rounded to 1 mm, 0.05 % of the 2.1 m arm).
+  const auto d = symmetric_derivatives(wigeon());
+  CHECK(d.CXu == Approx(-0.16374).epsilon(2e-3));
+  CHECK(d.CZu == Approx(-0.024899).epsilon(2e-3));
+  CHECK(d.Cmu == Approx(0.0061871).epsilon(2e-3));
+  CHECK(d.CXa == Approx(0.2487).epsilon(2e-3));
+  CHECK(d.CZa == Approx(-3.6501).epsilon(2e-3));
+  CHECK(d.Cma == Approx(-0.1320).epsilon(2e-3));
+  CHECK(d.CXadot == 0.0);
+  CHECK(d.CZadot == Approx(-3.6320).epsilon(2e-3));
+  CHECK(d.Cmadot == Approx(-10.0364).epsilon(2e-3));
+  CHECK(d.CXq == 0.0);
+  // Erratum 5: Eq 51 gives the printed -2.4294 (the design code used +2.4294).
+  CHECK(d.CZq == Approx(-2.4294).epsilon(2e-3));
+  CHECK(d.Cmq == Approx(-22.9669).epsilon(2e-3));
+  CHECK(d.CXde == 0.0);
+  CHECK(d.CZde == Approx(0.0).margin(1e-12));  // equal wings: the elevons' forces cancel
+  CHECK(d.Cmde == Approx(-3.8147).epsilon(2e-3));
+}
+
+TEST_CASE("Table 5 asymmetric derivatives of the Wigeon", "[derivatives][wigeon]") {
+  const auto d = asymmetric_derivatives(wigeon());
+  CHECK(d.CYb == Approx(-0.1443).epsilon(2e-3));
+  CHECK(d.Clb == Approx(-0.05192).epsilon(2e-3));
+  CHECK(d.Cnb == Approx(0.05404).epsilon(2e-3));
+  CHECK(d.CYbdot == 0.0);
+  CHECK(d.Cnbdot == 0.0);
+  CHECK(d.CYp == Approx(-0.02243).epsilon(2e-3));
+  CHECK(d.Clp == Approx(-0.7462).epsilon(2e-3));
+  CHECK(d.CYr == Approx(0.1469).epsilon(2e-3));
+  CHECK(d.Clr == Approx(0.1585).epsilon(2e-3));
+  CHECK(d.Cnr == Approx(-0.08167).epsilon(2e-3));
+  CHECK(d.CYda == 0.0);
+  CHECK(d.Clda == Approx(-0.09817).epsilon(2e-3));
+  CHECK(d.Cnda == Approx(0.01013).epsilon(2e-3));
+}
+
+TEST_CASE("The four derivatives the design code got wrong: ours against the table",
+          "[derivatives][wigeon]") {
+  // wigeon.md section 4 items 1-2. Table 5 prints C_Y_dr = 0.8693, C_l_dr = 0.1746,
+  // C_n_dr = -0.4423 (S_v/b_v in place of S_v/S, about 13x too large) and C_n_p = -0.02082 (rear
+  // wing term dropped). Eq 60 and Table 4 as printed give these (pinned, ours):
+  const auto d = asymmetric_derivatives(wigeon());
+  CHECK(d.Cnp == Approx(-0.053065).epsilon(1e-3));   // reference: Eq 60 gives -0.0531
+  CHECK(d.CYdr == Approx(0.065923).epsilon(1e-3));   // reference: about 0.07
+  CHECK(d.Cndr == Approx(-0.033543).epsilon(1e-3));  // reference: about -0.034
+  CHECK(d.Cldr == Approx(0.013244).epsilon(1e-3));
+  // The table's values follow from our C_Y_dr times S / b_v (the slip), a check that the rest of
+  // each formula matches: 0.065923 x 19.82134 / 1.50318 = 0.8693.
+  CHECK(d.CYdr * 19.82134 / 1.50318 == Approx(0.8693).epsilon(2e-3));
+  CHECK(d.Cndr * 19.82134 / 1.50318 == Approx(-0.4423).epsilon(2e-3));
+  CHECK(d.Cldr * 19.82134 / 1.50318 == Approx(0.1746).epsilon(2e-3));
+}
+
+TEST_CASE("Dihedral moves C_l_beta as the paper reports", "[derivatives][wigeon]") {
+  // wigeon.md section 2: C_l_beta = -0.05192 with dihedrals -0.5 / -4.0 deg, -0.08979 without.
+  Aircraft a = wigeon();
+  a.front.dihedral_rad = 0.0;
+  a.rear.dihedral_rad = 0.0;
+  CHECK(asymmetric_derivatives(a).Clb == Approx(-0.08979).epsilon(2e-3));
+}
+
+TEST_CASE("Appendix A unit tests: moving the CG", "[derivatives]") {
+  // Paper Table 7 directions: moving the CG aft raises C_m_alpha (destabilising), leaves C_X_alpha
+  // unchanged, and lowers C_n_beta and the magnitude of C_n_dr (shorter tail arm).
+  Aircraft forward = wigeon();
+  Aircraft aft = wigeon();
+  aft.state.x_cg_m += 0.2;
+  aft.tail.arm_m -= 0.2;
+  aft.tail.height_m += 0.0;
+  const auto sf = symmetric_derivatives(forward);
+  const auto sa = symmetric_derivatives(aft);
+  CHECK(sa.Cma > sf.Cma);
+  CHECK(sa.CXa == Approx(sf.CXa).epsilon(1e-14));
+  const auto af = asymmetric_derivatives(forward);
+  const auto aa = asymmetric_derivatives(aft);
+  CHECK(aa.Cnb < af.Cnb);
+  CHECK(std::abs(aa.Cndr) < std::abs(af.Cndr));
+  // C_m_q: the sum of the squared arms; with the CG between the wings, moving it towards the
+  // middle (aft, here) makes it less negative, towards either wing more negative.
+  Aircraft far_aft = wigeon();
+  far_aft.state.x_cg_m = 5.0;
+  CHECK(symmetric_derivatives(far_aft).Cmq < sa.Cmq);
+}
+
+TEST_CASE("Limits: no downwash, no dihedral, no tail", "[derivatives]") {
+  Aircraft a = wigeon();
+  a.state.downwash_gradient = 0.0;
+  const auto s = symmetric_derivatives(a);
+  CHECK(s.CZadot == 0.0);
+  CHECK(s.Cmadot == 0.0);
+  // Without downwash the aircraft lift slope is the area-weighted mean of the wings'.
+  CHECK(aircraft_lift_slope_per_rad(a) == Approx(4.416021));
+  a.tail.area_m2 = 0.0;
+  const auto l = asymmetric_derivatives(a);
+  CHECK(l.CYb == 0.0);
+  CHECK(l.CYr == 0.0);
+  CHECK(l.Cndr == 0.0);
+  // Wings and fuselage alone are directionally unstable (paper III.C: a tandem needs a tail).
+  CHECK(l.Cnb < 0.0);
+}
+
+namespace {
+
+tandem::Problem derivatives_problem(nlohmann::json input) {
+  const tandem::DisciplineEntry entry{
+      .name = "stability_derivatives", .description = "", .make = make_derivatives_component};
+  return tandem::assemble_single(entry,
+                                 tandem::ConfigDocument::from_json(std::move(input), "test"));
+}
+
+nlohmann::json wigeon_eval_input() {
+  return nlohmann::json::parse(tandem::testing::read_file(
+      tandem::testing::source_path("configs/eval/stability_derivatives.json")));
+}
+
+}  // namespace
+
+TEST_CASE("The stability_derivatives component reproduces Table 5 from coupled inputs",
+          "[derivatives][wigeon]") {
+  const auto problem = derivatives_problem(wigeon_eval_input());
+  auto values = problem.start;
+  problem.model->run(values);
+  const auto value = [&](const char* name) { return values[problem.model->variable(name).start]; };
+  // Paper Table 5 (tolerance as above).
+  CHECK(value("derivatives.Cma") == Approx(-0.1320).epsilon(2e-3));
+  CHECK(value("derivatives.Cmq") == Approx(-22.9669).epsilon(2e-3));
+  CHECK(value("derivatives.Clb") == Approx(-0.05192).epsilon(2e-3));
+  CHECK(value("derivatives.Cnb") == Approx(0.05404).epsilon(2e-3));
+  CHECK(value("derivatives.Clp") == Approx(-0.7462).epsilon(2e-3));
+  // Eq 76 at W = 2793.79 kg, q = 2896.3 Pa, S = 19.82134 m2.
+  CHECK(value("derivatives.CZ0") == Approx(-0.477243).epsilon(1e-4));
+  // Eq 77: mu_c = m / (rho S c).
+  CHECK(value("dynamics.muc") == Approx(2793.79 / (1.11162 * 19.821342 * 1.265148)).epsilon(1e-6));
+  // Eq 64: the Wigeon's spiral is unstable (E < 0); Eq 65: its Dutch roll converges (R > 0) with
+  // the dihedrals -0.5 / -4 deg (paper III.D.10).
+  CHECK(value("derivatives.spiral_criterion") < 0.0);
+  CHECK(value("derivatives.routh_discriminant") > 0.0);
+}
+
+TEST_CASE("Without the negative dihedral the Dutch roll diverges (paper III.D.10, Fig 15)",
+          "[derivatives][wigeon]") {
+  auto input = wigeon_eval_input();
+  input["coupled"]["wing.front_dihedral_rad"] = 0.0;
+  input["coupled"]["wing.rear_dihedral_rad"] = 0.0;
+  const auto problem = derivatives_problem(input);
+  auto values = problem.start;
+  problem.model->run(values);
+  CHECK(values[problem.model->variable("derivatives.routh_discriminant").start] < 0.0);
+}
+
+TEST_CASE("Bad stability_derivatives input names the key", "[derivatives][bad_input]") {
+  auto input = wigeon_eval_input();
+  input.erase("x_cg_m");
+  CHECK_THROWS_WITH(derivatives_problem(input), Catch::Contains("/x_cg_m: missing required key"));
+  input = wigeon_eval_input();
+  input["cg"] = "middle";
+  CHECK_THROWS_WITH(derivatives_problem(input), Catch::Contains("/cg") && Catch::Contains("mtom"));
+  input = wigeon_eval_input();
+  input["tail_dynamic_pressure_ratio"] = 0.0;
+  CHECK_THROWS_WITH(derivatives_problem(input),
+                    Catch::Contains("/tail_dynamic_pressure_ratio") && Catch::Contains("(0, 1.5]"));
+}
