@@ -209,3 +209,41 @@ TEST_CASE("Solver options are validated", "[core][fixed_point]") {
   options.max_iterations = 0;
   CHECK_THAT(options.validate(), Catch::Contains("max_iterations"));
 }
+
+TEST_CASE("Post-convergence components run once, after the fixed point", "[core][model]") {
+  // d1, d2 iterate; a third component reading y1 runs only after convergence.
+  class Square final : public Component {
+   public:
+    Square() : Component("square", "z = y1^2", "square") {
+      y1_ = add_input({.name = "y1", .unit = "-"});
+      z_ = add_output({.name = "z", .unit = "-"});
+    }
+
+   private:
+    void do_compute(const Inputs& in, Outputs& out) const override { out[z_] = in[y1_] * in[y1_]; }
+    InputId y1_;
+    OutputId z_;
+  };
+  std::vector<std::unique_ptr<Component>> c;
+  c.push_back(std::make_unique<SellarDiscipline1>());
+  c.push_back(std::make_unique<SellarDiscipline2>());
+  c.push_back(std::make_unique<Square>());
+  const Model model(std::move(c), 2);
+  CHECK(model.loop_size() == 2);
+  auto values = model.make_values();
+  for (const auto* name : {"z1", "z2", "x1", "y2"}) values[model.variable(name).start] = 1.0;
+  values[model.variable("z1").start] = 5.0;
+  values[model.variable("z2").start] = 2.0;
+  const auto result = solve_fixed_point(model, values, FixedPointOptions{});
+  REQUIRE(result.converged());
+  CHECK(std::isnan(values[model.variable("z").start]));  // not run inside the loop
+  model.run_post(values);
+  const double y1 = values[model.variable("y1").start];
+  CHECK(values[model.variable("z").start] == Approx(y1 * y1));
+  // An iterated component may not read what only a post-convergence one produces.
+  std::vector<std::unique_ptr<Component>> wrong;
+  wrong.push_back(std::make_unique<SellarDiscipline1>());
+  wrong.push_back(std::make_unique<SellarDiscipline2>());
+  REQUIRE_THROWS_WITH(Model(std::move(wrong), 1),
+                      Catch::Contains("d1 reads y2, which only the post-convergence analysis d2"));
+}
