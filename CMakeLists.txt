@@ -76,6 +76,7 @@ foreach(list_file ${discipline_lists})
   add_subdirectory(${dir})
 endforeach()
 add_subdirectory(disciplines)
+add_subdirectory(optimizers)
 
 add_subdirectory(app)
 add_subdirectory(tests)

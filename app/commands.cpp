@@ -1,8 +1,8 @@
 #include "app/commands.hpp"
+#include "app/json_file.hpp"
 
 #include <spdlog/spdlog.h>
 
-#include <fstream>
 #include <iostream>
 
 #include "core/errors.hpp"
@@ -14,13 +14,6 @@
 namespace tandem::app {
 
 namespace {
-
-void write_json(const nlohmann::json& json, const std::string& path) {
-  std::ofstream file(path);
-  if (!file) throw InputError("", "cannot write the result file " + path);
-  file << json.dump(2) << "\n";
-  if (!file) throw InputError("", "writing the result file " + path + " failed");
-}
 
 nlohmann::json read_warm_start(const std::string& path) {
   const auto document = ConfigDocument::load(path);
@@ -43,7 +36,9 @@ int converge_command(const ConvergeOptions& options) {
   const auto document = ConfigDocument::load(options.config_path);
   std::optional<nlohmann::json> warm;
   if (options.warm_start_path) warm = read_warm_start(*options.warm_start_path);
-  const Problem problem = assemble_problem(registry, document, warm ? &*warm : nullptr);
+  // The optimisation section is tandem optimize's; a converge run leaves it alone.
+  const Problem problem =
+      assemble_problem(registry, document, warm ? &*warm : nullptr, {"optimization"});
   spdlog::debug("assembled {} components, {} variables, {} parameters, {} coupling variables",
                 problem.model->components().size(), problem.model->variables().size(),
                 problem.model->parameters().size(), problem.model->coupling().size());
@@ -52,7 +47,7 @@ int converge_command(const ConvergeOptions& options) {
     spdlog::debug("iteration {}: change {}", i + 1, run.solve.residual_history[i]);
   }
   if (options.output_path) {
-    write_json(result_json(problem, run), *options.output_path);
+    write_json_file(result_json(problem, run), *options.output_path);
     spdlog::info("result written to {}", *options.output_path);
   }
   std::cout << summary_text(problem, run);

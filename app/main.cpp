@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/optimize_command.hpp"
 #include "core/errors.hpp"
 #include "core/version.hpp"
 
@@ -31,6 +32,13 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("input", input_path, "its inputs as JSON (keys of its config section)")
       ->required();
 
+  std::string optimize_config;
+  std::optional<std::string> optimize_output;
+  auto* optimize_cmd = app.add_subcommand(
+      "optimize", "optimise design variables of a config (its \"optimization\" section)");
+  optimize_cmd->add_option("config", optimize_config, "config file (JSON)")->required();
+  optimize_cmd->add_option("-o,--output", optimize_output, "write the result as JSON here");
+
   std::optional<std::string> list_config;
   auto* list_cmd = app.add_subcommand("list", "list every discipline with its inputs and outputs");
   list_cmd->add_option("config", list_config,
@@ -52,6 +60,7 @@ int main(int argc, char** argv) {
   try {
     if (*converge_cmd) return tandem::app::converge_command(converge);
     if (*eval_cmd) return tandem::app::eval_command(discipline, input_path);
+    if (*optimize_cmd) return tandem::app::optimize_command(optimize_config, optimize_output);
     if (*list_cmd) return tandem::app::list_command(list_config);
   } catch (const tandem::InputError& error) {
     spdlog::error("{}", error.what());
@@ -59,6 +68,9 @@ int main(int argc, char** argv) {
   } catch (const tandem::AnalysisError& error) {
     spdlog::error("{}", error.what());
     return tandem::app::kExitNotConverged;
+  } catch (const std::exception& error) {
+    spdlog::critical("internal error (please report it): {}", error.what());
+    return 1;
   }
   return tandem::app::kExitOk;
 }

@@ -225,15 +225,15 @@ class DynamicsComponent final : public Component {
                  "largest real part of every mode but the spiral", true);
     spiral_limit_ = out("dynamics.spiral_eigenvalue_limit_per_s", "1/s",
                         "ln 2 / min_spiral_time_to_double_s", false);
-    add_constraint({.name = "modes_stable_but_spiral",
+    add_constraint({.name = "dynamics.modes_stable_but_spiral",
                     .variable = "dynamics.max_real_part_excluding_spiral_per_s",
                     .description = "every eigenmotion but the spiral is stable",
                     .upper = limit(0.0)});
-    add_constraint({.name = "spiral_slow",
+    add_constraint({.name = "dynamics.spiral_slow",
                     .variable = "dynamics.spiral_eigenvalue_per_s",
                     .description = "an unstable spiral doubles no faster than the minimum time",
                     .upper = limit("dynamics.spiral_eigenvalue_limit_per_s")});
-    add_constraint({.name = "dutch_roll_damping",
+    add_constraint({.name = "dynamics.dutch_roll_damping_minimum",
                     .variable = "dynamics.dutch_roll_damping",
                     .description = "Dutch-roll damping at least the minimum",
                     .lower = limit("dynamics.min_dutch_roll_damping")});

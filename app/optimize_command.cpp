@@ -1,0 +1,80 @@
+#include "app/optimize_command.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "app/json_file.hpp"
+#include "core/errors.hpp"
+#include "core/problem.hpp"
+#include "core/text.hpp"
+#include "disciplines/all.hpp"
+#include "optimizers/config_reader.hpp"
+#include "optimizers/optimizer.hpp"
+#include "optimizers/report.hpp"
+
+namespace tandem::app {
+
+namespace {
+
+constexpr const char* kSection = "optimization";
+
+std::string design_text(const std::vector<double>& design) {
+  std::string text;
+  for (const double x : design) text += (text.empty() ? "" : ", ") + format_number(x);
+  return "[" + text + "]";
+}
+
+int exit_code(const OptimizationResult& result) {
+  if (!result.optimum_converged()) return kExitNotConverged;
+  if (!result.optimum_feasible()) return kExitConstraintViolated;
+  return result.backend_converged ? kExitOk : kExitNotConverged;
+}
+
+}  // namespace
+
+int optimize_command(const std::string& config_path,
+                     const std::optional<std::string>& output_path) {
+  const Registry registry = make_registry();
+  const auto document = ConfigDocument::load(config_path);
+  const Problem problem = assemble_problem(registry, document, nullptr, {kSection});
+  const ConfigNode root = ConfigNode::root(document);
+  if (!root.has(kSection)) {
+    throw InputError("/" + std::string(kSection),
+                     "tandem optimize needs an \"optimization\" section with at least "
+                     "\"objective\" and \"design_variables\"");
+  }
+  const OptimizationConfig config = read_optimization_config(root.object(kSection), problem);
+  const auto optimizer = make_optimizer(config.backend);
+  spdlog::info("optimising {} design variable(s) with {}{}, objective {} ({})",
+               config.spec.design_variables.size(), config.backend,
+               config.backend == "nlopt" ? " (" + config.spec.options.algorithm + ")" : "",
+               config.spec.objective, to_string(config.spec.sense));
+
+  const OptimizationResult result = optimizer->optimize(problem, config.spec);
+  for (std::size_t k = 0; k < result.evaluations.size(); ++k) {
+    const Evaluation& e = result.evaluations[k];
+    spdlog::debug("evaluation {} ({}): design {}, {}, objective {}{}", k, to_string(e.kind),
+                  design_text(e.design), to_string(e.status), format_number(e.objective),
+                  e.message.empty() ? "" : ": " + e.message);
+  }
+  if (output_path) {
+    write_json_file(optimization_json(problem, config.spec, result), *output_path);
+    spdlog::info("result written to {}", *output_path);
+  }
+  std::cout << optimization_summary(problem, config.spec, result);
+  const int code = exit_code(result);
+  if (code == kExitConstraintViolated) {
+    std::string names;
+    for (const auto& c : result.constraints) {
+      if (!c.holds) names += (names.empty() ? "" : ", ") + c.name;
+    }
+    std::cout << "\nviolated: " << names << "\n";
+  } else if (code == kExitNotConverged) {
+    std::cout << "\nnot converged: " << result.termination << "\n";
+  }
+  return code;
+}
+
+}  // namespace tandem::app

@@ -1,0 +1,93 @@
+#include "optimizers/optimizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "core/text.hpp"
+#include "optimizers/backends.hpp"
+#include "optimizers/evaluator.hpp"
+
+namespace tandem {
+
+const char* to_string(Sense sense) { return sense == Sense::minimize ? "minimize" : "maximize"; }
+
+const char* to_string(FiniteDifference scheme) {
+  return scheme == FiniteDifference::forward ? "forward" : "central";
+}
+
+const char* to_string(EvaluationKind kind) {
+  return kind == EvaluationKind::point ? "point" : "gradient";
+}
+
+bool OptimizationResult::optimum_feasible() const {
+  if (!optimum_converged() || constraints.size() != constraint_names.size()) return false;
+  for (const auto& c : constraints) {
+    if (!c.holds) return false;
+  }
+  return true;
+}
+
+OptimizationResult Optimizer::optimize(const Problem& problem, const OptimizationSpec& spec) const {
+  if (const std::string problem_text = check_options(spec.options); !problem_text.empty()) {
+    throw InputError("", problem_text);
+  }
+  Evaluator evaluator(problem, spec);
+  OptimizationResult result;
+  result.backend = name();
+  result.algorithm = algorithm(spec.options);
+  result.constraint_names = evaluator.constraint_names();
+
+  const Evaluator::Point& start = evaluator.evaluate(evaluator.initial());
+  BackendOutcome outcome;
+  if (!start.accepted) {
+    outcome.design.assign(evaluator.initial().begin(), evaluator.initial().end());
+    outcome.termination = "the initial design was rejected, the backend did not run: " +
+                          evaluator.log().back().message;
+  } else {
+    result.initial_objective = evaluator.log().back().objective;
+    outcome = run(evaluator, spec.options);
+  }
+
+  // The design the backend returns, converged once more (no new run when it was the last point).
+  const Evaluator::Point& optimum = evaluator.evaluate(outcome.design);
+  result.design.assign(outcome.design.begin(), outcome.design.end());
+  for (std::size_t i = 0; i < result.design.size(); ++i) {
+    result.design[i] = std::clamp(result.design[i], evaluator.lower()[i], evaluator.upper()[i]);
+  }
+  result.run = evaluator.last_run();
+  result.constraints = evaluator.last_constraints();
+  // A margin within the constraint tolerance counts as holding, as it did for the backend (a
+  // constraint that is active at the optimum ends a rounding error either side of its bound).
+  const auto tolerate = [&](ConstraintResult& c) {
+    if (std::isfinite(c.value) && c.margin >= -evaluator.constraint_tolerance()) c.holds = true;
+  };
+  for (auto& c : result.constraints) tolerate(c);
+  for (auto& c : result.run.constraints) tolerate(c);
+  if (optimum.accepted) {
+    result.objective = result.run.values[problem.model->variable(spec.objective).start];
+  }
+  result.backend_converged = outcome.converged;
+  result.termination = outcome.termination;
+  result.evaluations = evaluator.take_log();
+  for (const auto& e : result.evaluations) {
+    if (!e.accepted()) ++result.rejected_evaluations;
+  }
+  result.success = outcome.converged && optimum.accepted && result.optimum_feasible();
+  return result;
+}
+
+const std::vector<std::string>& optimizer_names() {
+  static const std::vector<std::string> names = {"nlopt", "ipopt"};
+  return names;
+}
+
+std::unique_ptr<Optimizer> make_optimizer(const std::string& backend) {
+  if (backend == "nlopt") return make_nlopt_optimizer();
+  if (backend == "ipopt") return make_ipopt_optimizer();
+  const std::string suggestion = closest_match(backend, optimizer_names());
+  throw InputError("", "unknown optimisation backend \"" + backend + "\"; expected nlopt or ipopt" +
+                           (suggestion.empty() ? "" : " (did you mean \"" + suggestion + "\"?)"));
+}
+
+}  // namespace tandem

@@ -1,0 +1,134 @@
+#include "optimizers/report.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/result.hpp"
+#include "core/text.hpp"
+
+namespace tandem {
+
+namespace {
+
+nlohmann::json number_json(double value) {
+  if (std::isfinite(value)) return value;
+  return nullptr;  // JSON has no NaN or infinity
+}
+
+nlohmann::json numbers_json(const std::vector<double>& values) {
+  nlohmann::json array = nlohmann::json::array();
+  for (const double v : values) array.push_back(number_json(v));
+  return array;
+}
+
+std::string unit_of(const Problem& problem, const std::string& name) {
+  const std::string& unit = problem.model->variable(name).spec.unit;
+  return unit == "-" ? std::string() : " " + unit;
+}
+
+}  // namespace
+
+nlohmann::json optimization_json(const Problem& problem, const OptimizationSpec& spec,
+                                 const OptimizationResult& result) {
+  nlohmann::json json;
+  json["name"] = problem.name;
+  json["backend"] = result.backend;
+  json["algorithm"] = result.algorithm;
+  json["success"] = result.success;
+  json["backend_converged"] = result.backend_converged;
+  json["termination"] = result.termination;
+  json["objective"] = {{"name", spec.objective},
+                       {"unit", problem.model->variable(spec.objective).spec.unit},
+                       {"sense", to_string(spec.sense)},
+                       {"value", number_json(result.objective)},
+                       {"initial_value", number_json(result.initial_objective)}};
+  nlohmann::json variables = nlohmann::json::array();
+  for (std::size_t i = 0; i < spec.design_variables.size(); ++i) {
+    const DesignVariable& dv = spec.design_variables[i];
+    variables.push_back(
+        {{"name", dv.name},
+         {"unit", problem.model->variable(dv.name).spec.unit},
+         {"value", number_json(i < result.design.size() ? result.design[i] : std::nan(""))},
+         {"lower", dv.lower},
+         {"upper", dv.upper},
+         {"initial", dv.initial}});
+  }
+  json["design_variables"] = variables;
+  json["optimum_converged"] = result.optimum_converged();
+  json["optimum_feasible"] = result.optimum_feasible();
+  json["constraint_tolerance"] = spec.options.constraint_tolerance;
+  json["constraints"] = constraints_json(result.constraints);
+  json["constraint_names"] = result.constraint_names;
+  json["evaluation_count"] = result.evaluations.size();
+  json["rejected_evaluations"] = result.rejected_evaluations;
+  nlohmann::json evaluations = nlohmann::json::array();
+  for (std::size_t k = 0; k < result.evaluations.size(); ++k) {
+    const Evaluation& e = result.evaluations[k];
+    nlohmann::json entry = {{"index", k},
+                            {"kind", to_string(e.kind)},
+                            {"design", numbers_json(e.design)},
+                            {"status", to_string(e.status)},
+                            {"iterations", e.iterations},
+                            {"accepted", e.accepted()},
+                            {"objective", number_json(e.objective)},
+                            {"constraint_margins", numbers_json(e.constraint_margins)},
+                            {"feasible", e.feasible}};
+    if (!e.message.empty()) entry["message"] = e.message;
+    evaluations.push_back(std::move(entry));
+  }
+  json["evaluations"] = evaluations;
+  json["result"] = result_json(problem, result.run);
+  return json;
+}
+
+std::string optimization_summary(const Problem& problem, const OptimizationSpec& spec,
+                                 const OptimizationResult& result) {
+  std::string text = problem.name + ": optimisation with " + result.backend +
+                     (result.algorithm != result.backend ? " (" + result.algorithm + ")" : "") +
+                     ": " + (result.success ? "success" : "FAILED") + "\n";
+  text += "  termination: " + result.termination + "\n";
+  text += "  evaluations: " + std::to_string(result.evaluations.size()) + " design convergences";
+  if (result.rejected_evaluations > 0) {
+    text += ", " + std::to_string(result.rejected_evaluations) + " rejected (not converged)";
+  }
+  text += "\n";
+  const std::string unit = unit_of(problem, spec.objective);
+  text += "  objective: " + std::string(to_string(spec.sense)) + " " + spec.objective + " = " +
+          format_number(result.objective) + unit + " (initial " +
+          format_number(result.initial_objective) + unit + ")\n";
+  text += "  design variables\n";
+  for (std::size_t i = 0; i < spec.design_variables.size(); ++i) {
+    const DesignVariable& dv = spec.design_variables[i];
+    char line[256];
+    std::snprintf(line, sizeof line, "    %-34s %-14s in [%s, %s]%s, initial %s\n", dv.name.c_str(),
+                  format_number(i < result.design.size() ? result.design[i] : std::nan("")).c_str(),
+                  format_number(dv.lower).c_str(), format_number(dv.upper).c_str(),
+                  unit_of(problem, dv.name).c_str(), format_number(dv.initial).c_str());
+    text += line;
+  }
+  if (!result.optimum_converged()) {
+    text += "  the returned design did not converge: it is not an optimum\n";
+  } else if (!result.optimum_feasible()) {
+    std::string names;
+    for (const auto& c : result.constraints) {
+      if (!c.holds) names += (names.empty() ? "" : ", ") + c.name;
+    }
+    text += "  violated at the returned design: " + names + "\n";
+  }
+  // The optimisation's own constraints follow the discipline ones in result.constraints.
+  if (!result.constraints.empty() && !spec.constraints.empty()) {
+    const std::size_t extra_begin = result.constraints.size() - spec.constraints.size();
+    text += "  constraints imposed by the optimisation (margin > 0 holds)\n";
+    for (std::size_t c = extra_begin; c < result.constraints.size(); ++c) {
+      const ConstraintResult& r = result.constraints[c];
+      text += "    " + std::string(r.holds ? "ok   " : "FAIL ") + r.name + ": value " +
+              format_number(r.value) + ", margin " + format_number(r.margin) +
+              (r.unit == "-" ? "" : " " + r.unit) + "\n";
+    }
+  }
+  text += "\nConverged result at the returned design\n";
+  text += summary_text(problem, result.run);
+  return text;
+}
+
+}  // namespace tandem
