@@ -110,6 +110,17 @@ class DerivativesComponent final : public Component {
                      "tail_dynamic_pressure_ratio", 1.0);
     theta0_ = config("derivatives.theta0_deg", "deg", "initial pitch angle (Eq 75-76)",
                      open(-90.0, 90.0), "theta0_deg", 0.0);
+    // Paper III.D.10: the front wing no lower than about -0.5 deg (ground clearance in hover),
+    // the rear no lower than -4 deg (propeller efficacy and yaw control).
+    front_limit_ = config("derivatives.front_dihedral_limit_deg", "deg",
+                          "most negative front dihedral the dihedral search may use",
+                          closed(-20.0, 0.0), "front_dihedral_limit_deg", -0.5);
+    rear_limit_ = config("derivatives.rear_dihedral_limit_deg", "deg",
+                         "most negative rear dihedral the dihedral search may use",
+                         closed(-20.0, 0.0), "rear_dihedral_limit_deg", -4.0);
+    dihedral_damping_ = config("derivatives.dihedral_min_dutch_roll_damping", "-",
+                               "Dutch-roll damping the dihedral search must reach",
+                               closed(-1.0, 1.0), "dihedral_min_dutch_roll_damping", 0.0);
     declare_outputs();
   }
 
@@ -156,10 +167,33 @@ class DerivativesComponent final : public Component {
                     .unit = "-",
                     .description = "Eq 64 E = C_L (C_l_beta C_n_r - C_n_beta C_l_r), > 0 stable",
                     .key = true});
+    declare_dihedral_outputs();
     routh_ = add_output({.name = "derivatives.routh_discriminant",
                          .unit = "-",
                          .description = "Eq 65 Routh's discriminant, > 0: Dutch roll converges",
                          .key = true});
+  }
+
+  void declare_dihedral_outputs() {
+    dihedral_front_ = add_output({.name = "derivatives.dihedral_front_deg",
+                                  .unit = "deg",
+                                  .description = "front dihedral the search suggests",
+                                  .key = true});
+    dihedral_rear_ = add_output({.name = "derivatives.dihedral_rear_deg",
+                                 .unit = "deg",
+                                 .description = "rear dihedral the search suggests",
+                                 .key = true});
+    dihedral_reached_ = add_output({.name = "derivatives.dihedral_dutch_roll_damping",
+                                    .unit = "-",
+                                    .description = "Dutch-roll damping with the suggested pair"});
+    dihedral_feasible_ = add_output(
+        {.name = "derivatives.dihedral_feasible",
+         .unit = "-",
+         .description = "1 when a pair within the limits reaches the damping, 0 when none does"});
+    add_constraint({.name = "derivatives.dihedral_within_limits",
+                    .variable = "derivatives.dihedral_feasible",
+                    .description = "a dihedral pair within the limits gives the Dutch-roll damping",
+                    .lower = limit(1.0)});
   }
 
   OutputId derivative(const char* name) {
@@ -255,6 +289,12 @@ class DerivativesComponent final : public Component {
     const LateralCriteria criteria = lateral_criteria(asym, r);
     out[spiral_] = criteria.spiral_e;
     out[routh_] = criteria.routh_discriminant;
+    const DihedralChoice dihedral = dihedral_for_dutch_roll(
+        a, r, in[front_limit_] * kDegree, in[rear_limit_] * kDegree, in[dihedral_damping_]);
+    out[dihedral_front_] = dihedral.front_rad / kDegree;
+    out[dihedral_rear_] = dihedral.rear_rad / kDegree;
+    out[dihedral_reached_] = dihedral.dutch_roll_damping;
+    out[dihedral_feasible_] = dihedral.feasible ? 1.0 : 0.0;
   }
 
   std::string cg_;
@@ -264,10 +304,10 @@ class DerivativesComponent final : public Component {
   InputId downwash_, rear_velocity_ratio_, mach_, density_, speed_, gravity_, fuselage_length_,
       fuselage_width_, fuselage_height_, tail_area_, tail_span_, tail_x_ac_, tail_z_mac_,
       tail_slope_, rudder_tau_, rudder_span_, aileron_tau_, aileron_outer_, mass_, x_cg_, z_cg_,
-      drag_, tail_q_, theta0_;
+      drag_, tail_q_, theta0_, front_limit_, rear_limit_, dihedral_damping_;
   std::vector<InputId> inertia_;
   std::vector<OutputId> symmetric_, asymmetric_, reference_;
-  OutputId spiral_, routh_;
+  OutputId spiral_, routh_, dihedral_front_, dihedral_rear_, dihedral_reached_, dihedral_feasible_;
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "disciplines/derivatives/lateral_criteria.hpp"
 
+#include "disciplines/derivatives/stability_derivatives.hpp"
 #include "disciplines/dynamics/modes.hpp"
 
 namespace tandem::derivatives {
@@ -15,6 +16,57 @@ LateralCriteria lateral_criteria(const dynamics::AsymmetricDerivatives& d,
   const double a = p[0], b = p[1], c = p[2], dd = p[3], e = p[4];
   criteria.routh_discriminant = b * c * dd - a * dd * dd - b * b * e;
   return criteria;
+}
+
+}  // namespace tandem::derivatives
+
+namespace tandem::derivatives {
+
+namespace {
+
+// Damping ratio of the Dutch roll (1 when the asymmetric motion has no oscillatory pair).
+double dutch_roll_damping(const Aircraft& aircraft, const dynamics::ReferenceQuantities& r) {
+  const auto a = asymmetric_derivatives(aircraft);
+  const auto roots = dynamics::eigenvalues(dynamics::asymmetric_state_space(a, r).A);
+  for (const auto& mode :
+       dynamics::classify_modes(roots, dynamics::Motion::asymmetric, r.span_m / r.V0_m_s)) {
+    if (mode.name.rfind("Dutch roll", 0) == 0 && mode.oscillatory) return mode.damping_ratio;
+  }
+  return 1.0;
+}
+
+}  // namespace
+
+DihedralChoice dihedral_for_dutch_roll(const Aircraft& aircraft,
+                                       const dynamics::ReferenceQuantities& r,
+                                       double front_limit_rad, double rear_limit_rad,
+                                       double min_damping) {
+  Aircraft trial = aircraft;
+  const auto damping_at = [&](double t) {
+    trial.front.dihedral_rad = t * front_limit_rad;
+    trial.rear.dihedral_rad = t * rear_limit_rad;
+    return dutch_roll_damping(trial, r);
+  };
+  DihedralChoice choice;
+  double low = 0.0, high = 1.0;
+  if (damping_at(0.0) >= min_damping) {
+    high = 0.0;
+  } else if (damping_at(1.0) < min_damping) {
+    choice.front_rad = front_limit_rad;
+    choice.rear_rad = rear_limit_rad;
+    choice.dutch_roll_damping = damping_at(1.0);
+    return choice;
+  } else {
+    for (int i = 0; i < 60 && high - low > 1e-12; ++i) {
+      const double mid = 0.5 * (low + high);
+      (damping_at(mid) >= min_damping ? high : low) = mid;
+    }
+  }
+  choice.front_rad = high * front_limit_rad;
+  choice.rear_rad = high * rear_limit_rad;
+  choice.dutch_roll_damping = damping_at(high);
+  choice.feasible = true;
+  return choice;
 }
 
 }  // namespace tandem::derivatives

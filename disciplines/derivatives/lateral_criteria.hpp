@@ -18,3 +18,26 @@ struct LateralCriteria {
                                                const dynamics::ReferenceQuantities& r);
 
 }  // namespace tandem::derivatives
+
+namespace tandem::derivatives {
+
+struct Aircraft;
+
+// The dihedral pair for a convergent Dutch roll (paper III.D.10, automated): along the line from
+// no dihedral to the most negative pair the configuration allows, t (front_limit, rear_limit) with
+// t in [0, 1], the smallest t whose Dutch-roll damping ratio reaches `min_damping` (bisection on
+// the damping of the asymmetric eigenmotions). `feasible` is false when even t = 1 falls short;
+// the pair is then the limit pair.
+struct DihedralChoice {
+  double front_rad = 0;
+  double rear_rad = 0;
+  double dutch_roll_damping = 0;
+  bool feasible = false;
+};
+
+[[nodiscard]] DihedralChoice dihedral_for_dutch_roll(const Aircraft& aircraft,
+                                                     const dynamics::ReferenceQuantities& r,
+                                                     double front_limit_rad, double rear_limit_rad,
+                                                     double min_damping);
+
+}  // namespace tandem::derivatives

@@ -231,3 +231,31 @@ TEST_CASE("Bad stability_derivatives input names the key", "[derivatives][bad_in
   CHECK_THROWS_WITH(derivatives_problem(input),
                     Catch::Contains("/tail_dynamic_pressure_ratio") && Catch::Contains("(0, 1.5]"));
 }
+
+TEST_CASE("The dihedral search finds the pair that makes the Dutch roll converge",
+          "[derivatives][wigeon]") {
+  // Paper III.D.10 chose the limits -0.5 / -4 deg by hand for a convergent Dutch roll "with a
+  // sufficient margin". With the printed Eq 60 (C_n_p with both wings) the Dutch roll just
+  // converges at 90 % of those limits (pinned, ours).
+  const auto problem = derivatives_problem(wigeon_eval_input());
+  auto values = problem.start;
+  problem.model->run(values);
+  const auto value = [&](const char* name) { return values[problem.model->variable(name).start]; };
+  CHECK(value("derivatives.dihedral_feasible") == 1.0);
+  CHECK(value("derivatives.dihedral_front_deg") == Approx(-0.4516214).epsilon(1e-5));
+  CHECK(value("derivatives.dihedral_rear_deg") == Approx(-3.6129710).epsilon(1e-5));
+  // The pair lies on the line to the limits, where the damping crosses the required 0.
+  CHECK(value("derivatives.dihedral_rear_deg") / value("derivatives.dihedral_front_deg") ==
+        Approx(8.0));
+  CHECK(value("derivatives.dihedral_dutch_roll_damping") == Approx(0.0).margin(1e-9));
+  // Asking for more damping than the limits give is a violated constraint, not an error.
+  auto demanding = wigeon_eval_input();
+  demanding["dihedral_min_dutch_roll_damping"] = 0.05;
+  const auto strict = derivatives_problem(demanding);
+  auto strict_values = strict.start;
+  strict.model->run(strict_values);
+  CHECK(strict_values[strict.model->variable("derivatives.dihedral_feasible").start] == 0.0);
+  const auto constraints = strict.model->evaluate_constraints(strict_values);
+  REQUIRE(constraints.size() == 1);
+  CHECK_FALSE(constraints[0].holds);
+}
