@@ -12,6 +12,7 @@
 #include "optimizers/evaluator.hpp"
 #include "optimizers/optimizer.hpp"
 #include "optimizers/report.hpp"
+#include "tests/support/sellar.hpp"
 
 using namespace tandem;
 
@@ -22,40 +23,8 @@ namespace {
 constexpr double kSellarMinimum = 3.18339;
 constexpr double kSellarZ1 = 1.9776;
 
-class SellarDiscipline1 final : public Component {
- public:
-  SellarDiscipline1() : Component("d1", "y1 = z1^2 + z2 + x1 - 0.2 y2", "d1") {
-    z1_ = add_input({.name = "z1", .unit = "-"});
-    z2_ = add_input({.name = "z2", .unit = "-"});
-    x1_ = add_input({.name = "x1", .unit = "-", .bounds = non_negative()});
-    y2_ = add_input({.name = "y2", .unit = "-"});
-    y1_ = add_output({.name = "y1", .unit = "-", .default_value = 1.0});
-  }
-
- private:
-  void do_compute(const Inputs& in, Outputs& out) const override {
-    out[y1_] = in[z1_] * in[z1_] + in[z2_] + in[x1_] - 0.2 * in[y2_];
-  }
-  InputId z1_, z2_, x1_, y2_;
-  OutputId y1_;
-};
-
-class SellarDiscipline2 final : public Component {
- public:
-  SellarDiscipline2() : Component("d2", "y2 = sqrt(y1) + z1 + z2", "d2") {
-    y1_ = add_input({.name = "y1", .unit = "-", .bounds = non_negative()});
-    z1_ = add_input({.name = "z1", .unit = "-"});
-    z2_ = add_input({.name = "z2", .unit = "-"});
-    y2_ = add_output({.name = "y2", .unit = "-", .default_value = 1.0});
-  }
-
- private:
-  void do_compute(const Inputs& in, Outputs& out) const override {
-    out[y2_] = std::sqrt(in[y1_]) + in[z1_] + in[z2_];
-  }
-  InputId y1_, z1_, z2_;
-  OutputId y2_;
-};
+using tandem::testing::SellarDiscipline1;
+using tandem::testing::SellarDiscipline2;
 
 // f = x1^2 + z2 + y1 + exp(-y2) and its negative; g1: y1 >= 3.16, g2: y2 <= 24.
 class SellarObjective final : public Component {
