@@ -1,5 +1,6 @@
 #include "disciplines/all.hpp"
 
+#include "disciplines/control/control_component.hpp"
 #include "disciplines/derivatives/derivatives_component.hpp"
 #include "disciplines/dynamics/dynamics_component.hpp"
 #include "disciplines/gear/gear_component.hpp"
@@ -63,6 +64,13 @@ Registry make_registry() {
                 .evaluate = dynamics::evaluate_dynamics,
                 .post_convergence = true,
                 .example = dynamics::example_section()});
+  registry.add({.name = "cruise_control",
+                .description = "cruise pitch-attitude and heading controllers: tuning, margins, "
+                               "closed-loop poles and step responses (paper III.F)",
+                .make = control::make_control_component,
+                .evaluate = control::evaluate_control,
+                .post_convergence = true,
+                .example = control::example_section()});
   return registry;
 }
 

@@ -4,35 +4,13 @@
 
 #include "disciplines/derivatives/lateral_criteria.hpp"
 #include "disciplines/derivatives/stability_derivatives.hpp"
+#include "disciplines/dynamics/derivative_keys.hpp"
 
 namespace tandem::derivatives {
 
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
-
-// Output names of the derivatives, in the order of the dynamics structs (cruise_dynamics reads
-// them as derivatives.<name>).
-const char* const kSymmetricNames[] = {"CXu", "CXa", "CXadot", "CXq", "CXde", "CX0",
-                                       "CZu", "CZa", "CZadot", "CZq", "CZde", "CZ0",
-                                       "Cmu", "Cma", "Cmadot", "Cmq", "Cmde"};
-const char* const kAsymmetricNames[] = {"CYb",    "CYbdot", "CYp", "CYr",  "CYda", "CYdr",
-                                        "Clb",    "Clp",    "Clr", "Clda", "Cldr", "Cnb",
-                                        "Cnbdot", "Cnp",    "Cnr", "Cnda", "Cndr"};
-const char* const kReferenceNames[] = {"muc", "mub", "KX2",    "KY2",     "KZ2",
-                                       "KXZ", "CL",  "V0_m_s", "chord_m", "span_m"};
-
-void write(const dynamics::SymmetricDerivatives& d, double* out) {
-  const double values[] = {d.CXu, d.CXa,  d.CXadot, d.CXq, d.CXde, d.CX0,    d.CZu, d.CZa, d.CZadot,
-                           d.CZq, d.CZde, d.CZ0,    d.Cmu, d.Cma,  d.Cmadot, d.Cmq, d.Cmde};
-  std::copy(std::begin(values), std::end(values), out);
-}
-
-void write(const dynamics::AsymmetricDerivatives& d, double* out) {
-  const double values[] = {d.CYb,  d.CYbdot, d.CYp, d.CYr,    d.CYda, d.CYdr, d.Clb,  d.Clp, d.Clr,
-                           d.Clda, d.Cldr,   d.Cnb, d.Cnbdot, d.Cnp,  d.Cnr,  d.Cnda, d.Cndr};
-  std::copy(std::begin(values), std::end(values), out);
-}
 
 class DerivativesComponent final : public Component {
  public:
@@ -155,12 +133,12 @@ class DerivativesComponent final : public Component {
   }
 
   void declare_outputs() {
-    for (const char* name : kSymmetricNames) symmetric_.push_back(derivative(name));
-    for (const char* name : kAsymmetricNames) asymmetric_.push_back(derivative(name));
-    for (const char* name : kReferenceNames) {
-      reference_.push_back(add_output({.name = std::string("dynamics.") + name,
-                                       .unit = "-",
-                                       .description = "reference quantity of Eq 66-78"}));
+    for (const auto& k : dynamics::kSymmetricKeys) symmetric_.push_back(derivative(k.key));
+    for (const auto& k : dynamics::kAsymmetricKeys) asymmetric_.push_back(derivative(k.key));
+    for (const auto& k : dynamics::kReferenceKeys) {
+      reference_.push_back(add_output({.name = std::string("dynamics.") + k.key,
+                                       .unit = k.unit,
+                                       .description = k.description}));
     }
     spiral_ =
         add_output({.name = "derivatives.spiral_criterion",
@@ -190,10 +168,15 @@ class DerivativesComponent final : public Component {
         {.name = "derivatives.dihedral_feasible",
          .unit = "-",
          .description = "1 when a pair within the limits reaches the damping, 0 when none does"});
+    dihedral_limit_damping_ = add_output(
+        {.name = "derivatives.dihedral_limit_dutch_roll_damping",
+         .unit = "-",
+         .description = "Dutch-roll damping with the limit pair, the best the limits allow"});
+    // On the damping at the limits, not on the 0/1 flag, so that optimisers see a smooth margin.
     add_constraint({.name = "derivatives.dihedral_within_limits",
-                    .variable = "derivatives.dihedral_feasible",
+                    .variable = "derivatives.dihedral_limit_dutch_roll_damping",
                     .description = "a dihedral pair within the limits gives the Dutch-roll damping",
-                    .lower = limit(1.0)});
+                    .lower = limit("derivatives.dihedral_min_dutch_roll_damping")});
   }
 
   OutputId derivative(const char* name) {
@@ -278,14 +261,15 @@ class DerivativesComponent final : public Component {
         .V0_m_s = in[speed_],
         .chord_m = c,
         .span_m = b};
-    double values[17];
-    write(sym, values);
-    for (std::size_t i = 0; i < symmetric_.size(); ++i) out[symmetric_[i]] = values[i];
-    write(asym, values);
-    for (std::size_t i = 0; i < asymmetric_.size(); ++i) out[asymmetric_[i]] = values[i];
-    const double reference[] = {r.muc, r.mub, r.KX2,    r.KY2,     r.KZ2,
-                                r.KXZ, r.CL,  r.V0_m_s, r.chord_m, r.span_m};
-    for (std::size_t i = 0; i < reference_.size(); ++i) out[reference_[i]] = reference[i];
+    for (std::size_t i = 0; i < symmetric_.size(); ++i) {
+      out[symmetric_[i]] = sym.*dynamics::kSymmetricKeys[i].member;
+    }
+    for (std::size_t i = 0; i < asymmetric_.size(); ++i) {
+      out[asymmetric_[i]] = asym.*dynamics::kAsymmetricKeys[i].member;
+    }
+    for (std::size_t i = 0; i < reference_.size(); ++i) {
+      out[reference_[i]] = r.*dynamics::kReferenceKeys[i].member;
+    }
     const LateralCriteria criteria = lateral_criteria(asym, r);
     out[spiral_] = criteria.spiral_e;
     out[routh_] = criteria.routh_discriminant;
@@ -295,6 +279,7 @@ class DerivativesComponent final : public Component {
     out[dihedral_rear_] = dihedral.rear_rad / kDegree;
     out[dihedral_reached_] = dihedral.dutch_roll_damping;
     out[dihedral_feasible_] = dihedral.feasible ? 1.0 : 0.0;
+    out[dihedral_limit_damping_] = dihedral.limit_damping;
   }
 
   std::string cg_;
@@ -307,7 +292,8 @@ class DerivativesComponent final : public Component {
       drag_, tail_q_, theta0_, front_limit_, rear_limit_, dihedral_damping_;
   std::vector<InputId> inertia_;
   std::vector<OutputId> symmetric_, asymmetric_, reference_;
-  OutputId spiral_, routh_, dihedral_front_, dihedral_rear_, dihedral_reached_, dihedral_feasible_;
+  OutputId spiral_, routh_, dihedral_front_, dihedral_rear_, dihedral_reached_, dihedral_feasible_,
+      dihedral_limit_damping_;
 };
 
 }  // namespace

@@ -48,13 +48,14 @@ DihedralChoice dihedral_for_dutch_roll(const Aircraft& aircraft,
     return dutch_roll_damping(trial, r);
   };
   DihedralChoice choice;
+  choice.limit_damping = damping_at(1.0);
   double low = 0.0, high = 1.0;
   if (damping_at(0.0) >= min_damping) {
     high = 0.0;
-  } else if (damping_at(1.0) < min_damping) {
+  } else if (choice.limit_damping < min_damping) {
     choice.front_rad = front_limit_rad;
     choice.rear_rad = rear_limit_rad;
-    choice.dutch_roll_damping = damping_at(1.0);
+    choice.dutch_roll_damping = choice.limit_damping;
     return choice;
   } else {
     for (int i = 0; i < 60 && high - low > 1e-12; ++i) {

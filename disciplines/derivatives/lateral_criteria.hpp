@@ -32,6 +32,8 @@ struct DihedralChoice {
   double front_rad = 0;
   double rear_rad = 0;
   double dutch_roll_damping = 0;
+  // Dutch-roll damping with the limit pair: the best the limits allow.
+  double limit_damping = 0;
   bool feasible = false;
 };
 

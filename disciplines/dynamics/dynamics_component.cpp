@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/errors.hpp"
+#include "disciplines/dynamics/derivative_keys.hpp"
 #include "disciplines/dynamics/modes.hpp"
 #include "disciplines/dynamics/response.hpp"
 #include "disciplines/dynamics/state_space.hpp"
@@ -14,67 +15,13 @@ namespace tandem::dynamics {
 
 namespace {
 
-// The derivative keys in the order of the structs, with a pointer to each member.
-struct SymmetricKey {
-  const char* key;
-  double SymmetricDerivatives::*member;
-};
-struct AsymmetricKey {
-  const char* key;
-  double AsymmetricDerivatives::*member;
-};
-
-const SymmetricKey kSymmetric[] = {
-    {"CXu", &SymmetricDerivatives::CXu},       {"CXa", &SymmetricDerivatives::CXa},
-    {"CXadot", &SymmetricDerivatives::CXadot}, {"CXq", &SymmetricDerivatives::CXq},
-    {"CXde", &SymmetricDerivatives::CXde},     {"CX0", &SymmetricDerivatives::CX0},
-    {"CZu", &SymmetricDerivatives::CZu},       {"CZa", &SymmetricDerivatives::CZa},
-    {"CZadot", &SymmetricDerivatives::CZadot}, {"CZq", &SymmetricDerivatives::CZq},
-    {"CZde", &SymmetricDerivatives::CZde},     {"CZ0", &SymmetricDerivatives::CZ0},
-    {"Cmu", &SymmetricDerivatives::Cmu},       {"Cma", &SymmetricDerivatives::Cma},
-    {"Cmadot", &SymmetricDerivatives::Cmadot}, {"Cmq", &SymmetricDerivatives::Cmq},
-    {"Cmde", &SymmetricDerivatives::Cmde}};
-
-const AsymmetricKey kAsymmetric[] = {
-    {"CYb", &AsymmetricDerivatives::CYb},       {"CYbdot", &AsymmetricDerivatives::CYbdot},
-    {"CYp", &AsymmetricDerivatives::CYp},       {"CYr", &AsymmetricDerivatives::CYr},
-    {"CYda", &AsymmetricDerivatives::CYda},     {"CYdr", &AsymmetricDerivatives::CYdr},
-    {"Clb", &AsymmetricDerivatives::Clb},       {"Clp", &AsymmetricDerivatives::Clp},
-    {"Clr", &AsymmetricDerivatives::Clr},       {"Clda", &AsymmetricDerivatives::Clda},
-    {"Cldr", &AsymmetricDerivatives::Cldr},     {"Cnb", &AsymmetricDerivatives::Cnb},
-    {"Cnbdot", &AsymmetricDerivatives::Cnbdot}, {"Cnp", &AsymmetricDerivatives::Cnp},
-    {"Cnr", &AsymmetricDerivatives::Cnr},       {"Cnda", &AsymmetricDerivatives::Cnda},
-    {"Cndr", &AsymmetricDerivatives::Cndr}};
-
-struct ReferenceKey {
-  const char* key;
-  const char* unit;
-  const char* description;
-  Bounds bounds;
-  double ReferenceQuantities::*member;
-};
-
-const ReferenceKey kReference[] = {
-    {"muc", "-", "symmetric relative density m/(rho S c), Eq 77", positive(),
-     &ReferenceQuantities::muc},
-    {"mub", "-", "asymmetric relative density m/(rho S b), Eq 78", positive(),
-     &ReferenceQuantities::mub},
-    {"KX2", "-", "Ixx/(m b^2)", positive(), &ReferenceQuantities::KX2},
-    {"KY2", "-", "Iyy/(m c^2)", positive(), &ReferenceQuantities::KY2},
-    {"KZ2", "-", "Izz/(m b^2)", positive(), &ReferenceQuantities::KZ2},
-    {"KXZ", "-", "Ixz/(m b^2)", any_value(), &ReferenceQuantities::KXZ},
-    {"CL", "-", "trim lift coefficient C_L,0", any_value(), &ReferenceQuantities::CL},
-    {"V0_m_s", "m/s", "trim airspeed", positive(), &ReferenceQuantities::V0_m_s},
-    {"chord_m", "m", "reference chord c-bar (Eq 3)", positive(), &ReferenceQuantities::chord_m},
-    {"span_m", "m", "reference span b", positive(), &ReferenceQuantities::span_m}};
-
 // Reads the derivatives and reference quantities from any source of named numbers.
 template <class Get>
 void read_all(const Get& get, SymmetricDerivatives& s, AsymmetricDerivatives& a,
               ReferenceQuantities& r) {
-  for (const auto& k : kSymmetric) s.*k.member = get(k.key, true);
-  for (const auto& k : kAsymmetric) a.*k.member = get(k.key, true);
-  for (const auto& k : kReference) r.*k.member = get(k.key, false);
+  for (const auto& k : kSymmetricKeys) s.*k.member = get(k.key, true);
+  for (const auto& k : kAsymmetricKeys) a.*k.member = get(k.key, true);
+  for (const auto& k : kReferenceKeys) r.*k.member = get(k.key, false);
 }
 
 void check_invertible(const SymmetricDerivatives& s, const AsymmetricDerivatives& a,
@@ -180,9 +127,9 @@ class DynamicsComponent final : public Component {
   explicit DynamicsComponent(const ConfigNode&)
       : Component("cruise_dynamics", "open-loop cruise eigenmotions from derivatives (paper III.E)",
                   "cruise_dynamics") {
-    for (const auto& k : kSymmetric) symmetric_.push_back(derivative(k.key));
-    for (const auto& k : kAsymmetric) asymmetric_.push_back(derivative(k.key));
-    for (const auto& k : kReference) {
+    for (const auto& k : kSymmetricKeys) symmetric_.push_back(derivative(k.key));
+    for (const auto& k : kAsymmetricKeys) asymmetric_.push_back(derivative(k.key));
+    for (const auto& k : kReferenceKeys) {
       reference_.push_back(add_input({.name = std::string("dynamics.") + k.key,
                                       .unit = k.unit,
                                       .description = k.description,
@@ -252,10 +199,12 @@ class DynamicsComponent final : public Component {
     SymmetricDerivatives s;
     AsymmetricDerivatives a;
     ReferenceQuantities r;
-    for (std::size_t i = 0; i < symmetric_.size(); ++i) s.*kSymmetric[i].member = in[symmetric_[i]];
+    for (std::size_t i = 0; i < symmetric_.size(); ++i)
+      s.*kSymmetricKeys[i].member = in[symmetric_[i]];
     for (std::size_t i = 0; i < asymmetric_.size(); ++i)
-      a.*kAsymmetric[i].member = in[asymmetric_[i]];
-    for (std::size_t i = 0; i < reference_.size(); ++i) r.*kReference[i].member = in[reference_[i]];
+      a.*kAsymmetricKeys[i].member = in[asymmetric_[i]];
+    for (std::size_t i = 0; i < reference_.size(); ++i)
+      r.*kReferenceKeys[i].member = in[reference_[i]];
     if (symmetric_c1_singular(s, r) || asymmetric_c1_singular(a, r)) fail("C1 is singular");
     const auto sym = eigenvalues(symmetric_state_space(s, r).A);
     const auto asym = eigenvalues(asymmetric_state_space(a, r).A);
@@ -306,7 +255,7 @@ nlohmann::json evaluate_dynamics(const ConfigNode& input) {
   AsymmetricDerivatives a;
   ReferenceQuantities r;
   const auto bounds_of = [](const char* key) {
-    for (const auto& k : kReference) {
+    for (const auto& k : kReferenceKeys) {
       if (std::string(k.key) == key) return std::pair{k.unit, k.bounds};
     }
     return std::pair{"-", any_value()};

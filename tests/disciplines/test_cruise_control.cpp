@@ -1,0 +1,475 @@
+// Cruise flight control (paper III.F, Fig 20-25): margins, loops, step figures, tuning.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <complex>
+#include <nlohmann/json.hpp>
+
+#include "core/config.hpp"
+#include "core/errors.hpp"
+#include "core/problem.hpp"
+#include "core/registry.hpp"
+#include "disciplines/control/analysis.hpp"
+#include "disciplines/control/control_component.hpp"
+#include "disciplines/control/linear_system.hpp"
+#include "disciplines/control/loops.hpp"
+#include "disciplines/control/margins.hpp"
+#include "disciplines/control/tuning.hpp"
+#include "disciplines/dynamics/dynamics_component.hpp"
+#include "disciplines/dynamics/state_space.hpp"
+#include "tests/support/run_cli.hpp"
+
+using namespace tandem;
+using namespace tandem::control;
+using Complex = std::complex<double>;
+
+namespace {
+
+nlohmann::json wigeon_input() {
+  return nlohmann::json::parse(
+      tandem::testing::read_file(tandem::testing::source_path("configs/eval/cruise_control.json")));
+}
+
+nlohmann::json evaluate(const nlohmann::json& input) {
+  const auto document = ConfigDocument::from_json(input, "test");
+  auto result = evaluate_control(ConfigNode::root(document));
+  document->check_unknown_keys();
+  return result;
+}
+
+// The Wigeon with the configured gains (no tuning), fast.
+nlohmann::json untuned(nlohmann::json input = wigeon_input()) {
+  input["tune"] = false;
+  return evaluate(input);
+}
+
+// The tuned Wigeon, evaluated once for the tests that read it.
+const nlohmann::json& tuned_wigeon() {
+  static const nlohmann::json result = evaluate(wigeon_input());
+  return result;
+}
+
+std::string error_of(const nlohmann::json& input) {
+  try {
+    (void)evaluate(input);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "no error";
+}
+
+Complex poly(const std::vector<double>& c, Complex s) {
+  Complex v = 0.0;
+  for (double a : c) v = v * s + a;
+  return v;
+}
+
+// A toy symmetric plant: u' = -u, alpha' = -alpha, theta' = q, q' = b elevon.
+Plant double_integrator(double b) {
+  Plant p{Eigen::Matrix4d::Zero(), Eigen::MatrixXd::Zero(4, 1)};
+  p.A(0, 0) = -1.0;
+  p.A(1, 1) = -1.0;
+  p.A(2, 3) = 1.0;
+  p.B(3, 0) = b;
+  return p;
+}
+
+Complex determinant(const Eigen::MatrixXd& a, Complex s) {
+  Eigen::MatrixXcd m = -a.cast<Complex>();
+  m.diagonal().array() += s;
+  return m.determinant();
+}
+
+}  // namespace
+
+TEST_CASE("Margins of the MATLAB documentation cases", "[control][margins]") {
+  // MATLAB `margin` documentation (and python-control): 25/(s^3 + 10 s^2 + 10 s + 10) has
+  // GM 3.6 at 3.16228 rad/s (= sqrt 10), PM 29.1104 deg at 1.78444 rad/s. Tolerance 1e-5: the
+  // published values have 6 digits; bisection converges to rounding.
+  const auto a = stability_margins(transfer_function({25.0}, {1.0, 10.0, 10.0, 10.0}));
+  CHECK(a.gain_margin == Approx(3.6).epsilon(1e-9));
+  CHECK(a.gain_margin_db == Approx(20.0 * std::log10(3.6)).epsilon(1e-9));
+  CHECK(a.phase_crossover_rad_s == Approx(std::sqrt(10.0)).epsilon(1e-9));
+  CHECK(a.phase_margin_deg == Approx(29.1104).epsilon(1e-5));
+  CHECK(a.gain_crossover_rad_s == Approx(1.78444).epsilon(1e-5));
+  // 1/(s^3 + 2 s^2 + s): GM 2 (6.0206 dB) at 1 rad/s, PM 21.3864 deg at 0.682328 rad/s.
+  const auto b = stability_margins(transfer_function({1.0}, {1.0, 2.0, 1.0, 0.0}));
+  CHECK(b.gain_margin == Approx(2.0).epsilon(1e-9));
+  CHECK(b.gain_margin_db == Approx(6.0206).epsilon(1e-5));
+  CHECK(b.phase_crossover_rad_s == Approx(1.0).epsilon(1e-9));
+  CHECK(b.phase_margin_deg == Approx(21.3864).epsilon(1e-5));
+  CHECK(b.gain_crossover_rad_s == Approx(0.682328).epsilon(1e-5));
+}
+
+TEST_CASE("No crossover gives infinite margins", "[control][margins]") {
+  // 0.5/(s + 1): |L| < 1 everywhere and the phase never reaches -180 deg.
+  const auto m = stability_margins(transfer_function({0.5}, {1.0, 1.0}));
+  CHECK(std::isinf(m.gain_margin));
+  CHECK(std::isinf(m.gain_margin_db));
+  CHECK(std::isinf(m.phase_margin_deg));
+  CHECK(std::isnan(m.phase_crossover_rad_s));
+  CHECK(std::isnan(m.gain_crossover_rad_s));
+  // 2/(s + 1): a gain crossover at sqrt(3) rad/s with PM 180 - 60 = 120 deg, still no phase
+  // crossover.
+  const auto g = stability_margins(transfer_function({2.0}, {1.0, 1.0}));
+  CHECK(std::isinf(g.gain_margin));
+  CHECK(g.gain_crossover_rad_s == Approx(std::sqrt(3.0)).epsilon(1e-9));
+  CHECK(g.phase_margin_deg == Approx(120.0).epsilon(1e-9));
+}
+
+TEST_CASE("Phase margins wrap into -180 to 180 deg", "[control][margins]") {
+  CHECK(wrap_degrees(180.0) == Approx(-180.0));
+  CHECK(wrap_degrees(-180.0) == Approx(-180.0));
+  CHECK(wrap_degrees(190.0) == Approx(-170.0));
+  CHECK(wrap_degrees(-190.0) == Approx(170.0));
+  CHECK(wrap_degrees(725.0) == Approx(5.0));
+  // An unstable loop: 2/(s - 1) closes to 2/(s + 1); its phase margin at |L| = 1 (w = sqrt 3)
+  // is 180 + (-180 + 60) = 60 deg; with K = 0.5 no crossover remains.
+  const auto u = stability_margins(transfer_function({2.0}, {1.0, -1.0}));
+  CHECK(u.phase_margin_deg == Approx(60.0).epsilon(1e-9));
+}
+
+TEST_CASE("Transfer-function realisation reproduces num/den", "[control]") {
+  const std::vector<double> num = {2.0, -3.0, 1.5}, den = {2.0, 1.0, 4.0, 0.5};
+  const auto sys = transfer_function(num, den);
+  for (double w : {0.01, 0.3, 1.0, 7.0}) {
+    const Complex s(0.0, w);
+    const Complex expected = poly(num, s) / poly(den, s);
+    CHECK(std::abs(frequency_response(sys, w) - expected) <= 1e-12 * std::abs(expected));
+  }
+  // Proper (equal degrees): the direct term.
+  const auto proper = transfer_function({3.0, 1.0}, {1.0, 2.0});
+  CHECK(proper.D(0, 0) == Approx(3.0));
+  CHECK(std::abs(frequency_response(proper, 2.0) -
+                 Complex(1.0 + 6.0 * Complex(0, 1)) / Complex(2.0, 2.0)) < 1e-12);
+}
+
+TEST_CASE("The pitch loop matches the loop closed by hand", "[control][loops]") {
+  // theta/elevon = b/s^2, actuator 1/(tau s + 1), PI kp + ki/s. By hand:
+  // L = b (kp s + ki) / (s^3 (tau s + 1)), T = b (kp s + ki) / (tau s^4 + s^3 + b kp s + b ki),
+  // det(sI - A_cl) = (s + 1)^2 (s^4 + s^3/tau + b kp s/tau + b ki/tau) (u and alpha decoupled).
+  const double b = 2.0, tau = 0.15, kp = 0.8, ki = 0.3;
+  const auto loop = pitch_loop(double_integrator(b), {kp, ki}, tau);
+  const auto closed = closed_loop(loop);
+  const auto broken = broken_loop(loop, 0);
+  for (const Complex s : {Complex(0.7, 0.0), Complex(2.0, 1.0), Complex(-0.3, 4.0)}) {
+    const Complex det =
+        (s + 1.0) * (s + 1.0) * (s * s * s * s + s * s * s / tau + b * kp * s / tau + b * ki / tau);
+    CHECK(std::abs(determinant(closed.A, s) - det) <= 1e-10 * std::abs(det));
+  }
+  for (double w : {0.05, 0.5, 3.0}) {
+    const Complex s(0.0, w);
+    const Complex l = b * (kp * s + ki) / (s * s * s * (tau * s + 1.0));
+    const Complex t = b * (kp * s + ki) / (tau * s * s * s * s + s * s * s + b * kp * s + b * ki);
+    CHECK(std::abs(frequency_response(broken, w) - l) <= 1e-10 * std::abs(l));
+    CHECK(std::abs(frequency_response(closed, w, 0, kPitchTheta) - t) <= 1e-10 * std::abs(t));
+  }
+  // Without integral gain the integrator is left out (no decoupled pole at 0).
+  CHECK(pitch_loop(double_integrator(b), {kp, 0.0}, tau).A.rows() == 5);
+}
+
+TEST_CASE("The heading loop follows How's structure", "[control][loops]") {
+  // A toy lateral plant: phi' = p, p' = a aileron, r' = -r + c rudder, beta' = -beta.
+  Plant p{Eigen::Matrix4d::Zero(), Eigen::MatrixXd::Zero(4, 2)};
+  p.A(0, 0) = -1.0;
+  p.A(1, 2) = 1.0;
+  p.A(3, 3) = -1.0;
+  p.B(2, 0) = 3.0;
+  p.B(3, 1) = 2.0;
+  const HeadingGains g{0.5, 1.2, 0.2, 0.7, 0.4};
+  const HeadingActuators act{0.15, 3.33, 2.0};
+  const auto loop = heading_loop(p, g, act);
+  REQUIRE(loop.A.rows() == 9);
+  // Aileron command: k_p (kp_bank (k_heading (psi_t - psi) - phi) + ki_bank xi - p).
+  CHECK(loop.D_reference(0, 0) == Approx(0.7 * 1.2 * 0.5));
+  CHECK(loop.C_command(0, kHeadingPsi) == Approx(-0.7 * 1.2 * 0.5));
+  CHECK(loop.C_command(0, 1) == Approx(-0.7 * 1.2));
+  CHECK(loop.C_command(0, 2) == Approx(-0.7));
+  CHECK(loop.C_command(0, 7) == Approx(0.7 * 0.2));
+  // Yaw damper through the washout: rudder/r = -k tau s/(tau s + 1) with the loop open.
+  const Complex s(0.0, 0.8);
+  const Complex washout = 2.0 * s / (2.0 * s + 1.0);
+  // r/rudder_cmd = 3.33/(s + 3.33) * 2/(s + 1); broken at the rudder, L = -cmd/v.
+  const Complex expected = 0.4 * washout * 3.33 / (s + 3.33) * 2.0 / (s + 1.0);
+  CHECK(std::abs(frequency_response(broken_loop(loop, 1), 0.8) - expected) <=
+        1e-10 * std::abs(expected));
+  // Type 1 in psi: a stable loop follows the heading command without error (with the bank
+  // turning the aircraft, r' = -r + 0.3 phi + 2 rudder).
+  p.A(3, 1) = 0.3;
+  const auto closed = closed_loop(heading_loop(p, g, act));
+  REQUIRE(max_real_part(poles(closed.A)) < 0.0);
+  const Eigen::VectorXd steady = -closed.A.partialPivLu().solve(closed.B.col(0));
+  CHECK(steady(kHeadingPsi) == Approx(1.0).epsilon(1e-10));
+}
+
+TEST_CASE("Step-response figures of known responses", "[control][step]") {
+  // First order 1 - e^-t: rise ln 9 s, settling ln 50 s, no overshoot, ITAE = int t e^-t = 1
+  // (to e^-30 over 30 s). dt 1e-3: linear interpolation errors below 1e-6.
+  const double dt = 1e-3;
+  const int n = 30001;
+  Eigen::VectorXd first(n), second(n);
+  const double zeta = 0.5, wn = 2.0, wd = wn * std::sqrt(1.0 - zeta * zeta);
+  for (int k = 0; k < n; ++k) {
+    const double t = k * dt;
+    first(k) = 0.2 * (1.0 - std::exp(-t));
+    second(k) =
+        1.0 - std::exp(-zeta * wn * t) *
+                  (std::cos(wd * t) + zeta / std::sqrt(1.0 - zeta * zeta) * std::sin(wd * t));
+  }
+  const auto f = step_metrics(first, dt, 0.2);
+  CHECK(f.rise_time_s == Approx(std::log(9.0)).epsilon(1e-5));
+  CHECK(f.settling_time_s == Approx(std::log(50.0)).epsilon(1e-5));
+  CHECK(f.overshoot_percent == 0.0);
+  CHECK(f.itae_s2 == Approx(1.0).epsilon(1e-5));
+  CHECK(f.settled);
+  // Second order, zeta 0.5: overshoot exp(-pi zeta / sqrt(1 - zeta^2)) = 16.303 %.
+  const auto s = step_metrics(second, dt, 1.0);
+  CHECK(s.overshoot_percent ==
+        Approx(100.0 * std::exp(-M_PI * zeta / std::sqrt(1.0 - zeta * zeta))).epsilon(1e-5));
+  // A response that never reaches 90 % reports the simulated time and is not settled.
+  const auto slow = step_metrics(first.head(1001), dt, 0.2);
+  CHECK(slow.rise_time_s == Approx(1.0));
+  CHECK_FALSE(slow.settled);
+  CHECK(slow.settling_time_s == Approx(1.0));
+}
+
+TEST_CASE("The tuned Wigeon pitch loop is stable and settles (Fig 22)", "[control][wigeon]") {
+  const auto& pitch = tuned_wigeon()["pitch"];
+  CHECK(pitch["tuned"].get<bool>());
+  CHECK(pitch["stable"].get<bool>());
+  CHECK(pitch["unmet_requirements"].empty());
+  CHECK(pitch["tuning_evaluations"].get<int>() <= 200);
+  CHECK(pitch["step"]["settled"].get<bool>());
+  CHECK(pitch["step"]["overshoot_percent"].get<double>() <= 5.0 + 1e-9);
+  const auto& at = pitch["margins_at_actuator"]["elevon"];
+  CHECK(at["gain_margin_db"].get<double>() >= 6.0);
+  CHECK(at["phase_margin_deg"].get<double>() >= 45.0);
+  // The elevon pitches the nose down (Cm_de < 0): the applied gains are negative.
+  CHECK(pitch["gains"]["kp"].get<double>() < 0.0);
+  CHECK(pitch["gains"]["ki_per_s"].get<double>() < 0.0);
+  // Margins read off the closed-loop transfer T = L/(1 + L) (what the paper's 22.3 dB / 147 deg
+  // are): at a phase crossover of L, L = -1/GM_L is real, so T = -1/(GM_L - 1) and
+  // GM_T = GM_L - 1 at the same frequency.
+  const auto& closed = pitch["closed_loop_transfer_margins"];
+  CHECK(closed["gain_margin"].get<double>() ==
+        Approx(at["gain_margin"].get<double>() - 1.0).epsilon(1e-6));
+  CHECK(closed["phase_crossover_rad_s"].get<double>() ==
+        Approx(at["phase_crossover_rad_s"].get<double>()).epsilon(1e-6));
+  // Ours, pinned (deterministic Sbplx from the configured start): a change in the loop, the
+  // margins or the tuner shows here. The closed-loop transfer margins land near the paper's
+  // 22.3 dB / 147 deg, but the paper's gains are not published: not a reproduction.
+  CHECK(closed["gain_margin_db"].get<double>() == Approx(22.2004023479).epsilon(1e-4));
+  CHECK(closed["phase_margin_deg"].get<double>() == Approx(142.6823758093).epsilon(1e-4));
+}
+
+TEST_CASE("The tuned Wigeon heading loop meets its requirements (Fig 24, 25)",
+          "[control][wigeon]") {
+  const auto& heading = tuned_wigeon()["heading"];
+  CHECK(heading["stable"].get<bool>());
+  CHECK(heading["unmet_requirements"].empty());
+  CHECK(heading["min_damping"].get<double>() >= 0.3 - 1e-9);
+  CHECK(heading["step"]["overshoot_percent"].get<double>() <= 10.0 + 1e-9);
+  CHECK(heading["step"]["settled"].get<bool>());
+  // Right-half-plane zeros are listed apart, and only those with Re > 0.
+  int rhp = 0;
+  for (const auto& [name, channel] : heading["zeros"].items()) {
+    for (const auto& z : channel["right_half_plane"]) {
+      CHECK(z[0].get<double>() > 0.0);
+      ++rhp;
+    }
+  }
+  CHECK(rhp >= 1);
+  // Paper III.F, Fig 25: the closed lateral loop has two zeros in the right half-plane, seen as
+  // the initial reversal of r in Fig 24. Ours: two in psi_target -> r (at 1.2 and 8.4 rad/s with
+  // the tuned gains); the zero at the origin of psi -> r (r = s psi) is not counted.
+  CHECK(heading["zeros"]["r_rad_s"]["right_half_plane"].size() == 2);
+}
+
+TEST_CASE("The yaw damper damps the Dutch roll", "[control][wigeon]") {
+  // Only the yaw damper closed (heading, bank and roll-rate gains 0): the Wigeon's one complex
+  // pair is the Dutch roll, -0.00736 +- 0.97j open loop (paper Table 8: -0.00699 +- 0.97j).
+  const auto smallest_damping = [](double k_yaw) {
+    auto input = wigeon_input();
+    for (const char* k : {"k_heading", "kp_bank_per_s", "ki_bank_per_s2", "k_roll_rate_s"})
+      input["heading"][k] = 0.0;
+    input["heading"]["k_yaw_damper_s"] = k_yaw;
+    const auto result = untuned(input);
+    return result["heading"]["min_damping"].get<double>();
+  };
+  const double off = smallest_damping(0.0);
+  CHECK(off == Approx(0.00736 / 0.97).epsilon(0.01));
+  // Ours: 0.336 at 0.1 s, 0.465 at 0.2 s; more gain couples the Dutch roll with the washout and
+  // the rudder actuator into a lighter slow pair (0.14 at 1 s): the tuner finds the balance.
+  CHECK(smallest_damping(0.1) > 0.3);
+  CHECK(smallest_damping(0.2) > 0.45);
+  CHECK(smallest_damping(1.0) < smallest_damping(0.2));
+}
+
+TEST_CASE("Given open-loop matrices give the same loops as the derivatives", "[control]") {
+  auto input = wigeon_input();
+  const auto from_derivatives = untuned(input);
+  // The physical A, B of the Wigeon built here, written as the "open_loop" input.
+  dynamics::SymmetricDerivatives sd;
+  dynamics::AsymmetricDerivatives ad;
+  dynamics::ReferenceQuantities r;
+  sd.CXu = input["CXu"], sd.CXa = input["CXa"], sd.CZu = input["CZu"], sd.CZa = input["CZa"];
+  sd.CZadot = input["CZadot"], sd.CZq = input["CZq"], sd.CZ0 = input["CZ0"];
+  sd.Cmu = input["Cmu"], sd.Cma = input["Cma"], sd.Cmadot = input["Cmadot"];
+  sd.Cmq = input["Cmq"], sd.Cmde = input["Cmde"];
+  ad.CYb = input["CYb"], ad.CYp = input["CYp"], ad.CYr = input["CYr"], ad.CYdr = input["CYdr"];
+  ad.Clb = input["Clb"], ad.Clp = input["Clp"], ad.Clr = input["Clr"], ad.Clda = input["Clda"];
+  ad.Cldr = input["Cldr"], ad.Cnb = input["Cnb"], ad.Cnp = input["Cnp"], ad.Cnr = input["Cnr"];
+  ad.Cnda = input["Cnda"], ad.Cndr = input["Cndr"];
+  r.muc = input["muc"], r.mub = input["mub"], r.KX2 = input["KX2"], r.KY2 = input["KY2"];
+  r.KZ2 = input["KZ2"], r.KXZ = input["KXZ"], r.CL = input["CL"], r.V0_m_s = input["V0_m_s"];
+  r.chord_m = input["chord_m"], r.span_m = input["span_m"];
+  const auto sym = physical_symmetric(dynamics::symmetric_state_space(sd, r), r.V0_m_s, r.chord_m);
+  const auto asym =
+      physical_asymmetric(dynamics::asymmetric_state_space(ad, r), r.V0_m_s, r.span_m);
+  const auto rows = [](const Eigen::MatrixXd& m) {
+    nlohmann::json out = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+      nlohmann::json row = nlohmann::json::array();
+      for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+      out.push_back(row);
+    }
+    return out;
+  };
+  nlohmann::json matrices = {{"tune", false},
+                             {"pitch", input["pitch"]},
+                             {"heading", input["heading"]},
+                             {"open_loop",
+                              {{"symmetric", {{"A", rows(sym.A)}, {"B", rows(sym.B)}}},
+                               {"asymmetric", {{"A", rows(asym.A)}, {"B", rows(asym.B)}}}}}};
+  const auto from_matrices = evaluate(matrices);
+  for (const char* loop : {"pitch", "heading"}) {
+    const auto& a = from_derivatives[loop]["poles"];
+    const auto& b = from_matrices[loop]["poles"];
+    REQUIRE(a.size() == b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      CHECK(b[i][0].get<double>() == Approx(a[i][0].get<double>()).epsilon(1e-9));
+    }
+  }
+  // The Wigeon's open-loop q per elevon is negative, its r per rudder too (Table 5 signs).
+  CHECK(sym.B(3, 0) < 0.0);
+  CHECK(asym.B(3, 1) < 0.0);
+  // The wrong shape names the key.
+  matrices["open_loop"]["asymmetric"]["B"] = rows(asym.A);
+  CHECK_THAT(error_of(matrices),
+             Catch::Contains("/open_loop/asymmetric/B/0") && Catch::Contains("4 x 2"));
+  matrices["open_loop"]["asymmetric"]["B"] = rows(asym.B);
+  matrices["open_loop"]["symmetric"]["A"] = rows(sym.A.topRows(3));
+  CHECK_THAT(error_of(matrices),
+             Catch::Contains("/open_loop/symmetric/A") && Catch::Contains("4 x 4"));
+}
+
+TEST_CASE("Infinite margins are written as \"inf\" with a null frequency", "[control]") {
+  // Yaw damper off: the loop broken at the rudder is L = 0, no crossover at all.
+  auto input = wigeon_input();
+  input["heading"]["k_yaw_damper_s"] = 0.0;
+  const auto result = untuned(input);
+  const auto& rudder = result["heading"]["margins_at_actuator"]["rudder"];
+  CHECK(rudder["gain_margin"] == "inf");
+  CHECK(rudder["phase_margin_deg"] == "inf");
+  CHECK(rudder["phase_crossover_rad_s"].is_null());
+  CHECK(rudder["gain_crossover_rad_s"].is_null());
+}
+
+TEST_CASE("Bad controller input gives a clear message", "[control][errors]") {
+  auto input = wigeon_input();
+  input["tune"] = false;
+  input["pitch"]["actuator_time_constant_s"] = -0.15;
+  CHECK_THAT(error_of(input),
+             Catch::Contains("/pitch/actuator_time_constant_s") && Catch::Contains("(0, inf)"));
+  input = wigeon_input();
+  input["tune"] = false;
+  input["heading"]["rudder_bandwidth_rad_s"] = -3.33;
+  CHECK_THAT(error_of(input), Catch::Contains("/heading/rudder_bandwidth_rad_s"));
+  input = wigeon_input();
+  input["tune"] = false;
+  input["heading"]["kp_bank_per_s"] = -1.0;
+  CHECK_THAT(error_of(input), Catch::Contains("/heading/kp_bank_per_s"));
+  input = wigeon_input();
+  input["tune"] = false;
+  input["pitch"]["tuning_max_gain"] = 1e-4;
+  CHECK_THAT(error_of(input), Catch::Contains("/pitch/tuning_max_gain"));
+  input = wigeon_input();
+  input["tune"] = false;
+  input["pitch"]["kpp"] = 1.0;
+  CHECK_THAT(error_of(input), Catch::Contains("unknown key \"kpp\"; did you mean \"kp\"?"));
+  input = wigeon_input();
+  input["tune"] = false;
+  input["Cmde"] = 0.0;
+  CHECK_THAT(error_of(input), Catch::Contains("the elevon does not move q"));
+}
+
+TEST_CASE("A tuning that cannot meet a requirement says which", "[control][tuning]") {
+  // 170 deg of phase margin at the elevon cannot be had; the overshoot limit can.
+  auto input = wigeon_input();
+  input["heading"]["tuning_max_evaluations"] = 1;
+  input["pitch"]["tuning_max_evaluations"] = 40;
+  input["pitch"]["min_phase_margin_deg"] = 170.0;
+  const auto pitch = evaluate(input)["pitch"];
+  REQUIRE(pitch["unmet_requirements"].size() == 1);
+  CHECK_THAT(pitch["unmet_requirements"][0].get<std::string>(),
+             Catch::Contains("phase margin") && Catch::Contains("below the minimum 170 deg"));
+  CHECK(pitch["tuning_evaluations"].get<int>() <= 40);
+}
+
+TEST_CASE("The cruise_control component consumes cruise_dynamics' names", "[control]") {
+  auto section = wigeon_input();
+  nlohmann::json dynamics_section = nlohmann::json::object();
+  nlohmann::json control_section = {{"tune", false}};
+  for (const auto& [key, value] : section.items()) {
+    if (key == "pitch" || key == "heading") {
+      control_section[key] = value;
+    } else if (key != "tune" && key.rfind("note", 0) != 0) {
+      dynamics_section[key] = value;
+    }
+  }
+  Registry registry;
+  registry.add({.name = "cruise_dynamics",
+                .description = "",
+                .make = dynamics::make_dynamics_component,
+                .post_convergence = true});
+  registry.add({.name = "cruise_control",
+                .description = "",
+                .make = make_control_component,
+                .post_convergence = true});
+  const auto document = ConfigDocument::from_json(
+      {{"cruise_dynamics", dynamics_section}, {"cruise_control", control_section}}, "test");
+  const auto problem = assemble_problem(registry, document);
+  auto values = problem.start;
+  problem.model->run(values);
+  problem.model->run_post(values);
+  const auto value = [&](const char* name) { return values[problem.model->variable(name).start]; };
+  const auto reference = untuned(wigeon_input());
+  CHECK(value("control.pitch_max_pole_real_per_s") ==
+        Approx(reference["pitch"]["max_pole_real_per_s"].get<double>()).epsilon(1e-12));
+  CHECK(value("control.pitch_kp_applied") == Approx(-0.1));               // Cm_de < 0
+  CHECK(value("control.heading_k_roll_rate_applied_s") == Approx(-1.0));  // Cl_da < 0
+  CHECK(value("control.heading_k_heading_applied") == Approx(0.5));
+  CHECK(value("control.heading_overshoot_percent") ==
+        Approx(reference["heading"]["step"]["overshoot_percent"].get<double>()).epsilon(1e-12));
+  const auto constraints = problem.model->evaluate_constraints(values);
+  int ours = 0;
+  for (const auto& c : constraints) {
+    if (c.name.rfind("control.", 0) == 0 && c.variable.rfind("control.", 0) == 0) ++ours;
+  }
+  CHECK(ours == 10);
+}
+
+TEST_CASE("tandem eval cruise_control prints the analysis", "[control][cli]") {
+  auto input = wigeon_input();
+  input["tune"] = false;
+  const auto run = tandem::testing::run_tandem("eval cruise_control " +
+                                               tandem::testing::write_temp(input.dump()));
+  REQUIRE(run.exit_code == 0);
+  const auto json = nlohmann::json::parse(run.out);
+  CHECK(json["pitch"].contains("bode_closed_loop"));
+  CHECK(json["heading"]["step"]["table"]["psi_rad"].size() > 100);
+  input["heading"]["aileron_time_constant_s"] = 0.0;
+  const auto bad = tandem::testing::run_tandem("eval cruise_control " +
+                                               tandem::testing::write_temp(input.dump()));
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("/heading/aileron_time_constant_s"));
+}
