@@ -1,2 +1,2 @@
-add_executable(tandem main.cpp commands.cpp json_file.cpp optimize_command.cpp)
-target_link_libraries(tandem PRIVATE tandem_disciplines tandem_optimizers CLI11::CLI11 spdlog::spdlog)
+add_executable(tandem main.cpp commands.cpp json_file.cpp optimize_command.cpp sweep_command.cpp)
+target_link_libraries(tandem PRIVATE tandem_disciplines tandem_optimizers tandem_sweep CLI11::CLI11 spdlog::spdlog)

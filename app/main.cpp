@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "app/optimize_command.hpp"
+#include "app/sweep_command.hpp"
 #include "core/errors.hpp"
 #include "core/version.hpp"
 
@@ -39,6 +40,9 @@ int main(int argc, char** argv) {
   optimize_cmd->add_option("config", optimize_config, "config file (JSON)")->required();
   optimize_cmd->add_option("-o,--output", optimize_output, "write the result as JSON here");
 
+  tandem::app::SweepCommandOptions sweep;
+  auto* sweep_cmd = tandem::app::add_sweep_subcommand(app, sweep);
+
   std::optional<std::string> list_config;
   auto* list_cmd = app.add_subcommand("list", "list every discipline with its inputs and outputs");
   list_cmd->add_option("config", list_config,
@@ -61,6 +65,7 @@ int main(int argc, char** argv) {
     if (*converge_cmd) return tandem::app::converge_command(converge);
     if (*eval_cmd) return tandem::app::eval_command(discipline, input_path);
     if (*optimize_cmd) return tandem::app::optimize_command(optimize_config, optimize_output);
+    if (*sweep_cmd) return tandem::app::sweep_command(sweep);
     if (*list_cmd) return tandem::app::list_command(list_config);
   } catch (const tandem::InputError& error) {
     spdlog::error("{}", error.what());

@@ -5,3 +5,4 @@ add_library(tandem_optimizers
   nlopt_optimizer.cpp ipopt_optimizer.cpp)
 target_link_libraries(tandem_optimizers PUBLIC tandem_core PRIVATE NLopt::nlopt PkgConfig::IPOPT)
 tandem_add_test(optimizers SOURCES ${PROJECT_SOURCE_DIR}/tests/optimizers/test_optimizers.cpp LIBS tandem_optimizers)
+add_subdirectory(sweep)

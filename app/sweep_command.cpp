@@ -1,0 +1,159 @@
+#include "app/sweep_command.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <thread>
+
+#include "core/errors.hpp"
+#include "disciplines/all.hpp"
+#include "optimizers/sweep/recorder.hpp"
+#include "optimizers/sweep/runner.hpp"
+#include "optimizers/sweep/study.hpp"
+
+namespace tandem::app {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
+
+extern "C" void request_stop(int /*signal*/) { g_stop.store(true); }
+
+// Installs the stop handler for SIGINT and SIGTERM while a study runs; a second signal gets the
+// default action (the database stays consistent: every write is a transaction).
+class StopOnSignal {
+ public:
+  StopOnSignal() {
+    g_stop.store(false);
+    struct sigaction action {};
+    action.sa_handler = request_stop;
+    action.sa_flags = SA_RESETHAND;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~StopOnSignal() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopOnSignal(const StopOnSignal&) = delete;
+  StopOnSignal& operator=(const StopOnSignal&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+// An output file must be creatable before the study runs, so that a bad path costs nothing.
+void check_writable(const std::filesystem::path& path, const std::string& key) {
+  if (std::filesystem::is_directory(path)) {
+    throw InputError(key, path.string() + " is a directory, not a file path");
+  }
+  const auto directory = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  if (!std::filesystem::is_directory(directory) || ::access(directory.c_str(), W_OK) != 0) {
+    throw InputError(key, "cannot write " + path.string() + ": the directory " +
+                              directory.string() + " does not exist or is not writable");
+  }
+}
+
+}  // namespace
+
+CLI::App* add_sweep_subcommand(CLI::App& app, SweepCommandOptions& options) {
+  auto* command = app.add_subcommand(
+      "sweep", "run a parameter study (grid, Latin hypercube, Sobol), recorded and resumable");
+  command->add_option("study", options.study_path, "study file (JSON, see configs/studies/)")
+      ->required();
+  command->add_option("-j,--jobs", options.threads, "threads (default: every core)");
+  command->add_flag("--restart", options.restart,
+                    "delete the cases recorded for a changed study and start over");
+  command->add_option("--db", options.database_path,
+                      "SQLite database (default: the study's \"database\", else STUDY.sqlite)");
+  command->add_option("--csv", options.csv_path, "also export every case as CSV here");
+  const std::map<std::string, ProgressStyle> styles = {{"auto", ProgressStyle::automatic},
+                                                       {"bar", ProgressStyle::bar},
+                                                       {"lines", ProgressStyle::lines},
+                                                       {"none", ProgressStyle::none}};
+  command
+      ->add_option("--progress", options.progress,
+                   "auto (a bar on a terminal, lines otherwise), bar, lines or none")
+      ->transform(CLI::CheckedTransformer(styles, CLI::ignore_case));
+  return command;
+}
+
+int sweep_command(const SweepCommandOptions& options) {
+  const Registry registry = make_registry();
+  const sweep::Study study = sweep::read_study(registry, options.study_path);
+
+  std::string db_key = "--db";
+  std::filesystem::path db_path;
+  if (options.database_path) {
+    db_path = *options.database_path;
+  } else if (study.database) {
+    db_path = *study.database;
+    db_key = options.study_path + ": /database";
+  } else {
+    db_path = std::filesystem::path(options.study_path).stem().string() + ".sqlite";
+  }
+  check_writable(db_path, db_key);
+  if (options.csv_path) check_writable(*options.csv_path, "--csv");
+  if (options.threads && *options.threads == 0) {
+    throw InputError("-j", "the thread count must be at least 1");
+  }
+  const std::size_t threads =
+      options.threads.value_or(std::max(1U, std::thread::hardware_concurrency()));
+
+  sweep::Recorder recorder(db_path, study, options.restart, db_key);
+  recorder.set_metadata("last_run_started_at", sweep::utc_now());
+  recorder.set_metadata("last_run_threads", std::to_string(threads));
+  recorder.set_metadata("state", "running");
+
+  const bool terminal = ::isatty(STDERR_FILENO) == 1;
+  const bool bar = options.progress == ProgressStyle::bar ||
+                   (options.progress == ProgressStyle::automatic && terminal);
+  const bool lines = options.progress == ProgressStyle::lines ||
+                     (options.progress == ProgressStyle::automatic && !terminal);
+
+  StopOnSignal stop_on_signal;
+  sweep::RunOptions run;
+  run.threads = threads;
+  run.stop = &g_stop;
+  run.sink = [&](std::span<const sweep::CaseResult> cases) { recorder.write(cases); };
+  auto last_line = std::chrono::steady_clock::now();
+  run.progress = [&](const sweep::Progress& p) {
+    if (bar) {
+      std::cerr << "\r" << sweep::progress_text(p, true) << "\033[K" << (p.finished ? "\n" : "")
+                << std::flush;
+    } else if (lines) {
+      const auto now = std::chrono::steady_clock::now();
+      if (p.finished || now - last_line >= std::chrono::seconds(5)) {
+        std::cerr << sweep::progress_text(p, false) << "\n";
+        last_line = now;
+      }
+    }
+  };
+  const sweep::RunSummary summary = sweep::run_study(study, recorder.recorded_hashes(), run);
+
+  recorder.set_metadata("last_run_finished_at", sweep::utc_now());
+  recorder.set_metadata("state", summary.interrupted ? "interrupted" : "complete");
+  if (options.csv_path) recorder.export_csv(*options.csv_path, "--csv");
+
+  std::cout << "study " << options.study_path << ": " << study.cases.size() << " cases ("
+            << summary.skipped << " recorded before, " << summary.run << " run now, "
+            << summary.failed << " of them failed) in " << summary.elapsed_s << " s on " << threads
+            << (threads == 1 ? " thread" : " threads") << "\n"
+            << "database: " << db_path.string() << "\n";
+  if (options.csv_path) std::cout << "csv: " << *options.csv_path << "\n";
+  if (summary.interrupted) {
+    std::cout << "interrupted: " << study.cases.size() - summary.skipped - summary.run
+              << " cases left; run the same command again to complete the study\n";
+    return kExitInterrupted;
+  }
+  return 0;
+}
+
+}  // namespace tandem::app

@@ -1,0 +1,66 @@
+#pragma once
+
+// The SQLite record of a study: one row per case, keyed by the hash of its inputs, and a metadata
+// table (the study file, the base config, the engine version, times). Rows are written in
+// transactions, so an interrupted or killed run leaves only whole cases; a database of another
+// study is refused and never modified (unless the caller asks to start over).
+#include <filesystem>
+#include <span>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include "optimizers/sweep/study.hpp"
+
+struct sqlite3;
+
+namespace tandem::sweep {
+
+// The result of one case.
+struct CaseResult {
+  std::size_t index = 0;
+  std::string hash;
+  std::vector<double> inputs;
+  std::string status;  // "converged", "max_iterations", ..., "evaluated", "analysis_failed"
+  std::size_t iterations = 0;
+  std::string message;
+  std::vector<double> outputs;  // Study::outputs order; NaN when the case failed
+  std::vector<double> margins;  // Study::constraints order
+  std::vector<int> holds;
+  double seconds = 0.0;
+};
+
+class Recorder {
+ public:
+  // Opens (or creates) the database. An existing database made by another study, or by a changed
+  // one, is an InputError unless `restart` (then its cases are deleted, in one transaction).
+  // `key` names the option or study key of the path for messages ("--db", "/database").
+  Recorder(const std::filesystem::path& path, const Study& study, bool restart,
+           const std::string& key);
+  ~Recorder();
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
+
+  [[nodiscard]] std::unordered_set<std::string> recorded_hashes() const;
+  [[nodiscard]] std::size_t case_count() const;
+  // Writes the cases in one transaction (all or none).
+  void write(std::span<const CaseResult> cases);
+  void set_metadata(const std::string& key, const std::string& value);
+  [[nodiscard]] std::string metadata(const std::string& key) const;
+  // Every case, ordered by case index, as CSV (header row of column names).
+  void export_csv(const std::filesystem::path& path, const std::string& key) const;
+
+ private:
+  void exec(const std::string& sql) const;
+  void create(const Study& study);
+
+  sqlite3* db_ = nullptr;
+  std::filesystem::path path_;
+  std::string insert_sql_;
+  std::size_t input_columns_ = 0;
+};
+
+// Now as ISO 8601 UTC ("2026-12-13T08:21:50Z").
+[[nodiscard]] std::string utc_now();
+
+}  // namespace tandem::sweep

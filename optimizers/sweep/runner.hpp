@@ -1,0 +1,62 @@
+#pragma once
+
+// Runs a study's cases on N threads. Each thread owns its value vector; the model is shared and
+// pure. Results go to a sink in batches (the SQLite recorder, or a vector in tests and
+// benchmarks), so the recorded values do not depend on the thread count.
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <span>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include "optimizers/sweep/recorder.hpp"
+#include "optimizers/sweep/study.hpp"
+
+namespace tandem::sweep {
+
+// Runs one case (thread-safe). `values` is scratch space, reused across calls by one thread.
+// A failing case (AnalysisError, a non-converged solve) is a status, never an exception.
+[[nodiscard]] CaseResult run_case(const Study& study, std::size_t index,
+                                  std::vector<double>& values);
+
+struct Progress {
+  std::size_t done = 0;     // cases finished, this run and recorded before
+  std::size_t total = 0;    // cases of the study
+  std::size_t skipped = 0;  // recorded before this run
+  std::size_t failed = 0;   // this run's cases that did not converge / evaluate
+  double elapsed_s = 0.0;   // of this run
+  double rate_per_s = 0.0;  // this run's cases per second
+  bool finished = false;
+};
+
+struct RunOptions {
+  std::size_t threads = 1;
+  // Set (for example by a SIGINT handler) to stop: no new case starts; cases in flight finish
+  // and are written.
+  const std::atomic<bool>* stop = nullptr;
+  // Results are handed to the sink at least this often (one transaction each).
+  std::chrono::milliseconds flush_interval{250};
+  std::function<void(std::span<const CaseResult>)> sink;
+  std::function<void(const Progress&)> progress;
+  std::chrono::milliseconds progress_interval{200};
+};
+
+struct RunSummary {
+  std::size_t run = 0;      // cases run now
+  std::size_t skipped = 0;  // already recorded
+  std::size_t failed = 0;
+  bool interrupted = false;
+  double elapsed_s = 0.0;
+};
+
+// Runs every case whose hash is not in `recorded`.
+RunSummary run_study(const Study& study, const std::unordered_set<std::string>& recorded,
+                     const RunOptions& options);
+
+// One line of progress: "[#####-----] 120/400 (30%) 850 cases/s, 0:03 left, 2 failed" when
+// `bar`, else "sweep: 120/400 cases (30%), 850 cases/s, 3 s left, 2 failed".
+[[nodiscard]] std::string progress_text(const Progress& progress, bool bar);
+
+}  // namespace tandem::sweep

@@ -1,0 +1,410 @@
+#include "optimizers/sweep/study.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <set>
+
+#include "core/errors.hpp"
+#include "core/parameters.hpp"
+#include "core/text.hpp"
+#include "optimizers/sweep/sampling.hpp"
+
+namespace tandem::sweep {
+
+namespace {
+
+constexpr long kMaxCases = 100'000'000;
+
+// The study without free text, for the hash: editing a note or the description does not make
+// the recorded cases stale.
+nlohmann::json without_notes(const nlohmann::json& json) {
+  if (json.is_object()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [key, value] : json.items()) {
+      if (key == "note" || key.starts_with("note_") || key == "description") continue;
+      out[key] = without_notes(value);
+    }
+    return out;
+  }
+  if (json.is_array()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& value : json) out.push_back(without_notes(value));
+    return out;
+  }
+  return json;
+}
+
+nlohmann::json load_json(const std::filesystem::path& path, const std::string& pointer) {
+  std::ifstream file(path);
+  if (!file) throw InputError(pointer, "cannot read the base config " + path.string());
+  return ConfigDocument::parse(std::string(std::istreambuf_iterator<char>(file), {}), path.string())
+      ->json();
+}
+
+std::vector<std::string> parameter_names(const Model& model) {
+  std::vector<std::string> names;
+  for (const std::size_t v : model.parameters()) names.push_back(model.variables()[v].spec.name);
+  return names;
+}
+
+// An input of the study by name or JSON pointer: its model name and value-vector slot.
+struct ResolvedInput {
+  std::string name;
+  std::size_t slot;
+};
+
+ResolvedInput resolve_input(const Problem& problem, SectionLayout layout, const std::string& name,
+                            const std::string& pointer) {
+  const Model& model = *problem.model;
+  std::string resolved = name;
+  if (name.starts_with("/")) {
+    resolved = parameter_name_at(model, name, layout);
+    if (resolved.empty()) {
+      throw InputError(pointer, "no numeric config input at the JSON pointer \"" + name +
+                                    "\" of the base config (tandem list CONFIG shows the inputs)");
+    }
+  }
+  const auto v = model.find(resolved);
+  if (!v || model.variables()[*v].producer) {
+    const auto names = parameter_names(model);
+    const std::string suggestion = closest_match(resolved, names);
+    std::string message = "unknown input \"" + resolved + "\"";
+    if (v) message = "\"" + resolved + "\" is computed by the model, not an input";
+    if (!suggestion.empty()) message += "; did you mean \"" + suggestion + "\"?";
+    throw InputError(pointer, message + " (tandem list CONFIG shows the inputs)");
+  }
+  if (model.variables()[*v].spec.size != 1) {
+    throw InputError(pointer, "\"" + resolved + "\" is a vector; only scalar inputs can be swept");
+  }
+  return {resolved, model.variables()[*v].start};
+}
+
+std::vector<std::string> input_names(const ConfigNode& input) {
+  const nlohmann::json& name =
+      input.json().contains("name") ? input.json()["name"] : nlohmann::json();
+  std::vector<std::string> names;
+  if (name.is_string()) {
+    names.push_back(name.get<std::string>());
+  } else if (name.is_array() && !name.empty()) {
+    for (const auto& n : name) {
+      if (!n.is_string()) break;
+      names.push_back(n.get<std::string>());
+    }
+    if (names.size() != name.size()) names.clear();
+  }
+  if (names.empty()) {
+    throw InputError(input.pointer_of("name"),
+                     name.is_null() ? "missing: the input's name (or JSON pointer), or a list of "
+                                      "names tied to one value"
+                                    : "expected a name or a non-empty list of names, got " +
+                                          describe_json_type(name));
+  }
+  input.document()->mark_read(input.pointer_of("name"));
+  return names;
+}
+
+// The levels of one grid input: "values" (a list) or "linspace" {from, to, count}.
+std::vector<double> grid_levels(const ConfigNode& input) {
+  if (input.has("values") == input.has("linspace")) {
+    throw InputError(input.pointer(),
+                     "a grid input needs exactly one of \"values\" (a list) or \"linspace\" "
+                     "({\"from\", \"to\", \"count\"})");
+  }
+  if (input.has("values")) {
+    std::vector<double> values;
+    for (const auto& element : input.array("values", 1)) {
+      if (!element.json().is_number()) {
+        throw InputError(element.pointer(),
+                         "expected a number, got " + describe_json_type(element.json()));
+      }
+      element.mark_read();
+      values.push_back(element.json().get<double>());
+    }
+    return values;
+  }
+  const ConfigNode range = input.object("linspace");
+  const double from = range.number("from", "", any_value());
+  const double to = range.number("to", "", any_value());
+  const long count = range.integer("count", 1, kMaxCases);
+  if (count > 1 && !(from != to)) {
+    throw InputError(range.pointer(), "empty range: from = to = " + format_number(from) +
+                                          " with count " + std::to_string(count));
+  }
+  return linspace(from, to, static_cast<std::size_t>(count));
+}
+
+void check_interval(const ConfigNode& input, double lower, double upper) {
+  if (!(lower < upper)) {
+    throw InputError(input.pointer_of("upper"),
+                     "empty range: lower = " + format_number(lower) +
+                         " must be below upper = " + format_number(upper));
+  }
+}
+
+std::vector<StudyOutput> resolve_outputs(const ConfigNode& root, const Model& model,
+                                         const std::set<std::string>& input_columns) {
+  std::vector<StudyOutput> outputs;
+  auto add = [&](const std::string& column, std::size_t slot) {
+    if (input_columns.contains(column)) return;
+    for (const auto& o : outputs) {
+      if (o.column == column) return;
+    }
+    outputs.push_back({column, slot});
+  };
+  if (!root.has("outputs")) {
+    for (const auto& info : model.variables()) {
+      if (info.producer && info.spec.size == 1) add(info.spec.name, info.start);
+    }
+    return outputs;
+  }
+  std::vector<std::string> all;
+  for (const auto& info : model.variables()) all.push_back(info.spec.name);
+  for (const auto& element : root.array("outputs", 1)) {
+    if (!element.json().is_string()) {
+      throw InputError(element.pointer(),
+                       "expected a variable name, got " + describe_json_type(element.json()));
+    }
+    element.mark_read();
+    std::string name = element.json().get<std::string>();
+    std::size_t offset = 0;
+    bool indexed = false;
+    if (const auto open = name.find('['); open != std::string::npos && name.ends_with("]")) {
+      try {
+        offset = std::stoul(name.substr(open + 1, name.size() - open - 2));
+      } catch (const std::exception&) {
+        throw InputError(element.pointer(), "bad element index in \"" + name + "\"");
+      }
+      name = name.substr(0, open);
+      indexed = true;
+    }
+    const auto v = model.find(name);
+    if (!v) {
+      const std::string suggestion = closest_match(name, all);
+      throw InputError(element.pointer(),
+                       "unknown variable \"" + name + "\"" +
+                           (suggestion.empty() ? "" : "; did you mean \"" + suggestion + "\"?"));
+    }
+    const VariableInfo& info = model.variables()[*v];
+    if (indexed && offset >= info.spec.size) {
+      throw InputError(element.pointer(), name + " has " + std::to_string(info.spec.size) +
+                                              " elements; index " + std::to_string(offset) +
+                                              " is out of range");
+    }
+    if (!indexed && info.spec.size > 1) {
+      for (std::size_t i = 0; i < info.spec.size; ++i) {
+        add(name + "[" + std::to_string(i) + "]", info.start + i);
+      }
+    } else {
+      add(indexed ? name + "[" + std::to_string(offset) + "]" : name, info.start + offset);
+    }
+  }
+  return outputs;
+}
+
+}  // namespace
+
+const char* to_string(RunMode mode) {
+  return mode == RunMode::converge ? "converge" : "discipline";
+}
+
+const char* to_string(Design design) {
+  switch (design) {
+    case Design::grid:
+      return "grid";
+    case Design::latin_hypercube:
+      return "latin_hypercube";
+    case Design::sobol:
+      return "sobol";
+  }
+  return "grid";
+}
+
+std::string hash_text(std::string_view text) {
+  std::uint64_t hash = 1469598103934665603ULL;
+  for (const char c : text) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 1099511628211ULL;
+  }
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(hash));
+  return buffer;
+}
+
+std::string case_hash(const Study& study, const std::vector<double>& values) {
+  std::string text;
+  for (std::size_t i = 0; i < study.inputs.size(); ++i) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &values[i], sizeof bits);
+    char buffer[17];
+    std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(bits));
+    for (const auto& name : study.inputs[i].names) text += name + "=" + buffer + ";";
+  }
+  return hash_text(text);
+}
+
+Study read_study(const Registry& registry, const std::filesystem::path& path) {
+  std::ifstream file(path);
+  if (!file) throw InputError("", "cannot read the study file " + path.string());
+  const auto document =
+      ConfigDocument::parse(std::string(std::istreambuf_iterator<char>(file), {}), path.string());
+  return make_study(registry, document->json(), path);
+}
+
+Study make_study(const Registry& registry, const nlohmann::json& json,
+                 const std::filesystem::path& path) {
+  const auto document = ConfigDocument::from_json(json, path.string());
+  const ConfigNode root = ConfigNode::root(document);
+  Study study;
+  study.study_path = path;
+  study.study_json = json;
+  if (root.has("description")) (void)root.string("description");
+  if (root.has("database")) study.database = root.string("database");
+
+  // What runs at each point.
+  const auto directory = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  study.base_path = directory / root.string("base_config");
+  nlohmann::json base = load_json(study.base_path, root.pointer_of("base_config"));
+  SectionLayout layout = SectionLayout::nested;
+  if (root.has("run") && root.json()["run"].is_object()) {
+    const ConfigNode run = root.object("run");
+    study.mode = RunMode::discipline;
+    study.discipline = run.string("discipline");
+    const DisciplineEntry* entry = registry.find(study.discipline);
+    if (entry == nullptr) {
+      const std::string suggestion = closest_match(study.discipline, registry.names());
+      throw InputError(run.pointer_of("discipline"),
+                       "unknown discipline \"" + study.discipline + "\"" +
+                           (suggestion.empty() ? "" : "; did you mean \"" + suggestion + "\"?"));
+    }
+    // A full config gives its section; otherwise the file is the section itself (configs/eval).
+    nlohmann::json section = base.contains(study.discipline) && base[study.discipline].is_object()
+                                 ? base[study.discipline]
+                                 : base;
+    if (const auto coupled = run.optional_object("coupled")) {
+      coupled->mark_read();
+      for (const auto& [key, value] : coupled->json().items()) section["coupled"][key] = value;
+    }
+    study.base_json = section;
+    layout = SectionLayout::root;
+    study.problem = std::make_shared<const Problem>(assemble_single(
+        *entry,
+        ConfigDocument::from_json(section, study.base_path.string() + "#/" + study.discipline)));
+  } else {
+    (void)root.choice("run", {"converge"}, "converge");  // the only string form of "run"
+    study.base_json = base;
+    study.problem = std::make_shared<const Problem>(
+        assemble_problem(registry, ConfigDocument::from_json(base, study.base_path.string())));
+  }
+  const Problem& problem = *study.problem;
+
+  // Values held fixed for the whole study (base-config inputs changed without editing it).
+  study.start = problem.start;
+  if (const auto fixed = root.optional_object("fixed")) {
+    for (const auto& [key, value] : fixed->json().items()) {
+      if (key == "note" || key.starts_with("note_")) continue;
+      const std::string pointer = fixed->pointer_of(key);
+      if (!value.is_number()) {
+        throw InputError(pointer, "expected a number, got " + describe_json_type(value));
+      }
+      const ResolvedInput input = resolve_input(problem, layout, key, pointer);
+      try {
+        set_parameter(problem, study.start, input.name, value.get<double>());
+      } catch (const InputError& error) {
+        throw InputError(pointer, error.what());
+      }
+    }
+    fixed->mark_read();
+  }
+
+  // The design.
+  const ConfigNode design = root.object("design");
+  const std::string type = design.choice("type", {"grid", "latin_hypercube", "sobol"});
+  study.design = type == "grid"              ? Design::grid
+                 : type == "latin_hypercube" ? Design::latin_hypercube
+                                             : Design::sobol;
+  std::size_t samples = 0;
+  std::uint64_t seed = 0;
+  if (study.design != Design::grid) {
+    samples = static_cast<std::size_t>(design.integer("samples", 1, kMaxCases));
+    seed =
+        static_cast<std::uint64_t>(design.integer("seed", 0, std::numeric_limits<long>::max(), 0));
+  }
+
+  const auto inputs = root.array("inputs", 1);
+  if (study.design == Design::sobol && inputs.size() > kSobolMaxDimensions) {
+    throw InputError(root.pointer_of("inputs"),
+                     std::to_string(inputs.size()) + " inputs: the Sobol table has " +
+                         std::to_string(kSobolMaxDimensions) + " dimensions");
+  }
+  std::vector<std::vector<double>> levels;
+  std::vector<double> lower, upper;
+  std::set<std::string> columns;
+  for (const auto& input : inputs) {
+    StudyInput item{.names = input_names(input), .slots = {}, .pointer = input.pointer()};
+    for (auto& name : item.names) {
+      const ResolvedInput resolved = resolve_input(problem, layout, name, input.pointer_of("name"));
+      // A JSON pointer is replaced by the input name it points at (columns and hashes use names).
+      name = resolved.name;
+      item.slots.push_back(resolved.slot);
+      if (!columns.insert(name).second) {
+        throw InputError(input.pointer_of("name"),
+                         "\"" + name + "\" is varied twice in this study");
+      }
+    }
+    if (study.design == Design::grid) {
+      levels.push_back(grid_levels(input));
+    } else {
+      const double lo = input.number("lower", "", any_value());
+      const double hi = input.number("upper", "", any_value());
+      check_interval(input, lo, hi);
+      lower.push_back(lo);
+      upper.push_back(hi);
+    }
+    study.inputs.push_back(std::move(item));
+  }
+  study.cases = study.design == Design::grid ? full_factorial(levels)
+                : study.design == Design::latin_hypercube
+                    ? scale(latin_hypercube(samples, inputs.size(), seed), lower, upper)
+                    : scale(sobol(samples, inputs.size(), seed), lower, upper);
+  if (study.cases.size() > static_cast<std::size_t>(kMaxCases)) {
+    throw InputError(root.pointer_of("inputs"),
+                     "the grid has " + std::to_string(study.cases.size()) + " cases; at most " +
+                         std::to_string(kMaxCases) + " are supported");
+  }
+
+  // Every case must be a valid input point, and no case may appear twice.
+  std::vector<double> scratch = study.start;
+  std::set<std::string> hashes;
+  for (const auto& values : study.cases) {
+    for (std::size_t i = 0; i < study.inputs.size(); ++i) {
+      for (const auto& name : study.inputs[i].names) {
+        try {
+          set_parameter(problem, scratch, name, values[i]);
+        } catch (const InputError& error) {
+          throw InputError(study.inputs[i].pointer, error.what());
+        }
+      }
+    }
+    if (!hashes.insert(case_hash(study, values)).second) {
+      throw InputError(root.pointer_of("inputs"),
+                       "the design lists a case twice (repeated values)");
+    }
+  }
+
+  study.outputs = resolve_outputs(root, *problem.model, columns);
+  for (const auto& component : problem.model->components()) {
+    for (const auto& constraint : component->constraints()) {
+      study.constraints.push_back(constraint.name);
+    }
+  }
+  document->check_unknown_keys();
+
+  nlohmann::json defining = without_notes(json);
+  defining.erase("database");
+  study.study_hash = hash_text(
+      nlohmann::json{{"study", defining}, {"base", without_notes(study.base_json)}}.dump());
+  return study;
+}
+
+}  // namespace tandem::sweep

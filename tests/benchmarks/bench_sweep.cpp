@@ -1,0 +1,82 @@
+// Sweep throughput (issue 10): converged Wigeon designs per second on 1 and 2 threads, and
+// one-discipline evaluations per second (the Fig 6 wing_placement map and the Fig 26 hover
+// study). The study is read and the model assembled once, outside the timed loop, as
+// `tandem sweep` does; the sink keeps the results in memory (no database).
+#include <benchmark/benchmark.h>
+
+#include <fstream>
+
+#include "disciplines/all.hpp"
+#include "optimizers/sweep/runner.hpp"
+#include "optimizers/sweep/study.hpp"
+
+using namespace tandem;
+using namespace tandem::sweep;
+
+namespace {
+
+const Registry& registry() {
+  static const Registry r = make_registry();
+  return r;
+}
+
+Study converge_study(int samples) {
+  const std::string root = TANDEM_SOURCE_DIR;
+  const nlohmann::json study = {
+      {"base_config", root + "/configs/wigeon.json"},
+      {"run", "converge"},
+      {"design", {{"type", "sobol"}, {"samples", samples}, {"seed", 5}}},
+      {"inputs",
+       {{{"name", "wing.area_ratio"}, {"lower", 0.85}, {"upper", 1.15}},
+        {{"name", "wing.front_aspect_ratio"}, {"lower", 6.0}, {"upper", 7.6}}}}};
+  return make_study(registry(), study, root + "/configs/studies/bench.json");
+}
+
+void run(benchmark::State& state, const Study& study) {
+  std::size_t cases = 0;
+  RunOptions options;
+  options.threads = static_cast<std::size_t>(state.range(0));
+  options.sink = [&](std::span<const CaseResult> batch) { cases += batch.size(); };
+  for (auto _ : state) {
+    const RunSummary summary = run_study(study, {}, options);
+    benchmark::DoNotOptimize(summary.run);
+  }
+  state.counters["cases_per_s"] =
+      benchmark::Counter(static_cast<double>(cases), benchmark::Counter::kIsRate);
+}
+
+void BM_ConvergedWigeonDesigns(benchmark::State& state) {
+  static const Study study = converge_study(512);
+  run(state, study);
+}
+BENCHMARK(BM_ConvergedWigeonDesigns)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_WingPlacementMap(benchmark::State& state) {
+  static const Study study = read_study(
+      registry(), std::string(TANDEM_SOURCE_DIR) + "/configs/studies/fig06_cm_alpha_map.json");
+  run(state, study);
+}
+BENCHMARK(BM_WingPlacementMap)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_HoverAcaiStudy(benchmark::State& state) {
+  static const Study study = read_study(
+      registry(), std::string(TANDEM_SOURCE_DIR) + "/configs/studies/fig26_acai_cg.json");
+  run(state, study);
+}
+BENCHMARK(BM_HoverAcaiStudy)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One case on one thread, without the runner: the cost of the evaluation itself.
+void BM_SingleWingPlacementCase(benchmark::State& state) {
+  static const Study study = read_study(
+      registry(), std::string(TANDEM_SOURCE_DIR) + "/configs/studies/fig06_cm_alpha_map.json");
+  std::vector<double> values;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(run_case(study, i, values));
+    i = (i + 1) % study.cases.size();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_SingleWingPlacementCase);
+
+}  // namespace

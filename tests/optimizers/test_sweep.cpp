@@ -1,0 +1,663 @@
+// Design-space sweeps (issue 10): samples, studies, the parallel runner, the SQLite record,
+// interruption and resume of the real command, bad input, and every plot script.
+#include <signal.h>
+#include <sqlite3.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include "core/errors.hpp"
+#include "core/result.hpp"
+#include "core/version.hpp"
+#include "disciplines/all.hpp"
+#include "optimizers/sweep/recorder.hpp"
+#include "optimizers/sweep/runner.hpp"
+#include "optimizers/sweep/sampling.hpp"
+#include "optimizers/sweep/study.hpp"
+#include "tests/support/run_cli.hpp"
+
+using namespace tandem;
+using namespace tandem::sweep;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+const Registry& registry() {
+  static const Registry r = make_registry();
+  return r;
+}
+
+fs::path temp_dir() {
+  static int counter = 0;
+  const auto dir = fs::temp_directory_path() /
+                   ("tandem_sweep_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string source(const std::string& relative) { return tandem::testing::source_path(relative); }
+
+// A one-discipline study of wing_placement on the eval config (the Fig 6 set-up, small).
+json wing_study(json inputs, json design = {{"type", "grid"}}) {
+  return {{"base_config", source("configs/eval/wing_placement.json")},
+          {"run", {{"discipline", "wing_placement"}}},
+          {"design", std::move(design)},
+          {"inputs", std::move(inputs)},
+          {"outputs", {"wing.cm_alpha_aft_cg_per_rad", "wing.neutral_point_x_m"}}};
+}
+
+// configs/wigeon.json without its cruise_control section: the controller tuning (about 0.4 s a
+// design) is not what these tests exercise, and every other discipline stays.
+std::string wigeon_base() {
+  static const std::string path = [] {
+    json config = json::parse(tandem::testing::read_file(source("configs/wigeon.json")));
+    config.erase("cruise_control");
+    const auto file = fs::temp_directory_path() /
+                      ("tandem_sweep_wigeon_" + std::to_string(::getpid()) + ".json");
+    std::ofstream(file) << config.dump(2);
+    return file.string();
+  }();
+  return path;
+}
+
+// The full Wigeon convergence over a small Latin hypercube of the wing design variables.
+json converge_study(int samples, int seed = 3) {
+  return {{"base_config", wigeon_base()},
+          {"run", "converge"},
+          {"design", {{"type", "latin_hypercube"}, {"samples", samples}, {"seed", seed}}},
+          {"inputs",
+           {{{"name", "wing.area_ratio"}, {"lower", 0.8}, {"upper", 1.2}},
+            {{"name", "wing.front_aspect_ratio"}, {"lower", 5.5}, {"upper", 8.0}}}},
+          {"outputs", {"mass.mtom_kg", "cg.x_aft_m", "hover.thrust_to_weight"}}};
+}
+
+fs::path write_study(const fs::path& dir, const std::string& name, const json& study) {
+  const auto path = dir / name;
+  std::ofstream(path) << study.dump(2);
+  return path;
+}
+
+std::vector<CaseResult> run_all(const Study& study, std::size_t threads) {
+  std::vector<CaseResult> results;
+  RunOptions options;
+  options.threads = threads;
+  options.sink = [&](std::span<const CaseResult> batch) {
+    results.insert(results.end(), batch.begin(), batch.end());
+  };
+  (void)run_study(study, {}, options);
+  std::sort(results.begin(), results.end(),
+            [](const CaseResult& a, const CaseResult& b) { return a.index < b.index; });
+  return results;
+}
+
+// Bit-identical equality, NaN equal to NaN (a failed case's outputs).
+bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
+
+// Every row of a study database except the timing columns, in case order, as text.
+std::vector<std::string> database_rows(const fs::path& path) {
+  sqlite3* db = nullptr;
+  REQUIRE(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK);
+  sqlite3_stmt* s = nullptr;
+  REQUIRE(sqlite3_prepare_v2(db, "SELECT * FROM cases ORDER BY case_index", -1, &s, nullptr) ==
+          SQLITE_OK);
+  std::vector<std::string> rows;
+  while (sqlite3_step(s) == SQLITE_ROW) {
+    std::string row;
+    for (int i = 0; i < sqlite3_column_count(s); ++i) {
+      const std::string name = sqlite3_column_name(s, i);
+      if (name == "seconds" || name == "recorded_at") continue;
+      const auto* text = sqlite3_column_text(s, i);
+      row += (text != nullptr ? reinterpret_cast<const char*>(text) : "NULL") + std::string("|");
+    }
+    rows.push_back(row);
+  }
+  sqlite3_finalize(s);
+  sqlite3_close(db);
+  return rows;
+}
+
+std::size_t row_count(const fs::path& path) {
+  sqlite3* db = nullptr;
+  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    sqlite3_close(db);
+    return 0;
+  }
+  sqlite3_busy_timeout(db, 1000);
+  sqlite3_stmt* s = nullptr;
+  std::size_t count = 0;
+  if (sqlite3_prepare_v2(db, "SELECT COUNT(*) FROM cases", -1, &s, nullptr) == SQLITE_OK &&
+      sqlite3_step(s) == SQLITE_ROW) {
+    count = static_cast<std::size_t>(sqlite3_column_int64(s, 0));
+  }
+  sqlite3_finalize(s);
+  sqlite3_close(db);
+  return count;
+}
+
+// Runs the sweep driver (the real `tandem sweep` command) and returns its exit code.
+int run_driver(const std::string& arguments) {
+  const std::string command = std::string(SWEEP_DRIVER) + " sweep " + arguments +
+                              " --progress none > /dev/null 2>&1 < /dev/null";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+tandem::testing::CliResult run_driver_captured(const std::string& arguments) {
+  const auto dir = temp_dir();
+  const std::string command = std::string(SWEEP_DRIVER) + " sweep " + arguments +
+                              " --progress none > " + (dir / "out").string() + " 2> " +
+                              (dir / "err").string() + " < /dev/null";
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, tandem::testing::read_file(dir / "out"),
+          tandem::testing::read_file(dir / "err")};
+}
+
+// Starts the driver, waits until the database holds some cases (and not all), sends `signal`.
+int interrupt_driver(const fs::path& study, const fs::path& db, int signal_number,
+                     std::size_t total) {
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const std::string db_arg = db.string();
+    const std::string study_arg = study.string();
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    execl(SWEEP_DRIVER, SWEEP_DRIVER, "sweep", study_arg.c_str(), "-j", "1", "--db", db_arg.c_str(),
+          "--progress", "none", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (row_count(db) == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(pid, signal_number);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const std::size_t recorded = row_count(db);
+  CHECK(recorded > 0);
+  CHECK(recorded < total);  // part-way: the test would be vacuous otherwise
+  return status;
+}
+
+std::string file_bytes(const fs::path& path) { return tandem::testing::read_file(path); }
+
+bool python_has_matplotlib() {
+  return std::system("/usr/bin/python3 -c 'import matplotlib, numpy' > /dev/null 2>&1") == 0;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Samples
+
+TEST_CASE("linspace includes both ends and full_factorial varies the first input slowest",
+          "[sweep][sampling]") {
+  CHECK(linspace(1.0, 2.0, 5) == std::vector<double>{1.0, 1.25, 1.5, 1.75, 2.0});
+  CHECK(linspace(3.0, 9.0, 1) == std::vector<double>{3.0});
+  const Points grid = full_factorial({{1.0, 2.0}, {10.0, 20.0, 30.0}});
+  REQUIRE(grid.size() == 6);
+  CHECK(grid[0] == std::vector<double>{1.0, 10.0});
+  CHECK(grid[2] == std::vector<double>{1.0, 30.0});
+  CHECK(grid[3] == std::vector<double>{2.0, 10.0});
+  CHECK(grid[5] == std::vector<double>{2.0, 30.0});
+}
+
+TEST_CASE("Latin hypercube: one point per stratum in every dimension, reproducible by seed",
+          "[sweep][sampling]") {
+  const std::size_t n = 50;
+  const Points a = latin_hypercube(n, 3, 7);
+  for (std::size_t d = 0; d < 3; ++d) {
+    std::set<std::size_t> strata;
+    for (const auto& p : a) {
+      REQUIRE(p[d] >= 0.0);
+      REQUIRE(p[d] < 1.0);
+      strata.insert(static_cast<std::size_t>(p[d] * static_cast<double>(n)));
+    }
+    CHECK(strata.size() == n);
+  }
+  CHECK(latin_hypercube(n, 3, 7) == a);
+  CHECK(latin_hypercube(n, 3, 8) != a);
+}
+
+TEST_CASE("Sobol matches the Joe-Kuo sequence (scipy.stats.qmc.Sobol, scramble=False)",
+          "[sweep][sampling]") {
+  // Reference points: scipy 1.10.1, Sobol(d=12, scramble=False).random(64), times 64 (exact).
+  const Points p = sobol(64, 12, 0);
+  auto scaled = [&](std::size_t i) {
+    std::vector<int> row;
+    for (const double v : p[i]) row.push_back(static_cast<int>(std::lround(v * 64.0)));
+    return row;
+  };
+  CHECK(scaled(0) == std::vector<int>(12, 0));
+  CHECK(scaled(1) == std::vector<int>(12, 32));
+  CHECK(scaled(7) == std::vector<int>{8, 40, 24, 8, 8, 24, 40, 40, 40, 56, 40, 8});
+  CHECK(scaled(13) == std::vector<int>{52, 44, 52, 4, 28, 60, 36, 36, 36, 28, 52, 60});
+  CHECK(scaled(31) == std::vector<int>{2, 34, 58, 62, 62, 50, 22, 34, 10, 38, 2, 22});
+  CHECK(scaled(50) == std::vector<int>{53, 31, 35, 25, 43, 53, 1, 45, 17, 57, 47, 23});
+  CHECK(scaled(63) == std::vector<int>{1, 51, 23, 29, 55, 9, 37, 9, 53, 37, 27, 43});
+}
+
+TEST_CASE("a seeded Sobol digital shift is reproducible and keeps one point per 1/n interval",
+          "[sweep][sampling]") {
+  const Points a = sobol(16, 4, 42);
+  CHECK(sobol(16, 4, 42) == a);
+  CHECK(sobol(16, 4, 43) != a);
+  CHECK(a != sobol(16, 4, 0));
+  for (std::size_t d = 0; d < 4; ++d) {
+    std::set<int> cells;
+    for (const auto& point : a) cells.insert(static_cast<int>(point[d] * 16.0));
+    CHECK(cells.size() == 16);  // the (0, m, s)-net property survives the shift
+  }
+  CHECK_THROWS_AS(sobol(4, kSobolMaxDimensions + 1, 0), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Studies and the runner
+
+TEST_CASE("a one-discipline grid gives the values of the same points run one by one",
+          "[sweep][study]") {
+  const auto dir = temp_dir();
+  const json study_json = wing_study(
+      {{{"name", "wing.area_ratio"}, {"values", {0.8, 1.0, 1.3}}},
+       {{"name", "/front_aspect_ratio"}, {"linspace", {{"from", 5}, {"to", 8}, {"count", 4}}}}});
+  const Study study = read_study(registry(), write_study(dir, "grid.json", study_json));
+  REQUIRE(study.cases.size() == 12);
+  // The JSON pointer was resolved to the input's name.
+  CHECK(study.inputs[1].names == std::vector<std::string>{"wing.front_aspect_ratio"});
+  const auto results = run_all(study, 2);
+  REQUIRE(results.size() == 12);
+
+  const Problem single =
+      assemble_single(*registry().find("wing_placement"),
+                      ConfigDocument::load(source("configs/eval/wing_placement.json")));
+  for (const auto& r : results) {
+    std::vector<double> values = single.start;
+    set_parameter(single, values, "wing.area_ratio", study.cases[r.index][0]);
+    set_parameter(single, values, "wing.front_aspect_ratio", study.cases[r.index][1]);
+    single.model->run(values);
+    CHECK(r.status == "evaluated");
+    CHECK(r.outputs[0] == values[single.model->variable("wing.cm_alpha_aft_cg_per_rad").start]);
+    CHECK(r.outputs[1] == values[single.model->variable("wing.neutral_point_x_m").start]);
+  }
+  // The design point (S_rear/S_fwd = 1, AR_fwd = 6.8 is not on this grid; AR 6 and 7 are): the
+  // Fig 6 trend, more negative C_m_alpha with a larger rear wing.
+  CHECK(results[8].outputs[0] < results[4].outputs[0]);
+}
+
+TEST_CASE("a converge grid gives the values of the same designs converged one by one",
+          "[sweep][study]") {
+  const auto dir = temp_dir();
+  json study_json = converge_study(1);
+  study_json["design"] = {{"type", "grid"}};
+  study_json["inputs"] = {{{"name", "wing.area_ratio"}, {"values", {0.9, 1.0}}}};
+  const Study study = read_study(registry(), write_study(dir, "converge.json", study_json));
+  const auto results = run_all(study, 1);
+  REQUIRE(results.size() == 2);
+
+  const Problem problem =
+      assemble_problem(registry(), ConfigDocument::load(wigeon_base()));
+  for (const auto& r : results) {
+    std::vector<double> values = problem.start;
+    set_parameter(problem, values, "wing.area_ratio", study.cases[r.index][0]);
+    const RunResult run = converge(problem, values);
+    CHECK(r.status == "converged");
+    CHECK(r.iterations == run.solve.iterations);
+    CHECK(r.outputs[0] == run.values[problem.model->variable("mass.mtom_kg").start]);
+    REQUIRE(r.margins.size() == run.constraints.size());
+    for (std::size_t c = 0; c < r.margins.size(); ++c) {
+      CHECK(same(r.margins[c], run.constraints[c].margin));
+      CHECK(study.constraints[c] == run.constraints[c].name);
+    }
+  }
+  // The base design (area ratio 1) is the Wigeon, which holds every constraint
+  // (configs/wigeon.json converges with every constraint satisfied).
+  for (const int h : results[1].holds) CHECK(h == 1);
+}
+
+TEST_CASE("results do not depend on the thread count, values and order alike", "[sweep][study]") {
+  const auto dir = temp_dir();
+  const Study study = read_study(registry(), write_study(dir, "lhs.json", converge_study(24)));
+  const auto one = run_all(study, 1);
+  const auto two = run_all(study, 2);
+  const auto four = run_all(study, 4);
+  REQUIRE(one.size() == 24);
+  REQUIRE(two.size() == 24);
+  REQUIRE(four.size() == 24);
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    for (const auto* other : {&two, &four}) {
+      const CaseResult& r = (*other)[i];
+      CHECK(r.index == one[i].index);
+      CHECK(r.hash == one[i].hash);
+      CHECK(r.status == one[i].status);
+      CHECK(r.iterations == one[i].iterations);
+      for (std::size_t k = 0; k < r.outputs.size(); ++k)
+        CHECK(same(r.outputs[k], one[i].outputs[k]));
+      for (std::size_t k = 0; k < r.margins.size(); ++k)
+        CHECK(same(r.margins[k], one[i].margins[k]));
+    }
+  }
+}
+
+TEST_CASE("tied inputs take one value, and fixed values apply to every case", "[sweep][study]") {
+  // The Fig 26 study itself: x_cg swept with cg.x_fwd_m = cg.x_aft_m, thrust held fixed.
+  const Study study = read_study(registry(), source("configs/studies/fig26_acai_cg.json"));
+  REQUIRE(study.inputs[0].names == std::vector<std::string>{"cg.x_fwd_m", "cg.x_aft_m"});
+  REQUIRE(study.outputs[0].column == "hover.acai_nominal");
+  const auto results = run_all(study, 2);
+  const auto x = [&](std::size_t i) { return study.cases[i][0]; };
+  // Both tied inputs are recorded with the swept value.
+  CHECK(results[3].inputs == std::vector<double>{x(3), x(3)});
+  // The ACAI is symmetric about the middle of the rotor lines (0.5 and 6.1 m, paper IV): the
+  // rotor layout is symmetric fore and aft. Relative 1e-9: only round-off differs.
+  const std::size_t n = results.size();
+  for (std::size_t i = 0; i < n / 2; ++i) {
+    CHECK(std::abs(x(i) + x(n - 1 - i) - 6.6) < 1e-12);
+    CHECK(results[i].outputs[0] ==
+          Approx(results[n - 1 - i].outputs[0]).epsilon(1e-9).margin(1e-9));
+  }
+  // Best controllability with the CG midway between the wings (paper IV on Fig 26).
+  const auto best =
+      std::max_element(results.begin(), results.end(),
+                       [](const auto& a, const auto& b) { return a.outputs[0] < b.outputs[0]; });
+  CHECK(std::abs(x(best->index) - 3.3) < 0.6);
+}
+
+TEST_CASE("the Wigeon ACAI at x_cg = 2.604 m and k_mu = 0.1 from the Fig 27 study",
+          "[sweep][study]") {
+  const Study study = read_study(registry(), source("configs/studies/fig27_acai_k_mu.json"));
+  const auto results = run_all(study, 2);
+  for (const auto& r : results) {
+    if (std::abs(study.cases[r.index][0] - 0.1) < 1e-12) {
+      // wigeon.md section 2: ACAI about 714 at x_cg = 2.604 m (the paper's 350.0 does not
+      // reproduce). 0.1 %: the reference gives the value to three digits.
+      CHECK(r.outputs[0] == Approx(714.0).epsilon(1e-3));
+    }
+    if (study.cases[r.index][0] == 0.0) {
+      CHECK(r.outputs[0] <= 0.0);  // paper IV: uncontrollable at k_mu = 0
+    }
+  }
+}
+
+TEST_CASE("progress lines: a bar on a terminal, plain text otherwise", "[sweep][progress]") {
+  Progress p{.done = 120,
+             .total = 400,
+             .skipped = 20,
+             .failed = 2,
+             .elapsed_s = 1.0,
+             .rate_per_s = 100.0,
+             .finished = false};
+  const std::string bar = progress_text(p, true);
+  CHECK_THAT(bar, Catch::Contains("[#########---------------------] 120/400 (30%)"));
+  CHECK_THAT(bar, Catch::Contains("100 cases/s, 0:03 left, 2 failed"));
+  CHECK(progress_text(p, false) == "sweep: 120/400 cases (30%), 100 cases/s, 3 s left, 2 failed");
+  p.rate_per_s = 0.0;  // nothing finished yet in this run
+  CHECK_THAT(progress_text(p, true), Catch::Contains("--:-- left"));
+  CHECK_THAT(progress_text(p, false), Catch::Contains("time left unknown"));
+  p.done = 400;
+  p.finished = true;
+  CHECK_THAT(progress_text(p, false), Catch::Contains("done in 1 s"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Recording and resume
+
+TEST_CASE("the recorder resumes: recorded cases are skipped, none is written twice",
+          "[sweep][recorder]") {
+  const auto dir = temp_dir();
+  const Study study = read_study(
+      registry(),
+      write_study(dir, "s.json",
+                  wing_study({{{"name", "wing.area_ratio"},
+                               {"linspace", {{"from", 0.5}, {"to", 1.5}, {"count", 30}}}}})));
+  const auto db = dir / "s.sqlite";
+  {
+    Recorder recorder(db, study, false, "--db");
+    auto results = run_all(study, 1);
+    results.resize(11);
+    recorder.write(results);
+  }
+  Recorder recorder(db, study, false, "--db");
+  const auto recorded = recorder.recorded_hashes();
+  CHECK(recorded.size() == 11);
+  RunOptions options;
+  options.threads = 2;
+  options.sink = [&](std::span<const CaseResult> batch) { recorder.write(batch); };
+  const RunSummary summary = run_study(study, recorded, options);
+  CHECK(summary.skipped == 11);
+  CHECK(summary.run == 19);
+  CHECK(!summary.interrupted);
+  CHECK(recorder.case_count() == 30);
+  CHECK(recorder.metadata("engine_version") == kVersion);
+  CHECK(recorder.metadata("study_hash") == study.study_hash);
+  // Writing a recorded case again fails as a whole (UNIQUE hash) and leaves the table as it was.
+  auto again = run_all(study, 1);
+  again.resize(2);
+  again[0].index = 1000;  // a new row, then a duplicate one in the same transaction
+  CHECK_THROWS(recorder.write(again));
+  CHECK(recorder.case_count() == 30);
+
+  const auto csv = dir / "s.csv";
+  recorder.export_csv(csv, "--csv");
+  const std::string text = file_bytes(csv);
+  CHECK_THAT(text, Catch::Contains("case_index,case_hash,status,iterations,message,seconds,"
+                                   "recorded_at,wing.area_ratio,wing.cm_alpha_aft_cg_per_rad"));
+  CHECK(std::count(text.begin(), text.end(), '\n') == 31);
+}
+
+TEST_CASE("a changed study is refused and the database left untouched, unless restarted",
+          "[sweep][recorder]") {
+  const auto dir = temp_dir();
+  json study_json = wing_study({{{"name", "wing.area_ratio"}, {"values", {0.9, 1.0, 1.1}}}});
+  const Study study = read_study(registry(), write_study(dir, "s.json", study_json));
+  const auto db = dir / "s.sqlite";
+  {
+    Recorder recorder(db, study, false, "--db");
+    recorder.write(run_all(study, 1));
+  }
+  const std::string before = file_bytes(db);
+  // A note does not change the study; a value does.
+  study_json["note"] = "free text";
+  CHECK_NOTHROW(
+      Recorder(db, read_study(registry(), write_study(dir, "s.json", study_json)), false, "--db"));
+  study_json["inputs"][0]["values"] = {0.9, 1.0, 1.2};
+  const Study changed = read_study(registry(), write_study(dir, "s.json", study_json));
+  CHECK_THROWS_WITH(Recorder(db, changed, false, "--db"),
+                    Catch::Contains("different study") && Catch::Contains("--restart"));
+  CHECK(file_bytes(db) == before);
+  Recorder restarted(db, changed, true, "--db");
+  CHECK(restarted.case_count() == 0);
+  CHECK(restarted.metadata("study_hash") == changed.study_hash);
+}
+
+TEST_CASE("a file that is not a study database is refused and not modified", "[sweep][recorder]") {
+  const auto dir = temp_dir();
+  const Study study = read_study(
+      registry(),
+      write_study(dir, "s.json", wing_study({{{"name", "wing.area_ratio"}, {"values", {1.0}}}})));
+  const auto path = dir / "notes.txt";
+  std::ofstream(path) << "my precious notes\n";
+  CHECK_THROWS_WITH(Recorder(path, study, false, "--db"),
+                    Catch::Contains("not a tandem study database"));
+  CHECK(file_bytes(path) == "my precious notes\n");
+  CHECK_THROWS_WITH(Recorder(path, study, true, "--db"),
+                    Catch::Contains("not a tandem study database"));
+  CHECK(file_bytes(path) == "my precious notes\n");
+  CHECK_THROWS_WITH(Recorder(dir / "missing" / "s.sqlite", study, false, "--db"),
+                    Catch::Contains("cannot open the study database"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// The command: interruption, resume, bad input
+
+TEST_CASE("SIGINT and SIGKILL part-way, then resume, equal an uninterrupted run",
+          "[sweep][cli][resume]") {
+  const auto dir = temp_dir();
+  const std::size_t total = 400;
+  const auto study = write_study(dir, "lhs.json", converge_study(static_cast<int>(total)));
+  const auto reference = dir / "reference.sqlite";
+  REQUIRE(run_driver(study.string() + " -j 2 --db " + reference.string()) == 0);
+  const auto expected = database_rows(reference);
+  REQUIRE(expected.size() == total);
+
+  SECTION("Ctrl-C finishes the cases in flight, records them and exits 130") {
+    const auto db = dir / "sigint.sqlite";
+    const int status = interrupt_driver(study, db, SIGINT, total);
+    CHECK(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 130);
+    REQUIRE(run_driver(study.string() + " -j 2 --db " + db.string()) == 0);
+    CHECK(database_rows(db) == expected);
+  }
+  SECTION("SIGKILL loses at most the uncommitted batch, never a half-written row") {
+    const auto db = dir / "sigkill.sqlite";
+    const int status = interrupt_driver(study, db, SIGKILL, total);
+    CHECK(WIFSIGNALED(status));
+    REQUIRE(run_driver(study.string() + " -j 1 --db " + db.string()) == 0);
+    CHECK(database_rows(db) == expected);
+  }
+}
+
+TEST_CASE("bad input exits 2 naming the key, and an existing database is never damaged",
+          "[sweep][cli][errors]") {
+  const auto dir = temp_dir();
+  const auto db = dir / "kept.sqlite";
+  const auto good = write_study(
+      dir, "good.json", wing_study({{{"name", "wing.area_ratio"}, {"values", {0.9, 1.1}}}}));
+  REQUIRE(run_driver(good.string() + " --db " + db.string()) == 0);
+  const std::string before = file_bytes(db);
+
+  struct Bad {
+    json study;
+    std::string pointer;
+    std::string message;
+  };
+  const std::vector<Bad> cases = {
+      {wing_study({{{"name", "wing.area_ration"}, {"values", {1.0}}}}), "/inputs/0/name",
+       "did you mean \"wing.area_ratio\""},
+      {wing_study({{{"name", "wing.neutral_point_x_m"}, {"values", {1.0}}}}), "/inputs/0/name",
+       "computed by the model"},
+      {wing_study({{{"name", "wing.area_ratio"},
+                    {"linspace", {{"from", 1.0}, {"to", 1.0}, {"count", 5}}}}}),
+       "/inputs/0/linspace", "empty range"},
+      {wing_study({{{"name", "wing.area_ratio"}, {"lower", 1.2}, {"upper", 0.8}}},
+                  {{"type", "sobol"}, {"samples", 8}}),
+       "/inputs/0/upper", "empty range"},
+      {wing_study({{{"name", "wing.area_ratio"}, {"lower", 0.8}, {"upper", 1.2}}},
+                  {{"type", "latin_hypercube"}, {"samples", 0}}),
+       "/design/samples", "0"},
+      {wing_study({{{"name", "wing.area_ratio"}, {"values", json::array()}}}), "/inputs/0/values",
+       ""},
+      {wing_study({{{"name", "wing.area_ratio"}, {"values", {-1.0}}}}), "/inputs/0",
+       "outside the allowed range"},
+      {wing_study({{{"name", "wing.area_ratio"}, {"values", {1.0, 1.0}}}}), "/inputs", "twice"},
+      {wing_study({{{"name", "wing.area_ratio"}, {"values", {1.0}}}}, {{"type", "grdi"}}),
+       "/design/type", "grid"},
+  };
+  for (const auto& bad : cases) {
+    const auto path = write_study(dir, "bad.json", bad.study);
+    const auto result = run_driver_captured(path.string() + " --db " + db.string());
+    INFO(bad.study.dump());
+    CHECK(result.exit_code == 2);
+    CHECK_THAT(result.err, Catch::Contains(bad.pointer));
+    CHECK_THAT(result.err, Catch::Contains(bad.message));
+    CHECK(file_bytes(db) == before);
+  }
+  // Unwritable outputs: a missing directory for the database or the CSV.
+  auto result =
+      run_driver_captured(good.string() + " --db " + (dir / "no/such/dir.sqlite").string());
+  CHECK(result.exit_code == 2);
+  CHECK_THAT(result.err, Catch::Contains("--db") && Catch::Contains("does not exist"));
+  result = run_driver_captured(good.string() + " --db " + db.string() + " --csv " +
+                               (dir / "no/such/out.csv").string());
+  CHECK(result.exit_code == 2);
+  CHECK_THAT(result.err, Catch::Contains("--csv"));
+  result = run_driver_captured(good.string() + " --db " + db.string() + " -j 0");
+  CHECK(result.exit_code == 2);
+  CHECK(file_bytes(db) == before);
+  // A changed study on the same database: refused, the database unchanged.
+  const auto changed = write_study(
+      dir, "good.json", wing_study({{{"name", "wing.area_ratio"}, {"values", {0.9, 1.2}}}}));
+  result = run_driver_captured(changed.string() + " --db " + db.string());
+  CHECK(result.exit_code == 2);
+  CHECK_THAT(result.err, Catch::Contains("--restart"));
+  CHECK(file_bytes(db) == before);
+  // The same study again: nothing to do, exit 0.
+  std::ofstream(good) << wing_study({{{"name", "wing.area_ratio"}, {"values", {0.9, 1.1}}}}).dump();
+  result = run_driver_captured(good.string() + " --db " + db.string() + " --csv " +
+                               (dir / "kept.csv").string());
+  CHECK(result.exit_code == 0);
+  CHECK_THAT(result.out, Catch::Contains("2 recorded before, 0 run now"));
+  CHECK(fs::exists(dir / "kept.csv"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Plot scripts
+
+TEST_CASE("every plot script draws its figure from a small study", "[sweep][plots]") {
+  if (!python_has_matplotlib()) {
+    WARN("skipped: /usr/bin/python3 lacks matplotlib or numpy");
+    return;
+  }
+  const auto dir = temp_dir();
+  auto shrink = [&](const std::string& name, const json& inputs) {
+    json study = json::parse(tandem::testing::read_file(source("configs/studies/" + name)));
+    study["base_config"] = source("configs/studies/" + study["base_config"].get<std::string>());
+    study["inputs"] = inputs;
+    return write_study(dir, name, study);
+  };
+  const auto lin = [](double from, double to, int count) {
+    return json{{"from", from}, {"to", to}, {"count", count}};
+  };
+  struct Plot {
+    std::string script;
+    fs::path study;
+  };
+  const std::vector<Plot> plots = {
+      {"plot_fig06_cm_alpha_map.py",
+       shrink("fig06_cm_alpha_map.json",
+              {{{"name", "wing.area_ratio"}, {"linspace", lin(0.5, 1.8, 6)}},
+               {{"name", "wing.front_aspect_ratio"}, {"linspace", lin(3, 10, 5)}}})},
+      {"plot_fig04_downwash.py",
+       shrink("fig04_downwash_area.json",
+              {{{"name", "wing.total_area_m2"}, {"linspace", lin(12, 30, 4)}}})},
+      {"plot_fig05_aft_cg.py",
+       shrink("fig05_aft_cg_aspect_ratio.json",
+              {{{"name", "wing.front_aspect_ratio"}, {"values", {4.0, 6.8, 10.0}}},
+               {{"name", "wing.rear_aspect_ratio"}, {"values", {4.0, 6.8, 10.0}}}})},
+      {"plot_fig26_acai_cg.py",
+       shrink("fig26_acai_cg.json",
+              {{{"name", {"cg.x_fwd_m", "cg.x_aft_m"}}, {"linspace", lin(1.5, 5.1, 5)}}})},
+      {"plot_fig27_acai_k_mu.py",
+       shrink("fig27_acai_k_mu.json",
+              {{{"name", "hover.torque_coefficient_m"}, {"linspace", lin(0, 0.2, 3)}}})},
+  };
+  for (const auto& plot : plots) {
+    const auto db = dir / (plot.study.stem().string() + ".sqlite");
+    REQUIRE(run_driver(plot.study.string() + " --db " + db.string()) == 0);
+    const auto png = dir / (plot.study.stem().string() + ".png");
+    const std::string command = "/usr/bin/python3 " + source("scripts/" + plot.script) + " " +
+                                db.string() + " " + png.string() + " > /dev/null";
+    INFO(command);
+    CHECK(std::system(command.c_str()) == 0);
+    CHECK(fs::exists(png));
+    CHECK(fs::file_size(png) > 10000);
+  }
+  // Fig 2 reads a converge result JSON.
+  const Problem problem =
+      assemble_problem(registry(), ConfigDocument::load(wigeon_base()));
+  const RunResult run = converge(problem, problem.start);
+  const auto result = dir / "result.json";
+  std::ofstream(result) << result_json(problem, run).dump();
+  const auto png = dir / "fig02.png";
+  const std::string command = "/usr/bin/python3 " + source("scripts/plot_fig02_loading.py") + " " +
+                              result.string() + " " + png.string() + " > /dev/null";
+  CHECK(std::system(command.c_str()) == 0);
+  CHECK(fs::exists(png));
+}
