@@ -3,23 +3,30 @@
 #include <benchmark/benchmark.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/problem.hpp"
 #include "disciplines/all.hpp"
 
 namespace {
 
-tandem::Problem wigeon() {
+// configs/wigeon.json as it is, or without the sections named in `without`.
+tandem::Problem wigeon(const std::vector<std::string>& without = {}) {
   std::ifstream file(std::string(TANDEM_SOURCE_DIR) + "/configs/wigeon.json");
   std::stringstream text;
   text << file.rdbuf();
+  auto config = nlohmann::json::parse(text.str());
+  for (const auto& section : without) config.erase(section);
   return tandem::assemble_problem(tandem::make_registry(),
-                                  tandem::ConfigDocument::parse(text.str(), "wigeon.json"));
+                                  tandem::ConfigDocument::from_json(config, "wigeon.json"));
 }
 
+// The design loop and the derivatives and dynamics, without the controller tuning.
 void BM_WigeonConvergence(benchmark::State& state) {
-  const tandem::Problem problem = wigeon();
+  const tandem::Problem problem = wigeon({"cruise_control"});
   for (auto _ : state) {
     auto run = tandem::converge(problem, problem.start);
     if (!run.solve.converged()) state.SkipWithError("the Wigeon did not converge");
@@ -27,6 +34,17 @@ void BM_WigeonConvergence(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_WigeonConvergence)->Unit(benchmark::kMicrosecond);
+
+// The whole configs/wigeon.json, including the NLopt tuning of both controllers.
+void BM_WigeonConvergenceWithControlTuning(benchmark::State& state) {
+  const tandem::Problem problem = wigeon();
+  for (auto _ : state) {
+    auto run = tandem::converge(problem, problem.start);
+    if (!run.solve.converged()) state.SkipWithError("the Wigeon did not converge");
+    benchmark::DoNotOptimize(run.values.data());
+  }
+}
+BENCHMARK(BM_WigeonConvergenceWithControlTuning)->Unit(benchmark::kMillisecond);
 
 void BM_WigeonAssembly(benchmark::State& state) {
   for (auto _ : state) {

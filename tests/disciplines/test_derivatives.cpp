@@ -259,3 +259,36 @@ TEST_CASE("The dihedral search finds the pair that makes the Dutch roll converge
   REQUIRE(constraints.size() == 1);
   CHECK_FALSE(constraints[0].holds);
 }
+
+TEST_CASE("Table 7 directions: the CG shifted by a factor of 2 and of 0.5", "[derivatives]") {
+  // Paper Table 7 (Appendix A.1): x_cg doubled destabilises (C_m_alpha up), makes C_m_q more
+  // negative, leaves C_X_alpha alone and lowers C_n_beta and |C_n_dr|; x_cg halved does the
+  // opposite for C_m_alpha, C_n_beta and |C_n_dr| and also makes C_m_q more negative (the CG moves
+  // away from the middle between the wings). The published deltas came from an earlier design
+  // (wigeon.md section 2): only their directions are checked.
+  const Aircraft base = wigeon();
+  const auto shifted = [&](double factor) {
+    Aircraft a = base;
+    a.state.x_cg_m = factor * base.state.x_cg_m;
+    a.tail.arm_m = base.tail.arm_m + base.state.x_cg_m - a.state.x_cg_m;
+    return a;
+  };
+  const auto s0 = symmetric_derivatives(base);
+  const auto l0 = asymmetric_derivatives(base);
+  for (const double factor : {2.0, 0.5}) {
+    INFO("factor " << factor);
+    const auto s = symmetric_derivatives(shifted(factor));
+    const auto l = asymmetric_derivatives(shifted(factor));
+    CHECK(s.CXa == Approx(s0.CXa).epsilon(1e-14));
+    CHECK(s.Cmq < s0.Cmq);
+    if (factor > 1.0) {
+      CHECK(s.Cma > s0.Cma);
+      CHECK(l.Cnb < l0.Cnb);
+      CHECK(std::abs(l.Cndr) < std::abs(l0.Cndr));
+    } else {
+      CHECK(s.Cma < s0.Cma);
+      CHECK(l.Cnb > l0.Cnb);
+      CHECK(std::abs(l.Cndr) > std::abs(l0.Cndr));
+    }
+  }
+}
