@@ -1,10 +1,10 @@
 #include "app/commands.hpp"
-#include "app/json_file.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <iostream>
 
+#include "app/json_file.hpp"
 #include "core/errors.hpp"
 #include "core/problem.hpp"
 #include "core/result.hpp"

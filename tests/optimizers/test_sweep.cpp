@@ -60,8 +60,8 @@ std::string wigeon_base() {
   static const std::string path = [] {
     json config = json::parse(tandem::testing::read_file(source("configs/wigeon.json")));
     config.erase("cruise_control");
-    const auto file = fs::temp_directory_path() /
-                      ("tandem_sweep_wigeon_" + std::to_string(::getpid()) + ".json");
+    const auto file =
+        fs::temp_directory_path() / ("tandem_sweep_wigeon_" + std::to_string(::getpid()) + ".json");
     std::ofstream(file) << config.dump(2);
     return file.string();
   }();
@@ -302,8 +302,7 @@ TEST_CASE("a converge grid gives the values of the same designs converged one by
   const auto results = run_all(study, 1);
   REQUIRE(results.size() == 2);
 
-  const Problem problem =
-      assemble_problem(registry(), ConfigDocument::load(wigeon_base()));
+  const Problem problem = assemble_problem(registry(), ConfigDocument::load(wigeon_base()));
   for (const auto& r : results) {
     std::vector<double> values = problem.start;
     set_parameter(problem, values, "wing.area_ratio", study.cases[r.index][0]);
@@ -650,8 +649,7 @@ TEST_CASE("every plot script draws its figure from a small study", "[sweep][plot
     CHECK(fs::file_size(png) > 10000);
   }
   // Fig 2 reads a converge result JSON.
-  const Problem problem =
-      assemble_problem(registry(), ConfigDocument::load(wigeon_base()));
+  const Problem problem = assemble_problem(registry(), ConfigDocument::load(wigeon_base()));
   const RunResult run = converge(problem, problem.start);
   const auto result = dir / "result.json";
   std::ofstream(result) << result_json(problem, run).dump();
