@@ -201,7 +201,7 @@ Design design_controllers(const Plants& p, const Settings& s, const Structure& s
 }
 
 // Outputs must be finite: an infinite margin is reported as this value, a missing crossover
-// frequency as 0 (documented in docs/parts/control.md).
+// frequency as 0 (documented in docs/config.md (cruise_control)).
 constexpr double kInfiniteMargin = 999.0;
 double finite_margin(double value) { return std::isfinite(value) ? value : kInfiniteMargin; }
 double finite_frequency(double value) { return std::isfinite(value) ? value : 0.0; }

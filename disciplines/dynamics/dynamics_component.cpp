@@ -1,5 +1,6 @@
 #include "disciplines/dynamics/dynamics_component.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -94,29 +95,33 @@ nlohmann::json system_json(const StateSpace& ss, Motion motion, double reference
           {"zeros", zeros}};
 }
 
+// One state of a response in physical units: speed in m/s, angles in rad, rates in rad/s.
+double physical_state(const Eigen::MatrixXd& x, Eigen::Index k, Eigen::Index state, Motion motion,
+                      const ReferenceQuantities& r) {
+  if (motion == Motion::symmetric) {
+    if (state == 0) return r.V0_m_s * (1.0 + x(k, 0));
+    if (state == 3) return x(k, 3) * r.V0_m_s / r.chord_m;
+    return x(k, state);
+  }
+  if (state >= 2) return x(k, state) * 2.0 * r.V0_m_s / r.span_m;
+  return x(k, state);
+}
+
+const char* const kSymmetricColumns[] = {"V_m_s", "alpha_rad", "theta_rad", "q_rad_s"};
+const char* const kAsymmetricColumns[] = {"beta_rad", "phi_rad", "p_rad_s", "r_rad_s"};
+
 // Time response table in physical units: time and each state (speed in m/s, angles in rad,
 // rates in rad/s).
 nlohmann::json response_json(const StateSpace& ss, const InputSignal& signal, double dt_s,
                              std::size_t steps, Motion motion, const ReferenceQuantities& r) {
   const Eigen::MatrixXd x = simulate(ss.A, ss.B, signal, dt_s, steps);
   nlohmann::json table = {{"time_s", nlohmann::json::array()}};
-  const std::vector<std::string> columns =
-      motion == Motion::symmetric
-          ? std::vector<std::string>{"V_m_s", "alpha_rad", "theta_rad", "q_rad_s"}
-          : std::vector<std::string>{"beta_rad", "phi_rad", "p_rad_s", "r_rad_s"};
-  for (const auto& c : columns) table[c] = nlohmann::json::array();
+  const auto* columns = motion == Motion::symmetric ? kSymmetricColumns : kAsymmetricColumns;
+  for (Eigen::Index c = 0; c < 4; ++c) table[columns[c]] = nlohmann::json::array();
   for (Eigen::Index k = 0; k < x.rows(); ++k) {
     table["time_s"].push_back(static_cast<double>(k) * dt_s);
-    if (motion == Motion::symmetric) {
-      table["V_m_s"].push_back(r.V0_m_s * (1.0 + x(k, 0)));
-      table["alpha_rad"].push_back(x(k, 1));
-      table["theta_rad"].push_back(x(k, 2));
-      table["q_rad_s"].push_back(x(k, 3) * r.V0_m_s / r.chord_m);
-    } else {
-      table["beta_rad"].push_back(x(k, 0));
-      table["phi_rad"].push_back(x(k, 1));
-      table["p_rad_s"].push_back(x(k, 2) * 2.0 * r.V0_m_s / r.span_m);
-      table["r_rad_s"].push_back(x(k, 3) * 2.0 * r.V0_m_s / r.span_m);
+    for (Eigen::Index c = 0; c < 4; ++c) {
+      table[columns[c]].push_back(physical_state(x, k, c, motion, r));
     }
   }
   return table;
@@ -124,9 +129,10 @@ nlohmann::json response_json(const StateSpace& ss, const InputSignal& signal, do
 
 class DynamicsComponent final : public Component {
  public:
-  explicit DynamicsComponent(const ConfigNode&)
+  explicit DynamicsComponent(const ConfigNode& section)
       : Component("cruise_dynamics", "open-loop cruise eigenmotions from derivatives (paper III.E)",
                   "cruise_dynamics") {
+    if (const auto responses = section.optional_object("responses")) declare_responses(*responses);
     for (const auto& k : kSymmetricKeys) symmetric_.push_back(derivative(k.key));
     for (const auto& k : kAsymmetricKeys) asymmetric_.push_back(derivative(k.key));
     for (const auto& k : kReferenceKeys) {
@@ -236,10 +242,88 @@ class DynamicsComponent final : public Component {
     out[roll_] = roll;
     out[worst_] = worst;
     out[spiral_limit_] = std::log(2.0) / in[min_spiral_double_];
+    if (steps_ > 0) write_responses(in, out, s, a, r);
+  }
+
+  // Paper Fig 17-19 as outputs: a step elevator and rudder and aileron pulses, sampled every
+  // dt_s for duration_s (structure fixed here; the amplitudes are inputs).
+  void declare_responses(const ConfigNode& responses) {
+    dt_s_ = responses.number("dt_s", "s", positive(), 0.1);
+    const double duration_s = responses.number("duration_s", "s", positive(), 60.0);
+    const double steps = std::ceil(duration_s / dt_s_ - 1e-9);
+    if (steps > 100000) {
+      throw InputError(responses.pointer(), "duration_s / dt_s gives more than 100000 steps");
+    }
+    steps_ = static_cast<std::size_t>(steps);
+    const auto amplitude = [&](const char* key, const char* description, double fallback) {
+      return add_input({.name = std::string("dynamics.response.") + key,
+                        .unit = key[std::string(key).size() - 1] == 's' ? "s" : "rad",
+                        .description = description,
+                        .bounds = any_value(),
+                        .config_key = std::string("responses/") + key,
+                        .default_value = fallback});
+    };
+    elevator_ = amplitude("elevator_step_rad", "step elevator deflection (Fig 17)", -0.005);
+    rudder_ = amplitude("rudder_pulse_rad", "rudder pulse deflection (Fig 18)", 0.025);
+    aileron_ = amplitude("aileron_pulse_rad", "aileron pulse deflection (Fig 19)", 0.025);
+    pulse_ = add_input({.name = "dynamics.response.pulse_duration_s",
+                        .unit = "s",
+                        .description = "duration of the rudder and aileron pulses",
+                        .bounds = positive(),
+                        .config_key = "responses/pulse_duration_s",
+                        .default_value = 1.0});
+    const std::size_t n = steps_ + 1;
+    time_ = add_output({.name = "dynamics.response.time_s",
+                        .unit = "s",
+                        .description = "sample times of the responses",
+                        .size = n});
+    const auto table = [&](const std::string& response, const char* const* columns) {
+      std::array<OutputId, 4> ids{};
+      for (std::size_t c = 0; c < 4; ++c) {
+        const std::string column = columns[c];
+        ids[c] = add_output({.name = "dynamics.response." + response + "." + column,
+                             .unit = column == "V_m_s"            ? "m/s"
+                                     : column.ends_with("_rad_s") ? "rad/s"
+                                                                  : "rad",
+                             .description = response + " response",
+                             .size = n});
+      }
+      return ids;
+    };
+    elevator_table_ = table("elevator_step", kSymmetricColumns);
+    rudder_table_ = table("rudder_pulse", kAsymmetricColumns);
+    aileron_table_ = table("aileron_pulse", kAsymmetricColumns);
+  }
+
+  void write_responses(const Inputs& in, Outputs& out, const SymmetricDerivatives& s,
+                       const AsymmetricDerivatives& a, const ReferenceQuantities& r) const {
+    auto time = out.vector(time_);
+    for (std::size_t k = 0; k < time.size(); ++k) time[k] = static_cast<double>(k) * dt_s_;
+    const auto write = [&](const StateSpace& ss, const InputSignal& signal, Motion motion,
+                           const std::array<OutputId, 4>& ids) {
+      const Eigen::MatrixXd x = simulate(ss.A, ss.B, signal, dt_s_, steps_);
+      for (std::size_t c = 0; c < 4; ++c) {
+        auto column = out.vector(ids[c]);
+        for (Eigen::Index k = 0; k < x.rows(); ++k) {
+          column[static_cast<std::size_t>(k)] =
+              physical_state(x, k, static_cast<Eigen::Index>(c), motion, r);
+        }
+      }
+    };
+    const auto sym = symmetric_state_space(s, r);
+    const auto asym = asymmetric_state_space(a, r);
+    write(sym, {0, in[elevator_], -1.0}, Motion::symmetric, elevator_table_);
+    write(asym, {1, in[rudder_], in[pulse_]}, Motion::asymmetric, rudder_table_);
+    write(asym, {0, in[aileron_], in[pulse_]}, Motion::asymmetric, aileron_table_);
   }
 
   std::vector<InputId> symmetric_, asymmetric_, reference_;
   InputId min_spiral_double_, min_dutch_damping_;
+  std::size_t steps_ = 0;
+  double dt_s_ = 0.0;
+  InputId elevator_, rudder_, aileron_, pulse_;
+  OutputId time_;
+  std::array<OutputId, 4> elevator_table_{}, rudder_table_{}, aileron_table_{};
   OutputId sym_re_, sym_im_, asym_re_, asym_im_, dutch_damping_, dutch_frequency_, spiral_, roll_,
       worst_, spiral_limit_;
 };

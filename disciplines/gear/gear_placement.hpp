@@ -73,7 +73,7 @@ struct ClearanceBody {
 // the pivot station, r_rot below the pivot line (r_rot = chord length behind the pivot, the
 // radius of the circle the trailing edge traces): z = z_f - extra + y_rot tan(Gamma) - r_rot.
 // The FULL r_rot is subtracted, not the printed r_rot/2 (reference erratum 10; see
-// docs/parts/gear.md). `extra_clearance_m` is the paper's 10 cm by which z_f is decreased.
+// docs/equations.md (VI)). `extra_clearance_m` is the paper's 10 cm by which z_f is decreased.
 struct RotatedWing {
   double pivot_x_m = 0.0;
   double pivot_y_m = 0.0;

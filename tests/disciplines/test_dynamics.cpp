@@ -264,3 +264,25 @@ TEST_CASE("The cruise_dynamics component gives the handling constraints", "[dyna
   // Spiral time to double ln 2 / 0.01253 = 55 s against the default minimum of 20 s.
   CHECK(constraints[1].margin == Approx(std::log(2.0) / 20.0 - 0.01253).epsilon(0.01));
 }
+
+TEST_CASE("Responses of Fig 17-19 as outputs of a converge run", "[dynamics]") {
+  auto input = wigeon_input();
+  input["responses"] = {{"dt_s", 0.5}, {"duration_s", 10.0}};
+  DisciplineEntry entry{
+      .name = "cruise_dynamics", .description = "", .make = make_dynamics_component};
+  const auto problem = assemble_single(entry, ConfigDocument::from_json(input, "test"));
+  auto values = problem.start;
+  problem.model->run(values);
+  const auto& time = problem.model->variable("dynamics.response.time_s");
+  REQUIRE(time.spec.size == 21);
+  CHECK(values[time.start + 20] == Approx(10.0));
+  // The same numbers as the eval tables (one simulation code).
+  const auto table = evaluate(input)["responses"];
+  const auto& theta = problem.model->variable("dynamics.response.elevator_step.theta_rad");
+  CHECK(values[theta.start + 20] ==
+        Approx(table["elevator_step"]["theta_rad"][20].get<double>()).epsilon(1e-12));
+  const auto& r = problem.model->variable("dynamics.response.rudder_pulse.r_rad_s");
+  CHECK(r.spec.unit == "rad/s");
+  CHECK(values[r.start + 4] ==
+        Approx(table["rudder_pulse"]["r_rad_s"][4].get<double>()).epsilon(1e-12));
+}
