@@ -100,6 +100,7 @@ class DerivativesComponent final : public Component {
                                "Dutch-roll damping the dihedral search must reach",
                                closed(-1.0, 1.0), "dihedral_min_dutch_roll_damping", 0.0);
     declare_outputs();
+    if (const auto fig15 = section.optional_object("fig15")) declare_boundaries(*fig15);
   }
 
  private:
@@ -177,6 +178,26 @@ class DerivativesComponent final : public Component {
                     .variable = "derivatives.dihedral_limit_dutch_roll_damping",
                     .description = "a dihedral pair within the limits gives the Dutch-roll damping",
                     .lower = limit("derivatives.dihedral_min_dutch_roll_damping")});
+  }
+
+  // Paper Fig 15 as data: the spiral and Dutch-roll boundaries at `points` values of -C_l_beta
+  // from 0 to max_minus_clb (structure fixed here).
+  void declare_boundaries(const ConfigNode& fig15) {
+    const long points = fig15.integer("points", 2, 1000, 41);
+    max_minus_clb_ = fig15.number("max_minus_clb", "-", positive(), 0.2);
+    max_cnb_ = fig15.number("max_cnb", "-", positive(), 0.2);
+    boundary_points_ = static_cast<std::size_t>(points);
+    const auto vector = [&](const char* name, const char* description) {
+      return add_output({.name = std::string("derivatives.fig15.") + name,
+                         .unit = "-",
+                         .description = description,
+                         .size = boundary_points_});
+    };
+    minus_clb_ = vector("minus_clb", "-C_l_beta of each boundary point");
+    spiral_cnb_ = vector("spiral_cnb", "C_n_beta of the spiral boundary E = 0 (Eq 64)");
+    dutch_cnb_ = vector("dutch_roll_cnb",
+                        "C_n_beta of the Dutch-roll boundary R = 0 (Eq 65); max_cnb where none");
+    dutch_found_ = vector("dutch_roll_found", "1 where the Dutch-roll boundary was found");
   }
 
   OutputId derivative(const char* name) {
@@ -280,6 +301,15 @@ class DerivativesComponent final : public Component {
     out[dihedral_reached_] = dihedral.dutch_roll_damping;
     out[dihedral_feasible_] = dihedral.feasible ? 1.0 : 0.0;
     out[dihedral_limit_damping_] = dihedral.limit_damping;
+    for (std::size_t i = 0; i < boundary_points_; ++i) {
+      const double minus_clb =
+          max_minus_clb_ * static_cast<double>(i) / static_cast<double>(boundary_points_ - 1);
+      const StabilityBoundary b = stability_boundary(asym, r, minus_clb, max_cnb_);
+      out.vector(minus_clb_)[i] = minus_clb;
+      out.vector(spiral_cnb_)[i] = b.spiral_cnb;
+      out.vector(dutch_cnb_)[i] = b.dutch_roll_cnb;
+      out.vector(dutch_found_)[i] = b.dutch_roll_found ? 1.0 : 0.0;
+    }
   }
 
   std::string cg_;
@@ -291,6 +321,9 @@ class DerivativesComponent final : public Component {
       tail_slope_, rudder_tau_, rudder_span_, aileron_tau_, aileron_outer_, mass_, x_cg_, z_cg_,
       drag_, tail_q_, theta0_, front_limit_, rear_limit_, dihedral_damping_;
   std::vector<InputId> inertia_;
+  std::size_t boundary_points_ = 0;
+  double max_minus_clb_ = 0.0, max_cnb_ = 0.0;
+  OutputId minus_clb_, spiral_cnb_, dutch_cnb_, dutch_found_;
   std::vector<OutputId> symmetric_, asymmetric_, reference_;
   OutputId spiral_, routh_, dihedral_front_, dihedral_rear_, dihedral_reached_, dihedral_feasible_,
       dihedral_limit_damping_;

@@ -71,3 +71,40 @@ DihedralChoice dihedral_for_dutch_roll(const Aircraft& aircraft,
 }
 
 }  // namespace tandem::derivatives
+
+namespace tandem::derivatives {
+
+StabilityBoundary stability_boundary(dynamics::AsymmetricDerivatives d,
+                                     const dynamics::ReferenceQuantities& r, double minus_clb,
+                                     double max_cnb) {
+  StabilityBoundary boundary;
+  d.Clb = -minus_clb;
+  boundary.spiral_cnb = d.Clb * d.Cnr / d.Clr;  // Eq 64 = 0
+  const auto routh_at = [&](double cnb) {
+    d.Cnb = cnb;
+    return lateral_criteria(d, r).routh_discriminant;
+  };
+  // Scan for the first sign change of Eq 65 in C_n_beta, then bisect it.
+  constexpr int kScan = 200;
+  double low = max_cnb / kScan, r_low = routh_at(low);
+  boundary.dutch_roll_cnb = max_cnb;
+  for (int i = 2; i <= kScan; ++i) {
+    const double high = max_cnb * i / kScan;
+    const double r_high = routh_at(high);
+    if ((r_low > 0.0) != (r_high > 0.0)) {
+      double a = low, b = high;
+      for (int k = 0; k < 60 && b - a > 1e-14; ++k) {
+        const double mid = 0.5 * (a + b);
+        ((routh_at(mid) > 0.0) == (r_low > 0.0) ? a : b) = mid;
+      }
+      boundary.dutch_roll_cnb = 0.5 * (a + b);
+      boundary.dutch_roll_found = true;
+      return boundary;
+    }
+    low = high;
+    r_low = r_high;
+  }
+  return boundary;
+}
+
+}  // namespace tandem::derivatives

@@ -43,3 +43,21 @@ struct DihedralChoice {
                                                      double min_damping);
 
 }  // namespace tandem::derivatives
+
+namespace tandem::derivatives {
+
+// Paper Fig 15: the spiral (E = 0) and Dutch-roll (R = 0) boundaries in the (-C_l_beta, C_n_beta)
+// plane, all other derivatives held. For each -C_l_beta in `minus_clb`: the C_n_beta of E = 0
+// (C_n_beta = C_l_beta C_n_r / C_l_r), and the smallest C_n_beta in (0, max_cnb] where Routh's
+// discriminant changes sign (found = false and the value max_cnb when it does not there).
+struct StabilityBoundary {
+  double spiral_cnb = 0;
+  double dutch_roll_cnb = 0;
+  bool dutch_roll_found = false;
+};
+
+[[nodiscard]] StabilityBoundary stability_boundary(dynamics::AsymmetricDerivatives d,
+                                                   const dynamics::ReferenceQuantities& r,
+                                                   double minus_clb, double max_cnb);
+
+}  // namespace tandem::derivatives

@@ -292,3 +292,32 @@ TEST_CASE("Table 7 directions: the CG shifted by a factor of 2 and of 0.5", "[de
     }
   }
 }
+
+TEST_CASE("Fig 15 boundaries: the Wigeon lies between the spiral and Dutch-roll lines",
+          "[derivatives][wigeon]") {
+  // Paper Fig 15: with its dihedrals the Wigeon has a convergent Dutch roll and an unstable
+  // spiral, so in the (-C_l_beta, C_n_beta) plane it sits above the spiral line E = 0 and on the
+  // stable side of the Dutch-roll boundary R = 0.
+  auto input = wigeon_eval_input();
+  input["fig15"] = {{"points", 11}, {"max_minus_clb", 0.2}, {"max_cnb", 0.2}};
+  const auto problem = derivatives_problem(input);
+  auto values = problem.start;
+  problem.model->run(values);
+  const auto at = [&](const char* name, std::size_t i) {
+    return values[problem.model->variable(name).start + i];
+  };
+  const double clb = at("derivatives.Clb", 0), cnb = at("derivatives.Cnb", 0);
+  const double cnr = at("derivatives.Cnr", 0), clr = at("derivatives.Clr", 0);
+  // The spiral line is straight: C_n_beta = C_l_beta C_n_r / C_l_r (Eq 64 = 0).
+  CHECK(at("derivatives.fig15.spiral_cnb", 5) ==
+        Approx(-at("derivatives.fig15.minus_clb", 5) * cnr / clr).epsilon(1e-12));
+  CHECK(cnb > clb * cnr / clr);
+  // The Dutch-roll boundary is found on both sides of the Wigeon's -C_l_beta = 0.0519 (points 2
+  // and 3: 0.04 and 0.06), and the Wigeon lies above the line between them.
+  REQUIRE(at("derivatives.fig15.dutch_roll_found", 2) == 1.0);
+  REQUIRE(at("derivatives.fig15.dutch_roll_found", 3) == 1.0);
+  const double t = (-clb - 0.04) / 0.02;
+  const double boundary = (1 - t) * at("derivatives.fig15.dutch_roll_cnb", 2) +
+                          t * at("derivatives.fig15.dutch_roll_cnb", 3);
+  CHECK(cnb > boundary);
+}
