@@ -17,6 +17,14 @@ InputId Component::add_input(VariableSpec spec) {
   return {inputs_.size() - 1};
 }
 
+InputId Component::coupled(std::string name, std::string unit, std::string description,
+                           Bounds bounds) {
+  return add_input({.name = std::move(name),
+                    .unit = std::move(unit),
+                    .description = std::move(description),
+                    .bounds = bounds});
+}
+
 OutputId Component::add_output(VariableSpec spec) {
   outputs_.push_back(std::move(spec));
   return {outputs_.size() - 1};

@@ -76,6 +76,8 @@ class Component {
  protected:
   Component(std::string name, std::string description, std::string config_section);
   InputId add_input(VariableSpec spec);
+  // An input another discipline produces (no config key).
+  InputId coupled(std::string name, std::string unit, std::string description, Bounds bounds = {});
   OutputId add_output(VariableSpec spec);
   void add_constraint(ConstraintSpec spec);
   // For the physics: an AnalysisError carrying this component's name.

@@ -24,9 +24,6 @@ class DerivativesComponent final : public Component {
                                     "exposed_span") == "exposed_span";
     declare_wing("front", front_);
     declare_wing("rear", rear_);
-    const auto coupled = [&](const std::string& name, const char* unit, const char* description) {
-      return add_input({.name = name, .unit = unit, .description = description});
-    };
     const auto config = [&](const std::string& name, const char* unit, const char* description,
                             Bounds bounds, const char* key, std::optional<double> fallback) {
       return add_input({.name = name,

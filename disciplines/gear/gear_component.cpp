@@ -107,13 +107,6 @@ class LandingGearComponent final : public Component {
                       .default_value = fallback});
   }
 
-  InputId coupled(std::string name, std::string unit, std::string description, Bounds bounds) {
-    return add_input({.name = std::move(name),
-                      .unit = std::move(unit),
-                      .description = std::move(description),
-                      .bounds = bounds});
-  }
-
   void declare_wheels() {
     nose_x_ = config("nose_wheel_x_m", "m", "x of the two nose (steering) wheels", any_value());
     main_x_ = config("main_wheel_x_m", "m", "x of the two main wheels", any_value());

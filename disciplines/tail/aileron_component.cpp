@@ -82,13 +82,6 @@ class AileronComponent final : public Component {
                       .default_value = fallback});
   }
 
-  InputId coupled(std::string name, std::string unit, std::string description, Bounds bounds) {
-    return add_input({.name = std::move(name),
-                      .unit = std::move(unit),
-                      .description = std::move(description),
-                      .bounds = bounds});
-  }
-
   WingSide declare_wing(const std::string& side) {
     const std::string p = "wing." + side + "_";
     const std::string of = " of the " + side + " wing";
