@@ -30,6 +30,15 @@ OutputId Component::add_output(VariableSpec spec) {
   return {outputs_.size() - 1};
 }
 
+OutputId Component::output(std::string name, std::string unit, std::string description, bool key,
+                           std::size_t size) {
+  return add_output({.name = std::move(name),
+                     .unit = std::move(unit),
+                     .description = std::move(description),
+                     .size = size,
+                     .key = key});
+}
+
 void Component::add_constraint(ConstraintSpec spec) { constraints_.push_back(std::move(spec)); }
 
 void Component::fail(const std::string& message) const { throw AnalysisError(name_, message); }

@@ -79,6 +79,9 @@ class Component {
   // An input another discipline produces (no config key).
   InputId coupled(std::string name, std::string unit, std::string description, Bounds bounds = {});
   OutputId add_output(VariableSpec spec);
+  // An output by its name, unit and description; `key` shows it in the run summary.
+  OutputId output(std::string name, std::string unit, std::string description, bool key = false,
+                  std::size_t size = 1);
   void add_constraint(ConstraintSpec spec);
   // For the physics: an AnalysisError carrying this component's name.
   [[noreturn]] void fail(const std::string& message) const;

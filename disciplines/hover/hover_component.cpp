@@ -208,44 +208,37 @@ class HoverComponent final : public Component {
   }
 
   void declare_outputs() {
-    const auto out = [&](std::string name, std::string unit, std::string description,
-                         bool key = false, std::size_t size = 1) {
-      return add_output({.name = std::move(name),
-                         .unit = std::move(unit),
-                         .description = std::move(description),
-                         .size = size,
-                         .key = key});
-    };
-    tw_ = out("hover.thrust_to_weight", "-", "sized thrust-to-weight ratio (all rotors)", true);
-    required_tw_ = out("hover.required_thrust_to_weight", "-",
-                       "thrust-to-weight the failure cases need (capped at the ceiling)", true);
+    tw_ = output("hover.thrust_to_weight", "-", "sized thrust-to-weight ratio (all rotors)", true);
+    required_tw_ = output("hover.required_thrust_to_weight", "-",
+                          "thrust-to-weight the failure cases need (capped at the ceiling)", true);
     max_thrust_ =
-        out("hover.max_thrust_per_rotor_n", "N", "sized maximum thrust of each rotor", true);
-    acai_nominal_ = out("hover.acai_nominal", "N",
-                        "ACAI with all rotors working, worse of the two CG extremes", true);
-    worst_single_ = out("hover.worst_single_failure_acai", "N",
-                        "smallest ACAI over every single rotor failure at both CG extremes", true);
-    worst_rotor_ = out("hover.worst_failure_rotor", "-",
-                       "index (from 0, layout order) of the rotor whose failure is worst", true);
-    worst_cg_ = out("hover.worst_failure_cg_x_m", "m", "CG x at which the worst failure occurs");
+        output("hover.max_thrust_per_rotor_n", "N", "sized maximum thrust of each rotor", true);
+    acai_nominal_ = output("hover.acai_nominal", "N",
+                           "ACAI with all rotors working, worse of the two CG extremes", true);
+    worst_single_ =
+        output("hover.worst_single_failure_acai", "N",
+               "smallest ACAI over every single rotor failure at both CG extremes", true);
+    worst_rotor_ = output("hover.worst_failure_rotor", "-",
+                          "index (from 0, layout order) of the rotor whose failure is worst", true);
+    worst_cg_ = output("hover.worst_failure_cg_x_m", "m", "CG x at which the worst failure occurs");
     if (pairs_) {
       worst_pair_ =
-          out("hover.worst_pair_failure_acai", "N",
-              "smallest ACAI over every pair of rotor failures at both CG extremes", true);
-      worst_pair_rotors_ =
-          out("hover.worst_pair_failure_rotors", "-", "indices of the worst failed pair", false, 2);
+          output("hover.worst_pair_failure_acai", "N",
+                 "smallest ACAI over every pair of rotor failures at both CG extremes", true);
+      worst_pair_rotors_ = output("hover.worst_pair_failure_rotors", "-",
+                                  "indices of the worst failed pair", false, 2);
     }
-    rank_ = out("hover.controllability_rank", "-", "rank of C(A, B), Eq 82 (8: controllable)");
-    controllable_ = out("hover.controllable", "-",
-                        "1 when rank = 8 and the nominal ACAI > 0 at both CG extremes, else 0");
-    front_rotor_mass_ = out("hover.front_rotor_mass_kg", "kg",
-                            "mass of one rotor + nacelle group on the front wing");
-    rear_rotor_mass_ =
-        out("hover.rear_rotor_mass_kg", "kg", "mass of one rotor + nacelle group on the rear wing");
+    rank_ = output("hover.controllability_rank", "-", "rank of C(A, B), Eq 82 (8: controllable)");
+    controllable_ = output("hover.controllable", "-",
+                           "1 when rank = 8 and the nominal ACAI > 0 at both CG extremes, else 0");
+    front_rotor_mass_ = output("hover.front_rotor_mass_kg", "kg",
+                               "mass of one rotor + nacelle group on the front wing");
+    rear_rotor_mass_ = output("hover.rear_rotor_mass_kg", "kg",
+                              "mass of one rotor + nacelle group on the rear wing");
     rotor_x_out_ =
-        out("hover.rotor_x_m", "m", "x of each rotor (layout order)", false, rotor_count_);
+        output("hover.rotor_x_m", "m", "x of each rotor (layout order)", false, rotor_count_);
     rotor_y_out_ =
-        out("hover.rotor_y_m", "m", "y of each rotor (layout order)", false, rotor_count_);
+        output("hover.rotor_y_m", "m", "y of each rotor (layout order)", false, rotor_count_);
   }
 
   // The rotor positions and spins of this evaluation (no thrust yet).

@@ -215,36 +215,28 @@ class MassComponent final : public Component {
   }
 
   void declare_outputs() {
-    const auto out = [&](std::string name, std::string unit, std::string description,
-                         bool key = false, std::size_t size = 1) {
-      return add_output({.name = std::move(name),
-                         .unit = std::move(unit),
-                         .description = std::move(description),
-                         .size = size,
-                         .key = key});
-    };
-    oem_ = out("mass.oem_kg", "kg", "operating empty mass (no battery, no payload)", true);
-    battery_ = out("mass.battery_kg", "kg", "battery mass");
-    payload_ = out("mass.payload_kg", "kg", "payload: pilot, passengers, luggage");
-    mtom_ = out("mass.mtom_kg", "kg", "maximum take-off mass (everything aboard)", true);
-    x_oem_ = out("cg.x_oem_m", "m", "x of the CG at OEM", true);
-    x_mtom_ = out("cg.x_mtom_m", "m", "x of the CG at MTOM");
-    z_mtom_ = out("cg.z_mtom_m", "m", "z of the CG at MTOM");
-    x_fwd_ = out("cg.x_fwd_m", "m", "forward end of the CG envelope (all loading states)", true);
-    x_aft_ = out("cg.x_aft_m", "m", "aft end of the CG envelope (all loading states)", true);
-    z_max_ = out("cg.z_m", "m", "highest z of the CG over all loading states", true);
-    ixx_ = out("mass.ixx_kg_m2", "kg m2", "roll inertia about the CG at MTOM");
-    iyy_ = out("mass.iyy_kg_m2", "kg m2", "pitch inertia about the CG at MTOM");
-    izz_ = out("mass.izz_kg_m2", "kg m2", "yaw inertia about the CG at MTOM");
-    ixz_ = out("mass.ixz_kg_m2", "kg m2", "product of inertia about the CG at MTOM");
+    oem_ = output("mass.oem_kg", "kg", "operating empty mass (no battery, no payload)", true);
+    battery_ = output("mass.battery_kg", "kg", "battery mass");
+    payload_ = output("mass.payload_kg", "kg", "payload: pilot, passengers, luggage");
+    mtom_ = output("mass.mtom_kg", "kg", "maximum take-off mass (everything aboard)", true);
+    x_oem_ = output("cg.x_oem_m", "m", "x of the CG at OEM", true);
+    x_mtom_ = output("cg.x_mtom_m", "m", "x of the CG at MTOM");
+    z_mtom_ = output("cg.z_mtom_m", "m", "z of the CG at MTOM");
+    x_fwd_ = output("cg.x_fwd_m", "m", "forward end of the CG envelope (all loading states)", true);
+    x_aft_ = output("cg.x_aft_m", "m", "aft end of the CG envelope (all loading states)", true);
+    z_max_ = output("cg.z_m", "m", "highest z of the CG over all loading states", true);
+    ixx_ = output("mass.ixx_kg_m2", "kg m2", "roll inertia about the CG at MTOM");
+    iyy_ = output("mass.iyy_kg_m2", "kg m2", "pitch inertia about the CG at MTOM");
+    izz_ = output("mass.izz_kg_m2", "kg m2", "yaw inertia about the CG at MTOM");
+    ixz_ = output("mass.ixz_kg_m2", "kg m2", "product of inertia about the CG at MTOM");
     for (const auto& order : boarding_) {
       const std::size_t n = order.steps.size() + 1;
       const std::string prefix = "cg.loading." + order.name + ".";
       diagrams_.push_back(
-          {out(prefix + "mass_kg", "kg", "mass after each loading step (index 0: OEM with battery)",
-               false, n),
-           out(prefix + "x_m", "m",
-               "x of the CG after each loading step (index 0: OEM with battery)", false, n)});
+          {output(prefix + "mass_kg", "kg",
+                  "mass after each loading step (index 0: OEM with battery)", false, n),
+           output(prefix + "x_m", "m",
+                  "x of the CG after each loading step (index 0: OEM with battery)", false, n)});
     }
   }
 
