@@ -221,6 +221,10 @@ class HoverComponent final : public Component {
     worst_rotor_ = output("hover.worst_failure_rotor", "-",
                           "index (from 0, layout order) of the rotor whose failure is worst", true);
     worst_cg_ = output("hover.worst_failure_cg_x_m", "m", "CG x at which the worst failure occurs");
+    single_by_rotor_ = output("hover.single_failure_acai", "N",
+                              "ACAI with rotor i failed (layout order), worse of the two CG "
+                              "extremes (paper Fig 26)",
+                              false, rotor_count_);
     if (pairs_) {
       worst_pair_ =
           output("hover.worst_pair_failure_acai", "N",
@@ -312,11 +316,17 @@ class HoverComponent final : public Component {
 
     double nominal = std::numeric_limits<double>::infinity();
     WorstCase single, pair;
+    auto by_rotor = out.vector(single_by_rotor_);
+    std::fill(by_rotor.begin(), by_rotor.end(), std::numeric_limits<double>::infinity());
     for (std::size_t c = 0; c < cg_count; ++c) {
       nominal = std::min(nominal, acai(tables[c], weight_n, thrust_n));
       for_each_failure([&](RotorMask failed) {
-        WorstCase& worst = std::popcount(failed) == 1 ? single : pair;
-        worst.update(acai(tables[c], weight_n, thrust_n, failed), failed, cg_x[c]);
+        const double value = acai(tables[c], weight_n, thrust_n, failed);
+        if (std::popcount(failed) == 1) {
+          const auto rotor = static_cast<std::size_t>(lowest_rotor(failed));
+          by_rotor[rotor] = std::min(by_rotor[rotor], value);
+        }
+        (std::popcount(failed) == 1 ? single : pair).update(value, failed, cg_x[c]);
       });
     }
     const int rank =
@@ -373,8 +383,8 @@ class HoverComponent final : public Component {
   InputId mtom_, cg_fwd_, cg_aft_, gravity_, ixx_, iyy_, izz_, torque_coefficient_, threshold_;
   InputId min_tw_, max_tw_, reference_mass_, reference_thrust_, mass_exponent_;
   OutputId tw_, required_tw_, max_thrust_, acai_nominal_, worst_single_, worst_rotor_, worst_cg_;
-  OutputId worst_pair_, worst_pair_rotors_, rank_, controllable_, front_rotor_mass_,
-      rear_rotor_mass_, rotor_x_out_, rotor_y_out_;
+  OutputId single_by_rotor_, worst_pair_, worst_pair_rotors_, rank_, controllable_,
+      front_rotor_mass_, rear_rotor_mass_, rotor_x_out_, rotor_y_out_;
 };
 
 }  // namespace

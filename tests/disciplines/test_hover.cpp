@@ -439,6 +439,20 @@ TEST_CASE("Hover component at the Wigeon design point", "[hover][component]") {
   CHECK(e["hover.worst_single_failure_acai"] == Approx(238.26).margin(0.01));
   CHECK(e["hover.worst_failure_rotor"] == 2.0);  // front inner port; ties go to the lower index
   CHECK(e["hover.worst_failure_cg_x_m"] == 2.541);
+  // Every single failure (Fig 26): the smallest is the worst, and a rotor's mirror image across
+  // the symmetry plane (front 0-5 and rear 6-11, y from port to starboard) fails alike.
+  const auto by_rotor =
+      e.values.begin() +
+      static_cast<long>(e.problem.model->variable("hover.single_failure_acai").start);
+  // (Mirror-image ties agree to rounding; the worst case keeps the first found.)
+  CHECK(*std::min_element(by_rotor, by_rotor + 12) ==
+        Approx(e["hover.worst_single_failure_acai"]).epsilon(1e-12));
+  CHECK(by_rotor[2] == e["hover.worst_single_failure_acai"]);
+  for (int i = 0; i < 6; ++i) {
+    CHECK(by_rotor[i] == Approx(by_rotor[5 - i]).epsilon(1e-12));
+    CHECK(by_rotor[6 + i] == Approx(by_rotor[11 - i]).epsilon(1e-12));
+    CHECK(by_rotor[i] < e["hover.acai_nominal"]);
+  }
   CHECK(e["hover.controllability_rank"] == 8.0);
   CHECK(e["hover.controllable"] == 1.0);
   // The controllability requirement alone is lower than the installed thrust (threshold 1).
