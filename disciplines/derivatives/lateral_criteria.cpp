@@ -1,9 +1,21 @@
 #include "disciplines/derivatives/lateral_criteria.hpp"
 
+#include <array>
+
 #include "disciplines/derivatives/stability_derivatives.hpp"
 #include "disciplines/dynamics/modes.hpp"
 
 namespace tandem::derivatives {
+
+namespace {
+
+// Eq 65 on the coefficients of det(lI - A), highest power first.
+double routh_discriminant(const std::array<double, 5>& p) {
+  const double a = p[0], b = p[1], c = p[2], d = p[3], e = p[4];
+  return b * c * d - a * d * d - b * b * e;
+}
+
+}  // namespace
 
 LateralCriteria lateral_criteria(const dynamics::AsymmetricDerivatives& d,
                                  const dynamics::ReferenceQuantities& r) {
@@ -12,9 +24,8 @@ LateralCriteria lateral_criteria(const dynamics::AsymmetricDerivatives& d,
   // Eq 65 on the monic characteristic polynomial: scaling the polynomial by c > 0 scales R by
   // c^3, and the time scale b/V0 scales every term of R alike, so the sign is that of the AE3202
   // coefficients.
-  const auto p = dynamics::characteristic_polynomial(dynamics::asymmetric_state_space(d, r).A);
-  const double a = p[0], b = p[1], c = p[2], dd = p[3], e = p[4];
-  criteria.routh_discriminant = b * c * dd - a * dd * dd - b * b * e;
+  criteria.routh_discriminant = routh_discriminant(
+      dynamics::characteristic_polynomial(dynamics::asymmetric_system_matrix(d, r)));
   return criteria;
 }
 
@@ -80,9 +91,18 @@ StabilityBoundary stability_boundary(dynamics::AsymmetricDerivatives d,
   StabilityBoundary boundary;
   d.Clb = -minus_clb;
   boundary.spiral_cnb = d.Clb * d.Cnr / d.Clr;  // Eq 64 = 0
+  // C_n_beta enters only C2 (Eq 71), so A(C_n_beta) = A(0) + C_n_beta u e_0^T (rank one) and
+  // every coefficient of det(lI - A) is affine in C_n_beta: two polynomials give them all, and
+  // Eq 65 is a cubic in C_n_beta.
+  d.Cnb = 0.0;
+  const auto at_zero =
+      dynamics::characteristic_polynomial(dynamics::asymmetric_system_matrix(d, r));
+  d.Cnb = 1.0;
+  const auto at_one = dynamics::characteristic_polynomial(dynamics::asymmetric_system_matrix(d, r));
   const auto routh_at = [&](double cnb) {
-    d.Cnb = cnb;
-    return lateral_criteria(d, r).routh_discriminant;
+    std::array<double, 5> p;
+    for (std::size_t k = 0; k < p.size(); ++k) p[k] = at_zero[k] + cnb * (at_one[k] - at_zero[k]);
+    return routh_discriminant(p);
   };
   // Scan for the first sign change of Eq 65 in C_n_beta, then bisect it.
   constexpr int kScan = 200;

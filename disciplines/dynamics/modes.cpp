@@ -114,15 +114,15 @@ std::vector<Mode> classify_modes(const std::vector<std::complex<double>>& roots,
   return modes;
 }
 
-std::vector<double> characteristic_polynomial(const Eigen::Matrix4d& a) {
+std::array<double, 5> characteristic_polynomial(const Eigen::Matrix4d& a) {
   // Faddeev-LeVerrier: M_0 = 0, c_n = 1; M_k = A M_{k-1} + c_{n-k+1} I, c_{n-k} = -tr(A M_k)/k.
-  std::vector<double> coefficients{1.0};
+  std::array<double, 5> coefficients{1.0, 0.0, 0.0, 0.0, 0.0};
   Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
   double c = 1.0;
   for (int k = 1; k <= 4; ++k) {
     m = a * m + c * Eigen::Matrix4d::Identity();
-    c = -(a * m).trace() / k;
-    coefficients.push_back(c);
+    c = -a.cwiseProduct(m.transpose()).sum() / k;  // tr(A M_k)
+    coefficients[static_cast<std::size_t>(k)] = c;
   }
   return coefficients;
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <array>
 #include <complex>
 #include <string>
 #include <vector>
@@ -38,6 +39,6 @@ struct Mode {
                                                Motion motion, double reference_time_s);
 
 // Coefficients of det(sI - A), highest power first (s^4 + a3 s^3 + ...), by Faddeev-LeVerrier.
-[[nodiscard]] std::vector<double> characteristic_polynomial(const Eigen::Matrix4d& a);
+[[nodiscard]] std::array<double, 5> characteristic_polynomial(const Eigen::Matrix4d& a);
 
 }  // namespace tandem::dynamics

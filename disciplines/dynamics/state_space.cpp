@@ -31,6 +31,15 @@ Eigen::Matrix4d asymmetric_c1(const AsymmetricDerivatives& d, const ReferenceQua
   return c1;
 }
 
+Eigen::Matrix4d asymmetric_c2(const AsymmetricDerivatives& d, const ReferenceQuantities& r) {
+  Eigen::Matrix4d c2;                             // Eq 71
+  c2 << d.CYb, r.CL, d.CYp, d.CYr - 4.0 * r.mub,  //
+      0.0, 0.0, 1.0, 0.0,                         //
+      d.Clb, 0.0, d.Clp, d.Clr,                   //
+      d.Cnb, 0.0, d.Cnp, d.Cnr;
+  return c2;
+}
+
 bool singular(const Eigen::Matrix4d& c1) {
   const double scale = c1.cwiseAbs().maxCoeff();
   return !(scale > 0.0) || !std::isfinite(scale) ||
@@ -46,22 +55,21 @@ StateSpace symmetric_state_space(const SymmetricDerivatives& d, const ReferenceQ
       d.CZu, d.CZa, -d.CX0, d.CZq + 2.0 * r.muc,  //
       0.0, 0.0, 0.0, 1.0,                         //
       d.Cmu, d.Cma, 0.0, d.Cmq;
-  Eigen::Vector4d c3(d.CXde, d.CZde, 0.0, d.Cmde);  // Eq 69
-  const Eigen::PartialPivLU<Eigen::Matrix4d> lu(c1);
-  return {-lu.solve(c2), -lu.solve(Eigen::MatrixXd(c3))};  // Eq 74
+  Eigen::Vector4d c3(d.CXde, d.CZde, 0.0, d.Cmde);               // Eq 69
+  const Eigen::Matrix4d c1_inverse = c1.inverse();               // closed form for 4 x 4
+  return {-c1_inverse * c2, Eigen::MatrixXd(-c1_inverse * c3)};  // Eq 74
 }
 
 StateSpace asymmetric_state_space(const AsymmetricDerivatives& d, const ReferenceQuantities& r) {
-  const Eigen::Matrix4d c1 = asymmetric_c1(d, r);
-  Eigen::Matrix4d c2;                             // Eq 71
-  c2 << d.CYb, r.CL, d.CYp, d.CYr - 4.0 * r.mub,  //
-      0.0, 0.0, 1.0, 0.0,                         //
-      d.Clb, 0.0, d.Clp, d.Clr,                   //
-      d.Cnb, 0.0, d.Cnp, d.Cnr;
   Eigen::Matrix<double, 4, 2> c3;  // Eq 72
   c3 << d.CYda, d.CYdr, 0.0, 0.0, d.Clda, d.Cldr, d.Cnda, d.Cndr;
-  const Eigen::PartialPivLU<Eigen::Matrix4d> lu(c1);
-  return {-lu.solve(c2), -lu.solve(Eigen::MatrixXd(c3))};  // Eq 74
+  const Eigen::Matrix4d c1_inverse = asymmetric_c1(d, r).inverse();  // closed form for 4 x 4
+  return {-c1_inverse * asymmetric_c2(d, r), Eigen::MatrixXd(-c1_inverse * c3)};  // Eq 74
+}
+
+Eigen::Matrix4d asymmetric_system_matrix(const AsymmetricDerivatives& d,
+                                         const ReferenceQuantities& r) {
+  return -asymmetric_c1(d, r).inverse() * asymmetric_c2(d, r);  // Eq 74
 }
 
 double cx0(double weight_n, double dynamic_pressure_pa, double area_m2, double theta0_rad) {

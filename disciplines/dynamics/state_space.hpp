@@ -50,6 +50,11 @@ struct StateSpace {
 [[nodiscard]] StateSpace asymmetric_state_space(const AsymmetricDerivatives& d,
                                                 const ReferenceQuantities& r);
 
+// The A matrix of the asymmetric motion alone (Eq 74 without B), for criteria evaluated many
+// times (Eq 65 along the Fig 15 boundaries).
+[[nodiscard]] Eigen::Matrix4d asymmetric_system_matrix(const AsymmetricDerivatives& d,
+                                                       const ReferenceQuantities& r);
+
 // Eq 75-76: C_X0 and C_Z0 from weight, dynamic pressure, area and initial pitch angle.
 [[nodiscard]] double cx0(double weight_n, double dynamic_pressure_pa, double area_m2,
                          double theta0_rad);

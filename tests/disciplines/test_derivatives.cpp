@@ -6,7 +6,9 @@
 
 #include "core/problem.hpp"
 #include "disciplines/derivatives/derivatives_component.hpp"
+#include "disciplines/derivatives/lateral_criteria.hpp"
 #include "disciplines/derivatives/stability_derivatives.hpp"
+#include "disciplines/dynamics/derivative_keys.hpp"
 #include "tests/support/run_cli.hpp"
 
 using namespace tandem::derivatives;
@@ -320,4 +322,32 @@ TEST_CASE("Fig 15 boundaries: the Wigeon lies between the spiral and Dutch-roll 
   const double boundary = (1 - t) * at("derivatives.fig15.dutch_roll_cnb", 2) +
                           t * at("derivatives.fig15.dutch_roll_cnb", 3);
   CHECK(cnb > boundary);
+}
+
+TEST_CASE("Fig 15 Dutch-roll boundary: Eq 65 on the full matrices changes sign there",
+          "[derivatives]") {
+  // stability_boundary evaluates Eq 65 from two characteristic polynomials (its coefficients are
+  // affine in C_n_beta); lateral_criteria builds A afresh at each C_n_beta. They must agree.
+  auto input = wigeon_eval_input();
+  const auto problem = derivatives_problem(input);
+  auto values = problem.start;
+  problem.model->run(values);
+  tandem::dynamics::AsymmetricDerivatives d;
+  tandem::dynamics::ReferenceQuantities r;
+  const auto value = [&](const std::string& name) {
+    return values[problem.model->variable(name).start];
+  };
+  for (const auto& k : tandem::dynamics::kAsymmetricKeys)
+    d.*k.member = value(std::string("derivatives.") + k.key);
+  for (const auto& k : tandem::dynamics::kReferenceKeys)
+    r.*k.member = value(std::string("dynamics.") + k.key);
+  const StabilityBoundary b = stability_boundary(d, r, 0.05, 0.2);
+  REQUIRE(b.dutch_roll_found);
+  d.Clb = -0.05;
+  const auto routh = [&](double cnb) {
+    d.Cnb = cnb;
+    return lateral_criteria(d, r).routh_discriminant;
+  };
+  const double step = 1e-9;
+  CHECK((routh(b.dutch_roll_cnb - step) > 0.0) != (routh(b.dutch_roll_cnb + step) > 0.0));
 }
