@@ -1,5 +1,6 @@
 #include "disciplines/dynamics/dynamics_component.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -70,6 +71,22 @@ nlohmann::json modes_json(const std::vector<Mode>& modes) {
   return list;
 }
 
+// Zeros of input -> state (Fig 16): the channel's invariant zeros without the rounding of its
+// infinite ones. A zero beyond 1e4 times the fastest pole (and 1 1/s) is such a rounding: the
+// symmetric u channel (C_X_de = 0, relative degree 2) gives a pair near +-3e8 1/s.
+std::vector<std::complex<double>> open_loop_zeros(const StateSpace& ss,
+                                                  const std::vector<std::complex<double>>& poles,
+                                                  std::size_t input, std::size_t state) {
+  constexpr double kFarFactor = 1e4;
+  double fastest = 1.0;
+  for (const auto& p : poles) fastest = std::max(fastest, std::abs(p));
+  std::vector<std::complex<double>> zeros;
+  for (const auto& z : channel_zeros(ss.A, ss.B.col(static_cast<Eigen::Index>(input)), state)) {
+    if (std::abs(z) <= kFarFactor * fastest) zeros.push_back(z);
+  }
+  return zeros;
+}
+
 nlohmann::json system_json(const StateSpace& ss, Motion motion, double reference_time_s,
                            const std::vector<std::string>& states,
                            const std::vector<std::string>& inputs) {
@@ -80,9 +97,7 @@ nlohmann::json system_json(const StateSpace& ss, Motion motion, double reference
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     for (std::size_t j = 0; j < states.size(); ++j) {
       nlohmann::json list = nlohmann::json::array();
-      for (const auto& z : channel_zeros(ss.A, ss.B.col(static_cast<Eigen::Index>(i)), j)) {
-        list.push_back(complex_json(z));
-      }
+      for (const auto& z : open_loop_zeros(ss, roots, i, j)) list.push_back(complex_json(z));
       zeros.push_back({{"input", inputs[i]}, {"output", states[j]}, {"zeros", list}});
     }
   }
@@ -109,6 +124,30 @@ double physical_state(const Eigen::MatrixXd& x, Eigen::Index k, Eigen::Index sta
 
 const char* const kSymmetricColumns[] = {"V_m_s", "alpha_rad", "theta_rad", "q_rad_s"};
 const char* const kAsymmetricColumns[] = {"beta_rad", "phi_rad", "p_rad_s", "r_rad_s"};
+
+// The input -> state channels whose zeros are outputs (Fig 16), in the order of B's columns
+// (Eq 69, 72) and of the states; a state's zeros do not depend on its scaling (u/V0 or V).
+struct Channel {
+  Motion motion;
+  std::size_t input;
+  const char* input_name;
+  std::size_t state;
+  const char* state_name;
+};
+constexpr std::array<Channel, 12> kZeroChannels = {{{Motion::symmetric, 0, "elevator", 0, "V"},
+                                                    {Motion::symmetric, 0, "elevator", 1, "alpha"},
+                                                    {Motion::symmetric, 0, "elevator", 2, "theta"},
+                                                    {Motion::symmetric, 0, "elevator", 3, "q"},
+                                                    {Motion::asymmetric, 0, "aileron", 0, "beta"},
+                                                    {Motion::asymmetric, 0, "aileron", 1, "phi"},
+                                                    {Motion::asymmetric, 0, "aileron", 2, "p"},
+                                                    {Motion::asymmetric, 0, "aileron", 3, "r"},
+                                                    {Motion::asymmetric, 1, "rudder", 0, "beta"},
+                                                    {Motion::asymmetric, 1, "rudder", 1, "phi"},
+                                                    {Motion::asymmetric, 1, "rudder", 2, "p"},
+                                                    {Motion::asymmetric, 1, "rudder", 3, "r"}}};
+// A strictly proper channel of a 4-state system has at most 3 finite zeros.
+constexpr std::size_t kMaxZeros = 3;
 
 // Time response table in physical units: time and each state (speed in m/s, angles in rad,
 // rates in rad/s).
@@ -178,6 +217,7 @@ class DynamicsComponent final : public Component {
                  "largest real part of every mode but the spiral", true);
     spiral_limit_ = out("dynamics.spiral_eigenvalue_limit_per_s", "1/s",
                         "ln 2 / min_spiral_time_to_double_s", false);
+    declare_zeros();
     add_constraint({.name = "dynamics.modes_stable_but_spiral",
                     .variable = "dynamics.max_real_part_excluding_spiral_per_s",
                     .description = "every eigenmotion but the spiral is stable",
@@ -212,8 +252,10 @@ class DynamicsComponent final : public Component {
     for (std::size_t i = 0; i < reference_.size(); ++i)
       r.*kReferenceKeys[i].member = in[reference_[i]];
     if (symmetric_c1_singular(s, r) || asymmetric_c1_singular(a, r)) fail("C1 is singular");
-    const auto sym = eigenvalues(symmetric_state_space(s, r).A);
-    const auto asym = eigenvalues(asymmetric_state_space(a, r).A);
+    const auto sym_ss = symmetric_state_space(s, r);
+    const auto asym_ss = asymmetric_state_space(a, r);
+    const auto sym = eigenvalues(sym_ss.A);
+    const auto asym = eigenvalues(asym_ss.A);
     for (std::size_t k = 0; k < 4; ++k) {
       out.vector(sym_re_)[k] = sym[k].real();
       out.vector(sym_im_)[k] = sym[k].imag();
@@ -242,7 +284,49 @@ class DynamicsComponent final : public Component {
     out[roll_] = roll;
     out[worst_] = worst;
     out[spiral_limit_] = std::log(2.0) / in[min_spiral_double_];
+    write_zeros(sym_ss, sym, asym_ss, asym, out);
     if (steps_ > 0) write_responses(in, out, s, a, r);
+  }
+
+  // Paper Fig 16 as outputs: the zeros of every input -> state channel, kMaxZeros slots each
+  // (the first `count` hold zeros, sorted by real part; the rest 0).
+  void declare_zeros() {
+    for (const auto& c : kZeroChannels) {
+      const std::string prefix =
+          std::string("dynamics.zeros.") + c.input_name + "." + c.state_name + ".";
+      const std::string of = std::string(" of ") + c.input_name + " -> " + c.state_name;
+      zero_outputs_.push_back(
+          {add_output({.name = prefix + "re_per_s",
+                       .unit = "1/s",
+                       .description = "real parts of the zeros" + of + " (0 past count)",
+                       .size = kMaxZeros}),
+           add_output({.name = prefix + "im_per_s",
+                       .unit = "1/s",
+                       .description = "imaginary parts of the zeros" + of + " (0 past count)",
+                       .size = kMaxZeros}),
+           add_output({.name = prefix + "count",
+                       .unit = "-",
+                       .description = "number of finite zeros" + of})});
+    }
+  }
+
+  void write_zeros(const StateSpace& sym, const std::vector<std::complex<double>>& sym_poles,
+                   const StateSpace& asym, const std::vector<std::complex<double>>& asym_poles,
+                   Outputs& out) const {
+    for (std::size_t k = 0; k < kZeroChannels.size(); ++k) {
+      const Channel& c = kZeroChannels[k];
+      const bool symmetric = c.motion == Motion::symmetric;
+      const auto zeros = open_loop_zeros(symmetric ? sym : asym, symmetric ? sym_poles : asym_poles,
+                                         c.input, c.state);
+      if (zeros.size() > kMaxZeros) fail("more than 3 finite zeros in a 4-state channel");
+      auto re = out.vector(zero_outputs_[k].re);
+      auto im = out.vector(zero_outputs_[k].im);
+      for (std::size_t i = 0; i < kMaxZeros; ++i) {
+        re[i] = i < zeros.size() ? zeros[i].real() : 0.0;
+        im[i] = i < zeros.size() ? zeros[i].imag() : 0.0;
+      }
+      out[zero_outputs_[k].count] = static_cast<double>(zeros.size());
+    }
   }
 
   // Paper Fig 17-19 as outputs: a step elevator and rudder and aileron pulses, sampled every
@@ -317,8 +401,13 @@ class DynamicsComponent final : public Component {
     write(asym, {0, in[aileron_], in[pulse_]}, Motion::asymmetric, aileron_table_);
   }
 
+  struct ZeroOutputs {
+    OutputId re, im, count;
+  };
+
   std::vector<InputId> symmetric_, asymmetric_, reference_;
   InputId min_spiral_double_, min_dutch_damping_;
+  std::vector<ZeroOutputs> zero_outputs_;
   std::size_t steps_ = 0;
   double dt_s_ = 0.0;
   InputId elevator_, rudder_, aileron_, pulse_;

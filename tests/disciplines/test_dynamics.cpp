@@ -7,6 +7,7 @@
 #include "core/config.hpp"
 #include "core/errors.hpp"
 #include "core/problem.hpp"
+#include "disciplines/dynamics/derivative_keys.hpp"
 #include "disciplines/dynamics/dynamics_component.hpp"
 #include "disciplines/dynamics/modes.hpp"
 #include "disciplines/dynamics/response.hpp"
@@ -285,4 +286,77 @@ TEST_CASE("Responses of Fig 17-19 as outputs of a converge run", "[dynamics]") {
   CHECK(r.spec.unit == "rad/s");
   CHECK(values[r.start + 4] ==
         Approx(table["rudder_pulse"]["r_rad_s"][4].get<double>()).epsilon(1e-12));
+}
+
+TEST_CASE("Zeros of every input-state channel as outputs (Fig 16)", "[dynamics]") {
+  DisciplineEntry entry{
+      .name = "cruise_dynamics", .description = "", .make = make_dynamics_component};
+  const auto problem = assemble_single(entry, ConfigDocument::from_json(wigeon_input(), "test"));
+  auto values = problem.start;
+  problem.model->run(values);
+  const auto zeros = [&](const std::string& channel) {
+    const auto& re = problem.model->variable("dynamics.zeros." + channel + ".re_per_s");
+    const auto& im = problem.model->variable("dynamics.zeros." + channel + ".im_per_s");
+    const auto count =
+        values[problem.model->variable("dynamics.zeros." + channel + ".count").start];
+    REQUIRE(re.spec.size == 3);
+    std::vector<std::complex<double>> list;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::complex<double> z(values[re.start + k], values[im.start + k]);
+      if (static_cast<double>(k) < count)
+        list.push_back(z);
+      else
+        CHECK(z == std::complex<double>(0.0, 0.0));  // slots past the count hold 0
+    }
+    return list;
+  };
+  // Each zero makes its transfer function e_j' (sI - A)^-1 b_i vanish (Table 5 derivatives).
+  const auto check_zeros_of = [&](const StateSpace& ss, Eigen::Index input, Eigen::Index state,
+                                  const std::vector<std::complex<double>>& list) {
+    const auto gain = [&](std::complex<double> s) {
+      const Eigen::Matrix4cd m =
+          s * Eigen::Matrix4cd::Identity() - ss.A.cast<std::complex<double>>();
+      const Eigen::Vector4cd x =
+          m.partialPivLu().solve(ss.B.col(input).cast<std::complex<double>>());
+      return std::abs(x(state));
+    };
+    const double scale = gain({0.0, 0.5});
+    for (const auto& z : list) CHECK(gain(z) < 1e-8 * scale);
+  };
+  auto input = wigeon_input();
+  SymmetricDerivatives s;
+  AsymmetricDerivatives a;
+  ReferenceQuantities r;
+  for (const auto& k : kSymmetricKeys) s.*k.member = input.value(k.key, 0.0);
+  for (const auto& k : kAsymmetricKeys) a.*k.member = input.value(k.key, 0.0);
+  for (const auto& k : kReferenceKeys) r.*k.member = input.at(k.key).get<double>();
+  const auto sym = symmetric_state_space(s, r);
+  const auto asym = asymmetric_state_space(a, r);
+  // The A-only function (for Eq 65 along the Fig 15 boundaries) is the same matrix.
+  CHECK(asymmetric_system_matrix(a, r).isApprox(asym.A, 1e-15));
+  // Elevator -> V: C_X_de = 0 makes the channel of relative degree 2; the rounding of its
+  // infinite zeros (near +-3e8 1/s) is dropped, one finite zero stays.
+  const auto speed = zeros("elevator.V");
+  REQUIRE(speed.size() == 1);
+  check_zeros_of(sym, 0, 0, speed);
+  const auto theta = zeros("elevator.theta");
+  REQUIRE(theta.size() == 2);
+  check_zeros_of(sym, 0, 2, theta);
+  // q = theta': the zeros of theta and one at the origin.
+  const auto q = zeros("elevator.q");
+  REQUIRE(q.size() == 3);
+  CHECK(std::abs(q[2]) < 1e-9);
+  // Aileron -> phi: the complex pair near the Dutch roll of a conventional aircraft.
+  const auto phi = zeros("aileron.phi");
+  REQUIRE(phi.size() == 2);
+  CHECK(phi[0].imag() == Approx(-phi[1].imag()));
+  CHECK(std::abs(phi[0].imag()) > 0.5);
+  check_zeros_of(asym, 0, 1, phi);
+  const auto rudder_r = zeros("rudder.r");
+  check_zeros_of(asym, 1, 3, rudder_r);
+  // The eval tables list the same zeros.
+  const auto table = evaluate(input)["symmetric"]["zeros"];
+  CHECK(table[0]["output"] == "u_hat");
+  CHECK(table[0]["zeros"].size() == 1);
+  CHECK(table[0]["zeros"][0][0].get<double>() == Approx(speed[0].real()).epsilon(1e-12));
 }
