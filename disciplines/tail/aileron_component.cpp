@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 
+#include "core/text.hpp"
 #include "disciplines/tail/aileron.hpp"
 #include "disciplines/tail/components.hpp"
 #include "disciplines/tail/effectiveness.hpp"
@@ -43,6 +44,12 @@ class AileronComponent final : public Component {
     if (given_area_) {
       area_ratio_ = config("aileron.given_area_ratio", "-", "aileron area ratio S_a / S_i (given)",
                            open_unit_interval(), "area_ratio", std::nullopt);
+    }
+    if (section.has("inner_edge_fraction")) {
+      inner_edge_given_ = config("aileron.given_inner_edge_fraction", "-",
+                                 "inner edge b1 over the half span, given instead of solved from "
+                                 "Eq 33 (paper Fig 12's axis)",
+                                 open_unit_interval(), "inner_edge_fraction", std::nullopt);
     }
     max_deflection_ = config("aileron.max_deflection_deg", "deg",
                              "maximum aileron deflection (30 deg, paper III.C.3)", open(0.0, 90.0),
@@ -187,12 +194,9 @@ class AileronComponent final : public Component {
                                                  max_deflection_rad);
       return p;
     };
-    // Fig 12: moving the inner edge in rolls faster (a longer aileron, and in the intersection a
-    // larger one). The outermost inner edge that meets Eq 33, else the elevon's inner edge with
-    // the roll-rate constraint violated.
-    const double inner = closest_meeting(outer, innermost, [&](double edge) {
-                           return at(edge).roll_rate_rad_s >= required;
-                         }).value_or(innermost);
+    const double inner = inner_edge_given_
+                             ? given_inner_edge(in[*inner_edge_given_], innermost, outer)
+                             : solved_inner_edge(at, required, innermost, outer);
     const AileronPoint p = at(inner);
     out[area_ratio_out_] = p.area_ratio;
     out[inner_edge_] = inner;
@@ -209,9 +213,29 @@ class AileronComponent final : public Component {
     }
   }
 
+  // The given inner edge (fraction of the half span), which must lie on the elevon.
+  double given_inner_edge(double inner, double innermost, double outer) const {
+    if (!(inner >= innermost && inner < outer)) {
+      fail("the aileron's inner edge aileron.given_inner_edge_fraction = " + format_number(inner) +
+           " lies outside the elevon, which runs from " + format_number(innermost) + " to " +
+           format_number(outer) + " of the half span");
+    }
+    return inner;
+  }
+
+  // Fig 12: moving the inner edge in rolls faster (a longer aileron, and in the intersection a
+  // larger one). The outermost inner edge that meets Eq 33, else the elevon's inner edge with
+  // the roll-rate constraint violated.
+  template <class At>
+  static double solved_inner_edge(const At& at, double required, double innermost, double outer) {
+    return closest_meeting(outer, innermost,
+                           [&](double edge) { return at(edge).roll_rate_rad_s >= required; })
+        .value_or(innermost);
+  }
+
   bool given_area_ = false;
   bool exposed_front_ = true;
-  std::optional<InputId> area_ratio_;
+  std::optional<InputId> area_ratio_, inner_edge_given_;
   InputId max_deflection_, bank_angle_, bank_time_, velocity_ratio_, fuselage_width_, speed_;
   InputId outer_edge_, clearance_;
   WingSide front_{}, rear_{};

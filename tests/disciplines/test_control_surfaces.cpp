@@ -56,6 +56,7 @@ const aero::TandemGeometry kGeometry{
 
 const std::string kElevonPath = testing::source_path("configs/eval/elevon.json");
 const std::string kAileronPath = testing::source_path("configs/eval/aileron.json");
+const std::string kGivenEdgePath = testing::source_path("configs/eval/aileron_given_edge.json");
 
 nlohmann::json example(const std::string& path,
                        const nlohmann::json& changes = nlohmann::json::object()) {
@@ -354,6 +355,45 @@ TEST_CASE("A larger aileron rolls faster (paper Fig 12)", "[tail][aileron]") {
   const Evaluated full = aileron({{"front_roll_damping", "full_span"}});
   CHECK(full["aileron.roll_damping_cl_p"] == Approx(-0.8146).epsilon(1e-4));
   CHECK(full["aileron.inner_edge_fraction"] < aileron()["aileron.inner_edge_fraction"]);
+}
+
+TEST_CASE("Aileron with a given inner edge: the Fig 12 plane", "[tail][aileron]") {
+  const auto given = [](const nlohmann::json& changes) {
+    return evaluate(kAileron, example(kGivenEdgePath, changes));
+  };
+  // The published aileron, both given (reference section 1): Eq 33-37 by hand roll at 0.805568
+  // rad/s, 3e-5 rad/s above 60 deg in 1.3 s, and Eq 38's elevon strip offers 0.1361576.
+  const Evaluated published = given(nlohmann::json::object());
+  CHECK(published["aileron.inner_edge_fraction"] == 0.470294);
+  CHECK(published["aileron.area_ratio"] == 0.115423);
+  CHECK(published["aileron.roll_rate_rad_s"] == Approx(0.805568).epsilon(1e-6));
+  CHECK(published["aileron.max_area_ratio_in_elevon"] == Approx(0.1361576).epsilon(1e-6));
+  CHECK(published.holds("aileron.roll_rate"));
+  // The solved inner edge, given back, reproduces the solved aileron.
+  const Evaluated solved = aileron();
+  const Evaluated same = given({{"inner_edge_fraction", solved["aileron.inner_edge_fraction"]}});
+  CHECK(same["aileron.roll_rate_rad_s"] == solved["aileron.roll_rate_rad_s"]);
+  CHECK(same["aileron.max_area_ratio_in_elevon"] == solved["aileron.max_area_ratio_in_elevon"]);
+  // Off the requirement: S_a/S_i = 0.15 from b1 = 0.6 b/2 rolls at 0.751222 rad/s (by hand,
+  // tau_a = 0.35786, C_l_delta_a = -0.091545, C_l_p = -0.74616), too slow, and the elevon strip
+  // there offers only 2 x 0.316287 x 0.39 b/2 / S_i = 0.102176 (Eq 38).
+  const Evaluated off = given({{"area_ratio", 0.15}, {"inner_edge_fraction", 0.6}});
+  CHECK(off["aileron.roll_rate_rad_s"] == Approx(0.751222).epsilon(1e-6));
+  CHECK(off["aileron.cl_delta_a_per_rad"] == Approx(-0.0915449).epsilon(1e-5));
+  CHECK(off["aileron.max_area_ratio_in_elevon"] == Approx(0.102176).epsilon(1e-6));
+  CHECK_FALSE(off.holds("aileron.roll_rate"));
+  CHECK_FALSE(off.holds("aileron.inside_elevon"));
+  // sizing intersection with a given edge: the aileron is Eq 38's strip at that edge.
+  const Evaluated strip =
+      given({{"sizing", "intersection"}, {"area_ratio", nullptr}, {"inner_edge_fraction", 0.6}});
+  CHECK(strip["aileron.area_ratio"] == strip["aileron.max_area_ratio_in_elevon"]);
+  CHECK(strip["aileron.area_ratio"] == Approx(0.102176).epsilon(1e-6));
+  // An edge outside (0, 1) is bad input; one inside the fuselage clearance or beyond the
+  // elevon's outer edge cannot be evaluated.
+  CHECK_THAT(input_error(kAileron, example(kGivenEdgePath, {{"inner_edge_fraction", 1.0}})),
+             Catch::Contains("/inner_edge_fraction") && Catch::Contains("(0, 1)"));
+  CHECK_THROWS_AS(given({{"inner_edge_fraction", 0.1}}), AnalysisError);
+  CHECK_THROWS_AS(given({{"inner_edge_fraction", 0.995}}), AnalysisError);
 }
 
 TEST_CASE("An unreachable roll requirement is a violated constraint", "[tail][aileron]") {
