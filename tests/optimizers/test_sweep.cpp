@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <set>
 #include <thread>
 
@@ -142,17 +143,17 @@ std::size_t row_count(const fs::path& path) {
   return count;
 }
 
-// Runs the sweep driver (the real `tandem sweep` command) and returns its exit code.
-int run_driver(const std::string& arguments) {
-  const std::string command = std::string(SWEEP_DRIVER) + " sweep " + arguments +
+// Runs `tandem sweep ARGUMENTS` and returns its exit code.
+int run_sweep(const std::string& arguments) {
+  const std::string command = std::string(TANDEM_EXECUTABLE) + " sweep " + arguments +
                               " --progress none > /dev/null 2>&1 < /dev/null";
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-tandem::testing::CliResult run_driver_captured(const std::string& arguments) {
+tandem::testing::CliResult run_sweep_captured(const std::string& arguments) {
   const auto dir = temp_dir();
-  const std::string command = std::string(SWEEP_DRIVER) + " sweep " + arguments +
+  const std::string command = std::string(TANDEM_EXECUTABLE) + " sweep " + arguments +
                               " --progress none > " + (dir / "out").string() + " 2> " +
                               (dir / "err").string() + " < /dev/null";
   const int status = std::system(command.c_str());
@@ -160,8 +161,8 @@ tandem::testing::CliResult run_driver_captured(const std::string& arguments) {
           tandem::testing::read_file(dir / "err")};
 }
 
-// Starts the driver, waits until the database holds some cases (and not all), sends `signal`.
-int interrupt_driver(const fs::path& study, const fs::path& db, int signal_number,
+// Starts `tandem sweep`, waits until the database holds some cases (and not all), sends `signal`.
+int interrupt_sweep(const fs::path& study, const fs::path& db, int signal_number,
                      std::size_t total) {
   const pid_t pid = fork();
   REQUIRE(pid >= 0);
@@ -170,7 +171,7 @@ int interrupt_driver(const fs::path& study, const fs::path& db, int signal_numbe
     const std::string study_arg = study.string();
     std::freopen("/dev/null", "w", stdout);
     std::freopen("/dev/null", "w", stderr);
-    execl(SWEEP_DRIVER, SWEEP_DRIVER, "sweep", study_arg.c_str(), "-j", "1", "--db", db_arg.c_str(),
+    execl(TANDEM_EXECUTABLE, TANDEM_EXECUTABLE, "sweep", study_arg.c_str(), "-j", "1", "--db", db_arg.c_str(),
           "--progress", "none", static_cast<char*>(nullptr));
     _exit(127);
   }
@@ -502,23 +503,23 @@ TEST_CASE("SIGINT and SIGKILL part-way, then resume, equal an uninterrupted run"
   const std::size_t total = 400;
   const auto study = write_study(dir, "lhs.json", converge_study(static_cast<int>(total)));
   const auto reference = dir / "reference.sqlite";
-  REQUIRE(run_driver(study.string() + " -j 2 --db " + reference.string()) == 0);
+  REQUIRE(run_sweep(study.string() + " -j 2 --db " + reference.string()) == 0);
   const auto expected = database_rows(reference);
   REQUIRE(expected.size() == total);
 
   SECTION("Ctrl-C finishes the cases in flight, records them and exits 130") {
     const auto db = dir / "sigint.sqlite";
-    const int status = interrupt_driver(study, db, SIGINT, total);
+    const int status = interrupt_sweep(study, db, SIGINT, total);
     CHECK(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 130);
-    REQUIRE(run_driver(study.string() + " -j 2 --db " + db.string()) == 0);
+    REQUIRE(run_sweep(study.string() + " -j 2 --db " + db.string()) == 0);
     CHECK(database_rows(db) == expected);
   }
   SECTION("SIGKILL loses at most the uncommitted batch, never a half-written row") {
     const auto db = dir / "sigkill.sqlite";
-    const int status = interrupt_driver(study, db, SIGKILL, total);
+    const int status = interrupt_sweep(study, db, SIGKILL, total);
     CHECK(WIFSIGNALED(status));
-    REQUIRE(run_driver(study.string() + " -j 1 --db " + db.string()) == 0);
+    REQUIRE(run_sweep(study.string() + " -j 1 --db " + db.string()) == 0);
     CHECK(database_rows(db) == expected);
   }
 }
@@ -529,7 +530,7 @@ TEST_CASE("bad input exits 2 naming the key, and an existing database is never d
   const auto db = dir / "kept.sqlite";
   const auto good = write_study(
       dir, "good.json", wing_study({{{"name", "wing.area_ratio"}, {"values", {0.9, 1.1}}}}));
-  REQUIRE(run_driver(good.string() + " --db " + db.string()) == 0);
+  REQUIRE(run_sweep(good.string() + " --db " + db.string()) == 0);
   const std::string before = file_bytes(db);
 
   struct Bad {
@@ -561,7 +562,7 @@ TEST_CASE("bad input exits 2 naming the key, and an existing database is never d
   };
   for (const auto& bad : cases) {
     const auto path = write_study(dir, "bad.json", bad.study);
-    const auto result = run_driver_captured(path.string() + " --db " + db.string());
+    const auto result = run_sweep_captured(path.string() + " --db " + db.string());
     INFO(bad.study.dump());
     CHECK(result.exit_code == 2);
     CHECK_THAT(result.err, Catch::Contains(bad.pointer));
@@ -570,26 +571,26 @@ TEST_CASE("bad input exits 2 naming the key, and an existing database is never d
   }
   // Unwritable outputs: a missing directory for the database or the CSV.
   auto result =
-      run_driver_captured(good.string() + " --db " + (dir / "no/such/dir.sqlite").string());
+      run_sweep_captured(good.string() + " --db " + (dir / "no/such/dir.sqlite").string());
   CHECK(result.exit_code == 2);
   CHECK_THAT(result.err, Catch::Contains("--db") && Catch::Contains("does not exist"));
-  result = run_driver_captured(good.string() + " --db " + db.string() + " --csv " +
+  result = run_sweep_captured(good.string() + " --db " + db.string() + " --csv " +
                                (dir / "no/such/out.csv").string());
   CHECK(result.exit_code == 2);
   CHECK_THAT(result.err, Catch::Contains("--csv"));
-  result = run_driver_captured(good.string() + " --db " + db.string() + " -j 0");
+  result = run_sweep_captured(good.string() + " --db " + db.string() + " -j 0");
   CHECK(result.exit_code == 2);
   CHECK(file_bytes(db) == before);
   // A changed study on the same database: refused, the database unchanged.
   const auto changed = write_study(
       dir, "good.json", wing_study({{{"name", "wing.area_ratio"}, {"values", {0.9, 1.2}}}}));
-  result = run_driver_captured(changed.string() + " --db " + db.string());
+  result = run_sweep_captured(changed.string() + " --db " + db.string());
   CHECK(result.exit_code == 2);
   CHECK_THAT(result.err, Catch::Contains("--restart"));
   CHECK(file_bytes(db) == before);
   // The same study again: nothing to do, exit 0.
   std::ofstream(good) << wing_study({{{"name", "wing.area_ratio"}, {"values", {0.9, 1.1}}}}).dump();
-  result = run_driver_captured(good.string() + " --db " + db.string() + " --csv " +
+  result = run_sweep_captured(good.string() + " --db " + db.string() + " --csv " +
                                (dir / "kept.csv").string());
   CHECK(result.exit_code == 0);
   CHECK_THAT(result.out, Catch::Contains("2 recorded before, 0 run now"));
@@ -636,10 +637,26 @@ TEST_CASE("every plot script draws its figure from a small study", "[sweep][plot
       {"plot_fig27_acai_k_mu.py",
        shrink("fig27_acai_k_mu.json",
               {{{"name", "hover.torque_coefficient_m"}, {"linspace", lin(0, 0.2, 3)}}})},
+      {"plot_fig07_tail.py",
+       shrink("fig07_tail_sweep_aspect.json",
+              {{{"name", "tail.sweep_trailing_edge_deg"}, {"linspace", lin(0, 50, 4)}},
+               {{"name", "tail.aspect_ratio"}, {"linspace", lin(1.0, 2.0, 4)}}})},
+      {"plot_fig08_rudder.py",
+       shrink("fig08_tail_rudder_ratios.json",
+              {{{"name", "tail.rudder_span_ratio"}, {"linspace", lin(0.7, 1.0, 4)}},
+               {{"name", "tail.rudder_chord_ratio"}, {"linspace", lin(0.15, 0.4, 4)}}})},
+      {"plot_fig10_elevon.py",
+       shrink("fig10_elevon_cm.json",
+              {{{"name", "elevon.selected_chord_ratio"}, {"linspace", lin(0.05, 0.4, 4)}},
+               {{"name", "elevon.fuselage_clearance_m"}, {"linspace", lin(0, 2, 3)}}})},
+      {"plot_fig12_aileron.py",
+       shrink("fig12_aileron_roll_rate.json",
+              {{{"name", "aileron.given_area_ratio"}, {"linspace", lin(0.05, 0.2, 4)}},
+               {{"name", "aileron.given_inner_edge_fraction"}, {"linspace", lin(0.2, 0.8, 4)}}})},
   };
   for (const auto& plot : plots) {
     const auto db = dir / (plot.study.stem().string() + ".sqlite");
-    REQUIRE(run_driver(plot.study.string() + " --db " + db.string()) == 0);
+    REQUIRE(run_sweep(plot.study.string() + " --db " + db.string()) == 0);
     const auto png = dir / (plot.study.stem().string() + ".png");
     const std::string command = "/usr/bin/python3 " + source("scripts/" + plot.script) + " " +
                                 db.string() + " " + png.string() + " > /dev/null";
@@ -658,4 +675,45 @@ TEST_CASE("every plot script draws its figure from a small study", "[sweep][plot
                               result.string() + " " + png.string() + " > /dev/null";
   CHECK(std::system(command.c_str()) == 0);
   CHECK(fs::exists(png));
+}
+
+TEST_CASE("the stability and dynamics plot scripts draw their figures", "[sweep][plots]") {
+  if (!python_has_matplotlib()) {
+    WARN("skipped: /usr/bin/python3 lacks matplotlib or numpy");
+    return;
+  }
+  const auto dir = temp_dir();
+  const auto plot = [&](const std::string& script, const fs::path& input, const fs::path& out) {
+    const std::string command = "/usr/bin/python3 " + source("scripts/" + script) + " " +
+                                input.string() + " " + out.string() + " > /dev/null";
+    INFO(command);
+    CHECK(std::system(command.c_str()) == 0);
+  };
+  const auto check_png = [](const fs::path& png) {
+    INFO(png.string());
+    CHECK(fs::exists(png));
+    CHECK((fs::exists(png) && fs::file_size(png) > 10000));
+  };
+  // Fig 15: the study shrunk to the dihedral pairs (0, 0), (0, -4), (-0.5, 0), (-0.5, -4) deg.
+  json study = json::parse(
+      tandem::testing::read_file(source("configs/studies/fig15_lateral_stability.json")));
+  study["base_config"] = source("configs/studies/" + study["base_config"].get<std::string>());
+  const double degree = std::numbers::pi / 180.0;
+  study["inputs"] = {{{"name", "wing.front_dihedral_rad"}, {"values", {0.0, -0.5 * degree}}},
+                     {{"name", "wing.rear_dihedral_rad"}, {"values", {0.0, -4.0 * degree}}}};
+  const auto fig15 = write_study(dir, "fig15_lateral_stability.json", study);
+  const auto db = dir / "fig15.sqlite";
+  REQUIRE(run_sweep(fig15.string() + " --db " + db.string()) == 0);
+  plot("plot_fig15_lateral.py", db, dir / "fig15.png");
+  check_png(dir / "fig15.png");
+  // Fig 16-19 read a converge result JSON with the zeros and responses of cruise_dynamics.
+  const Problem problem = assemble_problem(registry(), ConfigDocument::load(wigeon_base()));
+  const RunResult run = converge(problem, problem.start);
+  const auto result = dir / "result.json";
+  std::ofstream(result) << result_json(problem, run).dump();
+  plot("plot_fig16_poles.py", result, dir / "fig16.png");
+  check_png(dir / "fig16.png");
+  plot("plot_fig17_19_responses.py", result, dir / "fig");
+  for (const char* number : {"17", "18", "19"})
+    check_png(dir / ("fig" + std::string(number) + ".png"));
 }
