@@ -243,6 +243,34 @@ std::string case_hash(const Study& study, const std::vector<double>& values) {
   return hash_text(text);
 }
 
+namespace {
+
+// The study's "without": discipline sections of the base config left out of every case (e.g.
+// the controller tuning, which a design sweep may not need).
+void leave_out_sections(const ConfigNode& root, const Registry& registry, nlohmann::json& base) {
+  for (const auto& element : root.array("without", 1)) {
+    if (!element.json().is_string()) {
+      throw InputError(element.pointer(),
+                       "expected a discipline name, got " + describe_json_type(element.json()));
+    }
+    element.mark_read();
+    const std::string name = element.json().get<std::string>();
+    if (registry.find(name) == nullptr) {
+      const std::string suggestion = closest_match(name, registry.names());
+      throw InputError(element.pointer(),
+                       "unknown discipline \"" + name + "\"" +
+                           (suggestion.empty() ? "" : "; did you mean \"" + suggestion + "\"?"));
+    }
+    if (!base.contains(name)) {
+      throw InputError(element.pointer(),
+                       "the base config has no section \"" + name + "\" to leave out");
+    }
+    base.erase(name);
+  }
+}
+
+}  // namespace
+
 Study read_study(const Registry& registry, const std::filesystem::path& path) {
   std::ifstream file(path);
   if (!file) throw InputError("", "cannot read the study file " + path.string());
@@ -270,6 +298,11 @@ Study make_study(const Registry& registry, const nlohmann::json& json,
     const ConfigNode run = root.object("run");
     study.mode = RunMode::discipline;
     study.discipline = run.string("discipline");
+    if (root.has("without")) {
+      throw InputError(root.pointer_of("without"),
+                       "\"without\" leaves disciplines out of a converge run; this study runs "
+                       "one discipline on its own");
+    }
     const DisciplineEntry* entry = registry.find(study.discipline);
     if (entry == nullptr) {
       const std::string suggestion = closest_match(study.discipline, registry.names());
@@ -292,6 +325,7 @@ Study make_study(const Registry& registry, const nlohmann::json& json,
         ConfigDocument::from_json(section, study.base_path.string() + "#/" + study.discipline)));
   } else {
     (void)root.choice("run", {"converge"}, "converge");  // the only string form of "run"
+    if (root.has("without")) leave_out_sections(root, registry, base);
     study.base_json = base;
     study.problem = std::make_shared<const Problem>(
         assemble_problem(registry, ConfigDocument::from_json(base, study.base_path.string())));

@@ -5,6 +5,8 @@
 #include <benchmark/benchmark.h>
 
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "disciplines/all.hpp"
 #include "optimizers/sweep/runner.hpp"
@@ -20,15 +22,18 @@ const Registry& registry() {
   return r;
 }
 
-Study converge_study(int samples) {
+// Converged Wigeon designs (configs/wigeon.json) over the two wing design variables; `without`
+// names the disciplines left out (the controller tuning costs 0.2-0.5 s per design).
+Study converge_study(int samples, const std::vector<std::string>& without) {
   const std::string root = TANDEM_SOURCE_DIR;
-  const nlohmann::json study = {
+  nlohmann::json study = {
       {"base_config", root + "/configs/wigeon.json"},
       {"run", "converge"},
       {"design", {{"type", "sobol"}, {"samples", samples}, {"seed", 5}}},
       {"inputs",
        {{{"name", "wing.area_ratio"}, {"lower", 0.85}, {"upper", 1.15}},
         {{"name", "wing.front_aspect_ratio"}, {"lower", 6.0}, {"upper", 7.6}}}}};
+  if (!without.empty()) study["without"] = without;
   return make_study(registry(), study, root + "/configs/studies/bench.json");
 }
 
@@ -45,11 +50,35 @@ void run(benchmark::State& state, const Study& study) {
       benchmark::Counter(static_cast<double>(cases), benchmark::Counter::kIsRate);
 }
 
+// The coupled design loop and, once per design, the derivatives and open-loop dynamics.
 void BM_ConvergedWigeonDesigns(benchmark::State& state) {
-  static const Study study = converge_study(512);
+  static const Study study = converge_study(512, {"cruise_control"});
   run(state, study);
 }
 BENCHMARK(BM_ConvergedWigeonDesigns)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The coupled design loop alone (paper II-VI: wing, hover, mass, gear, tail and surfaces).
+void BM_ConvergedWigeonDesignLoop(benchmark::State& state) {
+  static const Study study =
+      converge_study(512, {"cruise_control", "cruise_dynamics", "stability_derivatives"});
+  run(state, study);
+}
+BENCHMARK(BM_ConvergedWigeonDesignLoop)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// configs/wigeon.json as shipped, with the NLopt tuning of both controllers per design.
+void BM_ConvergedWigeonDesignsWithControlTuning(benchmark::State& state) {
+  static const Study study = converge_study(8, {});
+  run(state, study);
+}
+BENCHMARK(BM_ConvergedWigeonDesignsWithControlTuning)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_WingPlacementMap(benchmark::State& state) {
   static const Study study = read_study(

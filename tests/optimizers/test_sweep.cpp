@@ -163,7 +163,7 @@ tandem::testing::CliResult run_sweep_captured(const std::string& arguments) {
 
 // Starts `tandem sweep`, waits until the database holds some cases (and not all), sends `signal`.
 int interrupt_sweep(const fs::path& study, const fs::path& db, int signal_number,
-                     std::size_t total) {
+                    std::size_t total) {
   const pid_t pid = fork();
   REQUIRE(pid >= 0);
   if (pid == 0) {
@@ -171,8 +171,8 @@ int interrupt_sweep(const fs::path& study, const fs::path& db, int signal_number
     const std::string study_arg = study.string();
     std::freopen("/dev/null", "w", stdout);
     std::freopen("/dev/null", "w", stderr);
-    execl(TANDEM_EXECUTABLE, TANDEM_EXECUTABLE, "sweep", study_arg.c_str(), "-j", "1", "--db", db_arg.c_str(),
-          "--progress", "none", static_cast<char*>(nullptr));
+    execl(TANDEM_EXECUTABLE, TANDEM_EXECUTABLE, "sweep", study_arg.c_str(), "-j", "1", "--db",
+          db_arg.c_str(), "--progress", "none", static_cast<char*>(nullptr));
     _exit(127);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
@@ -320,6 +320,50 @@ TEST_CASE("a converge grid gives the values of the same designs converged one by
   // The base design (area ratio 1) is the Wigeon, which holds every constraint
   // (configs/wigeon.json converges with every constraint satisfied).
   for (const int h : results[1].holds) CHECK(h == 1);
+}
+
+TEST_CASE("\"without\" leaves a discipline out: the same cases as a base config without it",
+          "[sweep][study]") {
+  const auto dir = temp_dir();
+  json study_json = converge_study(3);
+  const Study reference = read_study(registry(), write_study(dir, "reference.json", study_json));
+  study_json["base_config"] = source("configs/wigeon.json");
+  study_json["without"] = {"cruise_control"};
+  const Study without = read_study(registry(), write_study(dir, "without.json", study_json));
+  CHECK_FALSE(without.problem->model->find("control.heading_closed_loop_damping"));
+  const auto expected = run_all(reference, 1);
+  const auto got = run_all(without, 1);
+  REQUIRE(got.size() == expected.size());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    CHECK(got[i].status == "converged");
+    CHECK(got[i].outputs == expected[i].outputs);
+  }
+
+  struct Bad {
+    json without;
+    std::string pointer;
+    std::string message;
+  };
+  const std::vector<Bad> cases = {
+      {{"cruise_contrl"}, "/without/0", "did you mean \"cruise_control\""},
+      {{1}, "/without/0", "expected a discipline name"},
+      {json::array(), "/without", ""},
+  };
+  for (const auto& bad : cases) {
+    study_json["without"] = bad.without;
+    INFO(bad.without.dump());
+    CHECK_THROWS_WITH(read_study(registry(), write_study(dir, "bad.json", study_json)),
+                      Catch::Contains(bad.pointer) && Catch::Contains(bad.message));
+  }
+  // A section the base config lacks, and a one-discipline study, are refused by name.
+  study_json["base_config"] = wigeon_base();
+  study_json["without"] = {"cruise_control"};
+  CHECK_THROWS_WITH(read_study(registry(), write_study(dir, "bad.json", study_json)),
+                    Catch::Contains("/without/0") && Catch::Contains("no section"));
+  json one = wing_study({{{"name", "wing.area_ratio"}, {"values", {1.0}}}});
+  one["without"] = {"cruise_control"};
+  CHECK_THROWS_WITH(read_study(registry(), write_study(dir, "bad.json", one)),
+                    Catch::Contains("/without") && Catch::Contains("one discipline"));
 }
 
 TEST_CASE("results do not depend on the thread count, values and order alike", "[sweep][study]") {
@@ -575,7 +619,7 @@ TEST_CASE("bad input exits 2 naming the key, and an existing database is never d
   CHECK(result.exit_code == 2);
   CHECK_THAT(result.err, Catch::Contains("--db") && Catch::Contains("does not exist"));
   result = run_sweep_captured(good.string() + " --db " + db.string() + " --csv " +
-                               (dir / "no/such/out.csv").string());
+                              (dir / "no/such/out.csv").string());
   CHECK(result.exit_code == 2);
   CHECK_THAT(result.err, Catch::Contains("--csv"));
   result = run_sweep_captured(good.string() + " --db " + db.string() + " -j 0");
@@ -591,7 +635,7 @@ TEST_CASE("bad input exits 2 naming the key, and an existing database is never d
   // The same study again: nothing to do, exit 0.
   std::ofstream(good) << wing_study({{{"name", "wing.area_ratio"}, {"values", {0.9, 1.1}}}}).dump();
   result = run_sweep_captured(good.string() + " --db " + db.string() + " --csv " +
-                               (dir / "kept.csv").string());
+                              (dir / "kept.csv").string());
   CHECK(result.exit_code == 0);
   CHECK_THAT(result.out, Catch::Contains("2 recorded before, 0 run now"));
   CHECK(fs::exists(dir / "kept.csv"));
