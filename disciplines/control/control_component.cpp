@@ -429,13 +429,13 @@ nlohmann::json bode_json(const LinearSystem& system, const std::vector<std::stri
     table["frequency_rad_s"].push_back(grid.min_frequency_rad_s *
                                        std::pow(10.0, decades * k / (count - 1)));
   }
+  FrequencyResponse response(system);
   for (std::size_t j = 0; j < names.size(); ++j) {
     const auto output = static_cast<Eigen::Index>(j);
     nlohmann::json magnitude = nlohmann::json::array(), phase = nlohmann::json::array();
     double previous = 0.0, offset = 0.0;
     for (int k = 0; k < count; ++k) {
-      const auto g =
-          frequency_response(system, table["frequency_rad_s"][k].get<double>(), 0, output);
+      const auto g = response(table["frequency_rad_s"][k].get<double>(), 0, output);
       double deg = std::arg(g) * 180.0 / std::numbers::pi;
       if (k > 0) {
         while (deg + offset - previous > 180.0) offset -= 360.0;

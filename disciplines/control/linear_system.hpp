@@ -15,8 +15,30 @@ struct LinearSystem {
   Eigen::MatrixXd D;
 };
 
-// G(j omega) = C (j omega I - A)^-1 B + D of the single-input single-output channel
-// (input `input`, output `output`).
+// G(j omega) = C (j omega I - A)^-1 B + D of a system at many frequencies (Laub 1981, "Efficient
+// multivariable frequency response computations"): A is balanced and reduced once to upper
+// Hessenberg form, S^-1 A S = Q H Q^T (S diagonal, Q orthogonal), so that
+// G(j omega) = C S Q (j omega I - H)^-1 Q^T S^-1 B + D and each frequency costs one O(n^2)
+// Hessenberg solve instead of a dense O(n^3) LU. The call reuses a workspace (no heap allocation
+// per frequency): one object per thread.
+class FrequencyResponse {
+ public:
+  explicit FrequencyResponse(const LinearSystem& system);
+
+  // G(j omega) of the single-input single-output channel (input `input`, output `output`).
+  [[nodiscard]] std::complex<double> operator()(double omega_rad_s, Eigen::Index input = 0,
+                                                Eigen::Index output = 0);
+
+ private:
+  Eigen::MatrixXd h_;      // upper Hessenberg H
+  Eigen::MatrixXd q_t_b_;  // Q^T S^-1 B
+  Eigen::MatrixXd c_q_;    // C S Q
+  Eigen::MatrixXd d_;      // D
+  Eigen::Matrix<std::complex<double>, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> m_;
+  Eigen::VectorXcd x_;
+};
+
+// G(j omega) at one frequency (FrequencyResponse for many).
 [[nodiscard]] std::complex<double> frequency_response(const LinearSystem& system,
                                                       double omega_rad_s, Eigen::Index input = 0,
                                                       Eigen::Index output = 0);

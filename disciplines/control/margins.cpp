@@ -10,13 +10,14 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr int kBisections = 60;
+// Bisection stops when the bracket on log omega is this narrow: omega to 1e-12 relative.
+constexpr double kLogTolerance = 1e-12;
 
 // Root of f between log-frequencies lo and hi, where f changes sign; bisection on log omega.
 template <class F>
 double bisect(const F& f, double log_lo, double log_hi) {
   double f_lo = f(std::exp(log_lo));
-  for (int i = 0; i < kBisections; ++i) {
+  while (log_hi - log_lo > kLogTolerance) {
     const double mid = 0.5 * (log_lo + log_hi);
     const double f_mid = f(std::exp(mid));
     if ((f_mid < 0.0) == (f_lo < 0.0)) {
@@ -38,7 +39,7 @@ double wrap_degrees(double angle_deg) {
 }
 
 Margins stability_margins(const LinearSystem& loop, const MarginGrid& grid) {
-  const auto response = [&](double w) { return frequency_response(loop, w); };
+  FrequencyResponse response(loop);
   // Crossing functions: log|L| (gain crossover) and Im L (phase crossover where Re L < 0).
   // A log|L| within rounding of zero is no crossing (a closed loop with unit DC gain has
   // |T| = 1 to rounding at low frequency).

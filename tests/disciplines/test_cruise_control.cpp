@@ -3,6 +3,7 @@
 #include <cmath>
 #include <complex>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "core/config.hpp"
 #include "core/errors.hpp"
@@ -73,6 +74,43 @@ Plant double_integrator(double b) {
   return p;
 }
 
+// A random system with poles in the left half-plane, entries uniform in [-1, 1].
+LinearSystem random_stable(Eigen::Index states, Eigen::Index inputs, Eigen::Index outputs) {
+  std::mt19937 generator(20220117);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  const auto random = [&](Eigen::Index rows, Eigen::Index cols) {
+    return Eigen::MatrixXd(
+        Eigen::MatrixXd::NullaryExpr(rows, cols, [&] { return uniform(generator); }));
+  };
+  LinearSystem system{random(states, states), random(states, inputs), random(outputs, states),
+                      random(outputs, inputs)};
+  system.A.diagonal().array() -= max_real_part(poles(system.A)) + 0.5;
+  return system;
+}
+
+// G(j omega) of every channel by a dense LU of j omega I - A, as a reference.
+Eigen::MatrixXcd dense_response(const LinearSystem& system, double omega_rad_s) {
+  Eigen::MatrixXcd resolvent = -system.A.cast<Complex>();
+  resolvent.diagonal().array() += Complex(0.0, omega_rad_s);
+  return system.C.cast<Complex>() * resolvent.partialPivLu().solve(system.B.cast<Complex>()) +
+         system.D.cast<Complex>();
+}
+
+// Every channel of `system` by FrequencyResponse against the dense LU, to `relative`.
+void check_against_dense(const LinearSystem& system, double relative) {
+  FrequencyResponse response(system);
+  for (double w : {1e-3, 0.05, 0.7, 1.0, 3.0, 40.0, 1e3}) {
+    const Eigen::MatrixXcd expected = dense_response(system, w);
+    for (Eigen::Index out = 0; out < expected.rows(); ++out) {
+      for (Eigen::Index in = 0; in < expected.cols(); ++in) {
+        INFO("omega " << w << " rad/s, input " << in << ", output " << out);
+        CHECK(std::abs(response(w, in, out) - expected(out, in)) <=
+              relative * std::abs(expected(out, in)));
+      }
+    }
+  }
+}
+
 Complex determinant(const Eigen::MatrixXd& a, Complex s) {
   Eigen::MatrixXcd m = -a.cast<Complex>();
   m.diagonal().array() += s;
@@ -141,6 +179,35 @@ TEST_CASE("Transfer-function realisation reproduces num/den", "[control]") {
   CHECK(proper.D(0, 0) == Approx(3.0));
   CHECK(std::abs(frequency_response(proper, 2.0) -
                  Complex(1.0 + 6.0 * Complex(0, 1)) / Complex(2.0, 2.0)) < 1e-12);
+}
+
+TEST_CASE("The Hessenberg frequency response equals the dense solve", "[control]") {
+  // Random, stable, 8 states, 2 inputs, 2 outputs.
+  const LinearSystem random = random_stable(8, 2, 2);
+  check_against_dense(random, 1e-12);
+  // The same system in badly scaled coordinates x' = S^-1 x, S = diag(10^-7, 10^-5 ... 10^7): the
+  // same G(j omega), through the balancing's large scale factors.
+  Eigen::VectorXd scale(8);
+  for (Eigen::Index i = 0; i < 8; ++i) {
+    scale(i) = std::pow(10.0, 2.0 * static_cast<double>(i) - 7.0);
+  }
+  const LinearSystem scaled{scale.cwiseInverse().asDiagonal() * random.A * scale.asDiagonal(),
+                            scale.cwiseInverse().asDiagonal() * random.B,
+                            random.C * scale.asDiagonal(), random.D};
+  FrequencyResponse scaled_response(scaled);
+  for (double w : {1e-3, 0.7, 40.0}) {
+    const Eigen::MatrixXcd expected = dense_response(random, w);
+    CHECK(std::abs(scaled_response(w, 1, 0) - expected(0, 1)) <= 1e-12 * std::abs(expected(0, 1)));
+  }
+  // Integrators: 1/(s^3 + 2 s^2 + s) (a pole at 0) and the pitch loop broken at the elevon
+  // (three poles at 0, type 3).
+  check_against_dense(transfer_function({1.0}, {1.0, 2.0, 1.0, 0.0}), 1e-12);
+  check_against_dense(broken_loop(pitch_loop(double_integrator(2.0), {0.8, 0.3}, 0.15), 0), 1e-12);
+  // A proper rational transfer function (a direct term), and the static and first-order ones
+  // (no Hessenberg reduction below two states).
+  check_against_dense(transfer_function({3.0, 1.0, 0.5, 2.0}, {1.0, 4.0, 6.0, 4.0, 1.0}), 1e-12);
+  check_against_dense(transfer_function({2.0}, {1.0, 1.0}), 1e-12);
+  CHECK(FrequencyResponse(transfer_function({3.0}, {2.0}))(1.0) == Complex(1.5, 0.0));
 }
 
 TEST_CASE("The pitch loop matches the loop closed by hand", "[control][loops]") {
