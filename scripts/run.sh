@@ -4,6 +4,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
+# Ninja keeps both cores busy across directories (new build trees only: CMake keeps the generator
+# an existing build directory was made with).
+export CMAKE_GENERATOR=Ninja
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build build -j"$(nproc)" --target tandem
 ./build/app/tandem converge "${1:-configs/wigeon.json}" --output build/wigeon_result.json

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config git
+  build-essential cmake ninja-build pkg-config git
   libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev nlohmann-json3-dev libspdlog-dev
   catch2 libcli11-dev libbenchmark-dev libsqlite3-dev
   python3 python3-matplotlib

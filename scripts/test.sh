@@ -5,6 +5,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"
 bash scripts/setup.sh
+# Ninja keeps both cores busy across directories (new build trees only: CMake keeps the generator
+# an existing build directory was made with).
+export CMAKE_GENERATOR=Ninja
 
 echo "== Release build and tests"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null

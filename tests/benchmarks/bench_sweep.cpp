@@ -23,7 +23,7 @@ const Registry& registry() {
 }
 
 // Converged Wigeon designs (configs/wigeon.json) over the two wing design variables; `without`
-// names the disciplines left out (the controller tuning costs 0.2-0.5 s per design).
+// names the disciplines left out (the controller tuning costs about 0.1 s per design).
 Study converge_study(int samples, const std::vector<std::string>& without) {
   const std::string root = TANDEM_SOURCE_DIR;
   nlohmann::json study = {

@@ -55,7 +55,7 @@ json wing_study(json inputs, json design = {{"type", "grid"}}) {
           {"outputs", {"wing.cm_alpha_aft_cg_per_rad", "wing.neutral_point_x_m"}}};
 }
 
-// configs/wigeon.json without its cruise_control section: the controller tuning (about 0.4 s a
+// configs/wigeon.json without its cruise_control section: the controller tuning (about 0.1 s a
 // design) is not what these tests exercise, and every other discipline stays.
 std::string wigeon_base() {
   static const std::string path = [] {
