@@ -54,6 +54,16 @@ def require(cases, *names):
                  f"columns: {', '.join(sorted(cases))}")
 
 
+def on_grid(cases, mask, x_name, y_name, values):
+    """`values` (one per case) on the (x, y) grid of a full-factorial study: z[row of y, column of
+    x], NaN where no case in `mask` lies. Returns the grid's x values, y values and z."""
+    xs, ys = np.unique(cases[x_name][mask]), np.unique(cases[y_name][mask])
+    z = np.full((len(ys), len(xs)), np.nan)
+    z[np.searchsorted(ys, cases[y_name][mask]), np.searchsorted(xs, cases[x_name][mask])] = \
+        values[mask]
+    return xs, ys, z
+
+
 def ok(cases):
     """Mask of the cases that converged or evaluated."""
     return np.array([s in ("converged", "evaluated") for s in cases["status"]])

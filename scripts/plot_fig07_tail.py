@@ -6,7 +6,7 @@ least b_v at each sweep.
 Usage: plot_fig07_tail.py fig07_tail_sweep_aspect.sqlite fig07.png"""
 import numpy as np
 
-from plot_common import arguments, load_cases, metadata, ok, plt, require, save
+from plot_common import arguments, load_cases, metadata, ok, on_grid, plt, require, save
 
 X, Y = "tail.sweep_trailing_edge_deg", "tail.aspect_ratio"
 PAPER_MINIMUM = (39.0, 1.05)  # paper III.C.1, after Fig 7: (Lambda_vTE deg, AR_v)
@@ -15,13 +15,11 @@ db, out = arguments("STUDY.sqlite OUT.png")
 cases = load_cases(db)
 require(cases, X, Y, "tail.span_m", "tail.vertical_area_m2")
 good = ok(cases)
-xs, ys = np.unique(cases[X][good]), np.unique(cases[Y][good])
+xs, ys, _ = on_grid(cases, good, X, Y, cases[X])
 
 
 def grid(name):
-    z = np.full((len(ys), len(xs)), np.nan)
-    z[np.searchsorted(ys, cases[Y][good]), np.searchsorted(xs, cases[X][good])] = cases[name][good]
-    return z
+    return on_grid(cases, good, X, Y, cases[name])[2]
 
 
 base = metadata(db)["base_config_json"]

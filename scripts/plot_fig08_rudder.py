@@ -6,7 +6,7 @@ b_r/b_v = 1.0, c_r/c_v = 0.24).
 Usage: plot_fig08_rudder.py fig08_tail_rudder_ratios.sqlite fig08.png"""
 import numpy as np
 
-from plot_common import arguments, load_cases, metadata, ok, plt, require, save
+from plot_common import arguments, load_cases, metadata, ok, on_grid, plt, require, save
 
 X, Y = "tail.rudder_chord_ratio", "tail.rudder_span_ratio"
 
@@ -15,13 +15,11 @@ cases = load_cases(db)
 require(cases, X, Y, "tail.span_m", "tail.vertical_area_m2", "tail.stability_area_m2",
         "tail.control_area_m2")
 good = ok(cases)
-xs, ys = np.unique(cases[X][good]), np.unique(cases[Y][good])
+xs, ys, _ = on_grid(cases, good, X, Y, cases[X])
 
 
 def grid(values):
-    z = np.full((len(ys), len(xs)), np.nan)
-    z[np.searchsorted(ys, cases[Y][good]), np.searchsorted(xs, cases[X][good])] = values[good]
-    return z
+    return on_grid(cases, good, X, Y, values)[2]
 
 
 balance = grid(cases["tail.control_area_m2"] - cases["tail.stability_area_m2"])

@@ -8,7 +8,7 @@ Usage: plot_fig10_elevon.py fig10_elevon_cm.sqlite fig10.png"""
 import numpy as np
 from matplotlib.ticker import MaxNLocator
 
-from plot_common import arguments, load_cases, ok, plt, require, save
+from plot_common import arguments, load_cases, ok, on_grid, plt, require, save
 
 CHORD, CLEARANCE = "elevon.selected_chord_ratio", "elevon.fuselage_clearance_m"
 AREA, SPAN, CM = "elevon.front_area_ratio", "elevon.front_span_ratio", "elevon.stall_cm"
@@ -22,10 +22,7 @@ chords, clearances = np.unique(cases[CHORD][good]), np.unique(cases[CLEARANCE][g
 
 
 def grid(name):
-    z = np.full((len(clearances), len(chords)), np.nan)
-    z[np.searchsorted(clearances, cases[CLEARANCE][good]),
-      np.searchsorted(chords, cases[CHORD][good])] = cases[name][good]
-    return z
+    return on_grid(cases, good, CHORD, CLEARANCE, cases[name])[2]
 
 
 cm, span = grid(CM), 100.0 * grid(SPAN)

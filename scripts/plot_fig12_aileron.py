@@ -6,7 +6,7 @@ intersection, and the paper's design (S_a/S_i = 0.115, b_1 = 0.4703 b/2).
 Usage: plot_fig12_aileron.py fig12_aileron_roll_rate.sqlite fig12.png"""
 import numpy as np
 
-from plot_common import arguments, load_cases, ok, plt, require, save
+from plot_common import arguments, load_cases, ok, on_grid, plt, require, save
 
 X, Y = "aileron.given_area_ratio", "aileron.given_inner_edge_fraction"
 RATE, REQUIRED = "aileron.roll_rate_rad_s", "aileron.required_roll_rate_rad_s"
@@ -17,13 +17,11 @@ db, out = arguments("STUDY.sqlite OUT.png")
 cases = load_cases(db)
 require(cases, X, Y, RATE, REQUIRED, EQ38)
 good = ok(cases)
-xs, ys = np.unique(cases[X][good]), np.unique(cases[Y][good])
+xs, ys, _ = on_grid(cases, good, X, Y, cases[X])
 
 
 def grid(name):
-    z = np.full((len(ys), len(xs)), np.nan)
-    z[np.searchsorted(ys, cases[Y][good]), np.searchsorted(xs, cases[X][good])] = cases[name][good]
-    return z
+    return on_grid(cases, good, X, Y, cases[name])[2]
 
 
 rate = np.degrees(grid(RATE))
