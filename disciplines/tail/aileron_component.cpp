@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <numbers>
 #include <optional>
 #include <string>
 
@@ -13,9 +12,7 @@ namespace tandem::tail {
 
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-
-struct WingSide {
+struct AileronWing {
   InputId area, span, root_chord, taper, lift_slope, airfoil_lift_slope, airfoil_cd0;
   InputId elevon_chord;
   OutputId inner_edge_y, aileron_span;
@@ -89,10 +86,10 @@ class AileronComponent final : public Component {
                       .default_value = fallback});
   }
 
-  WingSide declare_wing(const std::string& side) {
+  AileronWing declare_wing(const std::string& side) {
     const std::string p = "wing." + side + "_";
     const std::string of = " of the " + side + " wing";
-    WingSide w{};
+    AileronWing w{};
     w.area = coupled(p + "area_m2", "m2", "area" + of, positive());
     w.span = coupled(p + "span_m", "m", "span" + of, positive());
     w.root_chord = coupled(p + "root_chord_m", "m", "root chord" + of, positive());
@@ -143,7 +140,7 @@ class AileronComponent final : public Component {
                     .upper = limit("aileron.max_area_ratio_in_elevon")});
   }
 
-  RollWing roll_wing(const Inputs& in, const WingSide& w) const {
+  RollWing roll_wing(const Inputs& in, const AileronWing& w) const {
     return {.area_m2 = in[w.area],
             .span_m = in[w.span],
             .root_chord_m = in[w.root_chord],
@@ -176,7 +173,7 @@ class AileronComponent final : public Component {
     const double max_deflection_rad = in[max_deflection_] * kRadPerDeg;
 
     const auto at = [&](double inner) {
-      const auto in_elevon = [&](const RollWing& wing, const WingSide& w) {
+      const auto in_elevon = [&](const RollWing& wing, const AileronWing& w) {
         return aileron_area_ratio(in[w.elevon_chord], in[w.elevon_chord], inner * wing.span_m / 2.0,
                                   outer * wing.span_m / 2.0, wing.area_m2);
       };
@@ -238,7 +235,7 @@ class AileronComponent final : public Component {
   std::optional<InputId> area_ratio_, inner_edge_given_;
   InputId max_deflection_, bank_angle_, bank_time_, velocity_ratio_, fuselage_width_, speed_;
   InputId outer_edge_, clearance_;
-  WingSide front_{}, rear_{};
+  AileronWing front_{}, rear_{};
   OutputId area_ratio_out_, inner_edge_, outer_edge_out_, effectiveness_, derivative_, damping_;
   OutputId roll_rate_, required_rate_, area_in_elevon_;
 };

@@ -2,11 +2,15 @@
 
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "core/component.hpp"
 #include "core/config.hpp"
 
 namespace tandem::tail {
+
+// The configs give the surfaces' angles in degrees.
+inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // Vertical tail and rudder sizing (paper III.C.1, Eq 11-28), from the "vertical_tail" section:
 // the tail area is the larger of the stability (C_n_beta target, Eq 21) and the engine-out

@@ -1,4 +1,3 @@
-#include <numbers>
 #include <optional>
 #include <string>
 
@@ -11,10 +10,8 @@ namespace tandem::tail {
 
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-
 // The wing inputs and the elevon outputs of one wing ("front" or "rear").
-struct WingSide {
+struct ElevonWing {
   InputId area, span, mac, lift_slope, x_ac, z, cl_max, cd0, aspect_ratio, oswald, cm_ac;
   OutputId span_ratio, area_ratio, effectiveness, chord, elevon_span, lift_derivative, delta_cl;
 };
@@ -96,10 +93,10 @@ class ElevonComponent final : public Component {
                       .default_value = fallback});
   }
 
-  WingSide declare_wing(const std::string& side) {
+  ElevonWing declare_wing(const std::string& side) {
     const std::string p = "wing." + side + "_";
     const std::string of = " of the " + side + " wing";
-    WingSide w{};
+    ElevonWing w{};
     w.area = coupled(p + "area_m2", "m2", "area" + of, positive());
     w.span = coupled(p + "span_m", "m", "span" + of, positive());
     w.mac = coupled(p + "mac_m", "m", "mean aerodynamic chord" + of, positive());
@@ -116,7 +113,7 @@ class ElevonComponent final : public Component {
     return w;
   }
 
-  void declare_outputs(WingSide& w, const std::string& side) {
+  void declare_outputs(ElevonWing& w, const std::string& side) {
     const std::string p = "elevon." + side + "_";
     const std::string on = " of the " + side + " elevon";
     const auto out = [&](std::string quantity, std::string unit, std::string description,
@@ -143,7 +140,7 @@ class ElevonComponent final : public Component {
                     .key = true});
   }
 
-  ElevonOnWing elevon_on(const Inputs& in, const WingSide& w, double chord_ratio) const {
+  ElevonOnWing elevon_on(const Inputs& in, const ElevonWing& w, double chord_ratio) const {
     ElevonOnWing e{};
     e.span_ratio = elevon_span_ratio(in[w.span], {.outer_edge_fraction = in[outer_edge_],
                                                   .fuselage_clearance_m = in[clearance_]});
@@ -156,7 +153,7 @@ class ElevonComponent final : public Component {
     return e;
   }
 
-  static StallWing stall_wing(const Inputs& in, const WingSide& w) {
+  static StallWing stall_wing(const Inputs& in, const ElevonWing& w) {
     return {.max_lift_coefficient = in[w.cl_max],
             .zero_lift_drag = in[w.cd0],
             .aspect_ratio = in[w.aspect_ratio],
@@ -164,7 +161,7 @@ class ElevonComponent final : public Component {
             .moment_ac = in[w.cm_ac]};
   }
 
-  static void write(Outputs& out, const WingSide& w, const ElevonOnWing& e, double span_m) {
+  static void write(Outputs& out, const ElevonWing& w, const ElevonOnWing& e, double span_m) {
     out[w.span_ratio] = e.span_ratio;
     out[w.area_ratio] = e.area_ratio;
     out[w.effectiveness] = e.effectiveness;
@@ -175,7 +172,7 @@ class ElevonComponent final : public Component {
   }
 
   void do_compute(const Inputs& in, Outputs& out) const override {
-    for (const WingSide* w : {&front_, &rear_}) {
+    for (const ElevonWing* w : {&front_, &rear_}) {
       if (!(in[outer_edge_] * in[w->span] > 2.0 * in[clearance_])) {
         fail(
             "the fuselage clearance elevon.fuselage_clearance_m leaves no span for the elevon "
@@ -218,7 +215,7 @@ class ElevonComponent final : public Component {
   InputId chord_ratio_;  // the given ratio, or the wing-box limit when sizing
   InputId max_deflection_, outer_edge_, clearance_, required_cm_;
   InputId velocity_ratio_, x_cg_, z_cg_;
-  WingSide front_{}, rear_{};
+  ElevonWing front_{}, rear_{};
   OutputId chord_ratio_out_, stall_cm_;
 };
 

@@ -11,8 +11,6 @@ namespace tandem::tail {
 
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-
 class VerticalTailComponent final : public Component {
  public:
   explicit VerticalTailComponent(const ConfigNode& section)
