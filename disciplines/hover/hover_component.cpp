@@ -282,7 +282,8 @@ class HoverComponent final : public Component {
     // thrust per rotor in newtons.
     const std::array<double, 2> cg_x = {in[cg_fwd_], in[cg_aft_]};
     const std::size_t cg_count = cg_x[0] == cg_x[1] ? 1 : 2;
-    std::array<FacetTable, 2> tables;
+    // Kept per thread between evaluations: build_facets refills them without allocating.
+    thread_local std::array<FacetTable, 2> tables;
     std::array<Column, kMaxRotors> columns;
     std::array<double, kMaxRotors> unit_thrust;
     unit_thrust.fill(1.0);

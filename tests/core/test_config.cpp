@@ -5,19 +5,13 @@
 #include "core/config.hpp"
 #include "core/errors.hpp"
 #include "core/text.hpp"
+#include "tests/support/input_error.hpp"
 
 using namespace tandem;
 
 namespace {
 
-std::string error_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "no error";
-}
+using tandem::testing::error_of;
 
 }  // namespace
 

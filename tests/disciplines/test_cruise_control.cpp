@@ -17,6 +17,7 @@
 #include "disciplines/control/tuning.hpp"
 #include "disciplines/dynamics/dynamics_component.hpp"
 #include "disciplines/dynamics/state_space.hpp"
+#include "tests/support/input_error.hpp"
 #include "tests/support/run_cli.hpp"
 
 using namespace tandem;
@@ -50,12 +51,7 @@ const nlohmann::json& tuned_wigeon() {
 }
 
 std::string error_of(const nlohmann::json& input) {
-  try {
-    (void)evaluate(input);
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "no error";
+  return tandem::testing::error_of([&] { (void)evaluate(input); });
 }
 
 Complex poly(const std::vector<double>& c, Complex s) {

@@ -13,6 +13,7 @@
 #include "disciplines/dynamics/response.hpp"
 #include "disciplines/dynamics/state_space.hpp"
 #include "disciplines/dynamics/zeros.hpp"
+#include "tests/support/input_error.hpp"
 #include "tests/support/run_cli.hpp"
 
 using namespace tandem;
@@ -41,12 +42,7 @@ const nlohmann::json& mode(const nlohmann::json& system, const std::string& name
 }
 
 std::string error_of(const nlohmann::json& input) {
-  try {
-    (void)evaluate(input);
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "no error";
+  return tandem::testing::error_of([&] { (void)evaluate(input); });
 }
 
 }  // namespace
