@@ -32,6 +32,14 @@ int exit_code(const RunResult& run) {
 }  // namespace
 
 int converge_command(const ConvergeOptions& options) {
+  std::vector<RunInput> inputs = {{"the config", options.config_path}};
+  if (options.warm_start_path) inputs.push_back({"the warm-start file", *options.warm_start_path});
+  std::optional<OutputFile> output;
+  if (options.output_path) {
+    output.emplace("-o/--output", *options.output_path, inputs, StandardOutput::allowed);
+  }
+  // With -o - the result JSON alone goes to standard output; the summary to standard error.
+  std::ostream& report = output && output->is_standard_output() ? std::cerr : std::cout;
   const Registry registry = make_registry();
   const auto document = ConfigDocument::load(options.config_path);
   std::optional<nlohmann::json> warm;
@@ -46,18 +54,18 @@ int converge_command(const ConvergeOptions& options) {
   for (std::size_t i = 0; i < run.solve.residual_history.size(); ++i) {
     spdlog::debug("iteration {}: change {}", i + 1, run.solve.residual_history[i]);
   }
-  if (options.output_path) {
-    write_json_file(result_json(problem, run), *options.output_path);
-    spdlog::info("result written to {}", *options.output_path);
+  if (output) {
+    write_json_file(result_json(problem, run), *output);
+    if (!output->is_standard_output()) spdlog::info("result written to {}", output->describe());
   }
-  std::cout << summary_text(problem, run);
+  report << summary_text(problem, run);
   const int code = exit_code(run);
   if (code == kExitConstraintViolated) {
     std::string names;
     for (const auto& c : run.constraints) {
       if (!c.holds) names += (names.empty() ? "" : ", ") + c.name;
     }
-    std::cout << "\nviolated: " << names << "\n";
+    report << "\nviolated: " << names << "\n";
   }
   return code;
 }

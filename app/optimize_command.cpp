@@ -36,6 +36,11 @@ int exit_code(const OptimizationResult& result) {
 
 int optimize_command(const std::string& config_path,
                      const std::optional<std::string>& output_path) {
+  const std::vector<RunInput> inputs = {{"the config", config_path}};
+  std::optional<OutputFile> output;
+  if (output_path) output.emplace("-o/--output", *output_path, inputs, StandardOutput::allowed);
+  // With -o - the result JSON alone goes to standard output; the summary to standard error.
+  std::ostream& report = output && output->is_standard_output() ? std::cerr : std::cout;
   const Registry registry = make_registry();
   const auto document = ConfigDocument::load(config_path);
   const Problem problem = assemble_problem(registry, document, nullptr, {kSection});
@@ -59,20 +64,20 @@ int optimize_command(const std::string& config_path,
                   design_text(e.design), to_string(e.status), format_number(e.objective),
                   e.message.empty() ? "" : ": " + e.message);
   }
-  if (output_path) {
-    write_json_file(optimization_json(problem, config.spec, result), *output_path);
-    spdlog::info("result written to {}", *output_path);
+  if (output) {
+    write_json_file(optimization_json(problem, config.spec, result), *output);
+    if (!output->is_standard_output()) spdlog::info("result written to {}", output->describe());
   }
-  std::cout << optimization_summary(problem, config.spec, result);
+  report << optimization_summary(problem, config.spec, result);
   const int code = exit_code(result);
   if (code == kExitConstraintViolated) {
     std::string names;
     for (const auto& c : result.constraints) {
       if (!c.holds) names += (names.empty() ? "" : ", ") + c.name;
     }
-    std::cout << "\nviolated: " << names << "\n";
+    report << "\nviolated: " << names << "\n";
   } else if (code == kExitNotConverged) {
-    std::cout << "\nnot converged: " << result.termination << "\n";
+    report << "\nnot converged: " << result.termination << "\n";
   }
   return code;
 }

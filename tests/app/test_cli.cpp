@@ -1,8 +1,12 @@
 // The tandem command line as a user meets it: exit codes, help, version, and bad input (exit 2
 // with a message naming the key).
 #include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/errors.hpp"
+#include "core/output_file.hpp"
 #include "tests/support/run_cli.hpp"
 
 using tandem::testing::run_tandem;
@@ -82,4 +86,126 @@ TEST_CASE("bad input exits 2 with the key named", "[cli][bad_input]") {
   const auto unknown = run_tandem("eval wing_placment " + write_temp("{}"));
   CHECK(unknown.exit_code == 2);
   CHECK_THAT(unknown.err, Catch::Contains("unknown discipline"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Issue 21, class 1: an output never destroys an input, and is written whole
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir() {
+  static int counter = 0;
+  const auto dir = fs::temp_directory_path() / ("tandem_cli_out_" + std::to_string(::getpid()) +
+                                                "_" + std::to_string(counter++));
+  fs::create_directories(dir);
+  return dir;
+}
+
+// The names in `dir` that start with ".": temporary files left behind.
+std::vector<std::string> hidden_files(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.starts_with(".")) names.push_back(name);
+  }
+  return names;
+}
+
+}  // namespace
+
+TEST_CASE("converge and optimize -o refuse an input, a directory and an empty path",
+          "[cli][outputs]") {
+  const auto dir = fresh_dir();
+  const auto config = dir / "wigeon.json";
+  fs::copy_file(source_path("configs/wigeon.json"), config);
+  const std::string config_bytes = tandem::testing::read_file(config);
+  const auto refused = [&](const std::string& arguments, const std::string& path,
+                           const std::string& why) {
+    const auto run = run_tandem(arguments);
+    INFO(arguments);
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.err, Catch::Contains("-o/--output: " + path) && Catch::Contains(why));
+    CHECK(tandem::testing::read_file(config) == config_bytes);
+  };
+  const std::string c = config.string();
+  refused("converge " + c + " -o " + c, c, "is the config, an input of this run");
+  refused("optimize " + c + " -o " + c, c, "is the config, an input of this run");
+  // By identity, not by spelling: another spelling, a hard link, a symlink.
+  const std::string dotted = (dir / "." / "wigeon.json").string();
+  refused("converge " + c + " -o " + dotted, dotted, "is the config (the same file as " + c + ")");
+  const auto hard = dir / "hard.json";
+  fs::create_hard_link(config, hard);
+  refused("converge " + c + " --output " + hard.string(), hard.string(), "is the config");
+  const auto soft = dir / "soft.json";
+  fs::create_symlink(config, soft);
+  refused("optimize " + c + " -o " + soft.string(), soft.string(), "is the config");
+  // The warm-start file of the same run.
+  const auto result = dir / "result.json";
+  REQUIRE(run_tandem("-q converge " + c + " -o " + result.string()).exit_code == 0);
+  const std::string result_bytes = tandem::testing::read_file(result);
+  refused("converge " + c + " --warm-start " + result.string() + " -o " + result.string(),
+          result.string(), "is the warm-start file, an input of this run");
+  CHECK(tandem::testing::read_file(result) == result_bytes);
+  refused("converge " + c + " -o " + dir.string(), dir.string(), "is a directory");
+  refused("converge " + c + " -o " + dir.string() + "/", dir.string() + "/", "is a directory");
+  refused("optimize " + c + " -o \"\"", "", "the output path is empty");
+  refused("converge " + c + " -o " + (dir / "no" / "such.json").string(),
+          (dir / "no" / "such.json").string(), "does not exist or is not writable");
+  CHECK(hidden_files(dir).empty());
+}
+
+TEST_CASE("-o - writes the result JSON alone to standard output", "[cli][outputs]") {
+  const auto cwd_dash = fs::current_path() / "-";
+  const bool dash_before = fs::exists(cwd_dash);
+  const auto run = run_tandem("-q converge " + source_path("configs/wigeon.json") + " -o -");
+  REQUIRE(run.exit_code == 0);
+  const auto result = nlohmann::json::parse(run.out);  // nothing but the JSON
+  CHECK(result["status"] == "converged");
+  CHECK_THAT(run.err, Catch::Contains("converged"));  // the summary, on standard error
+  CHECK(fs::exists(cwd_dash) == dash_before);         // no file named "-"
+}
+
+TEST_CASE("-o replaces an existing result whole, keeping its permissions", "[cli][outputs]") {
+  const auto dir = fresh_dir();
+  const auto out = dir / "result.json";
+  std::ofstream(out) << "old\n";
+  fs::permissions(out, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  // Through a symlink: the file it points at is replaced, the link stays a link.
+  const auto link = dir / "link.json";
+  fs::create_symlink(out, link);
+  REQUIRE(run_tandem("-q converge " + source_path("configs/wigeon.json") + " -o " + link.string())
+              .exit_code == 0);
+  CHECK(fs::is_symlink(link));
+  CHECK(nlohmann::json::parse(tandem::testing::read_file(out))["status"] == "converged");
+  CHECK(fs::status(out).permissions() ==
+        (fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read));
+  CHECK(hidden_files(dir).empty());
+}
+
+TEST_CASE("OutputFile: a failed write leaves the old file and no temporary file",
+          "[cli][outputs]") {
+  const auto dir = fresh_dir();
+  const auto out = dir / "out.txt";
+  std::ofstream(out) << "precious\n";
+  const tandem::OutputFile output("--out", out.string(), {}, tandem::StandardOutput::refused);
+  CHECK_THROWS_WITH(output.write([](std::ostream& stream) {
+    stream << "half";
+    throw tandem::InputError("", "the content failed");
+  }),
+                    "the content failed");
+  CHECK(tandem::testing::read_file(out) == "precious\n");
+  CHECK(hidden_files(dir).empty());
+  output.write([](std::ostream& stream) { stream << "new\n"; });
+  CHECK(tandem::testing::read_file(out) == "new\n");
+  CHECK(hidden_files(dir).empty());
+  // A device is written directly, never replaced.
+  const tandem::OutputFile null("--out", "/dev/null", {}, tandem::StandardOutput::refused);
+  null.write([](std::ostream& stream) { stream << "discarded\n"; });
+  CHECK(fs::is_character_file("/dev/null"));
+  CHECK_THROWS_WITH(tandem::OutputFile("--out", "-", {}, tandem::StandardOutput::refused),
+                    "--out: \"-\" (standard output) cannot be used here; give a file path");
+  CHECK(tandem::same_file(dir / "a" / ".." / "b", dir / "b"));  // neither exists yet
+  CHECK(!tandem::same_file(out, dir / "b"));
 }
