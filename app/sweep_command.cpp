@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "core/errors.hpp"
+#include "core/output_file.hpp"
 #include "disciplines/all.hpp"
 #include "optimizers/sweep/recorder.hpp"
 #include "optimizers/sweep/runner.hpp"
@@ -49,18 +50,6 @@ class StopOnSignal {
   struct sigaction old_term_ {};
 };
 
-// An output file must be creatable before the study runs, so that a bad path costs nothing.
-void check_writable(const std::filesystem::path& path, const std::string& key) {
-  if (std::filesystem::is_directory(path)) {
-    throw InputError(key, path.string() + " is a directory, not a file path");
-  }
-  const auto directory = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  if (!std::filesystem::is_directory(directory) || ::access(directory.c_str(), W_OK) != 0) {
-    throw InputError(key, "cannot write " + path.string() + ": the directory " +
-                              directory.string() + " does not exist or is not writable");
-  }
-}
-
 }  // namespace
 
 CLI::App* add_sweep_subcommand(CLI::App& app, SweepCommandOptions& options) {
@@ -86,27 +75,46 @@ CLI::App* add_sweep_subcommand(CLI::App& app, SweepCommandOptions& options) {
 }
 
 int sweep_command(const SweepCommandOptions& options) {
+  // From the start, so that Ctrl-C while the study is read or the database created stops the run
+  // cleanly too (before any case starts, then).
+  StopOnSignal stop_on_signal;
   const Registry registry = make_registry();
   const sweep::Study study = sweep::read_study(registry, options.study_path);
 
   std::string db_key = "--db";
-  std::filesystem::path db_path;
+  std::string db_name;
   if (options.database_path) {
-    db_path = *options.database_path;
+    db_name = *options.database_path;
   } else if (study.database) {
-    db_path = *study.database;
+    db_name = *study.database;
     db_key = options.study_path + ": /database";
   } else {
-    db_path = std::filesystem::path(options.study_path).stem().string() + ".sqlite";
+    db_name = std::filesystem::path(options.study_path).stem().string() + ".sqlite";
   }
-  check_writable(db_path, db_key);
-  if (options.csv_path) check_writable(*options.csv_path, "--csv");
+  // The outputs may be none of the run's inputs: the database is neither the study nor its base
+  // config, and the CSV is none of these nor the database (or its lock file).
+  std::vector<RunInput> inputs = {{"the study file", options.study_path},
+                                  {"the base config of the study", study.base_path}};
+  const OutputFile database(db_key, db_name, inputs, StandardOutput::refused);
+  const std::filesystem::path& db_path = database.path();
+  std::optional<OutputFile> csv;
+  if (options.csv_path) {
+    inputs.push_back({"the study database", db_path});
+    inputs.push_back({"the lock file of the study database", sweep::Recorder::lock_path(db_path)});
+    csv.emplace("--csv", *options.csv_path, inputs, StandardOutput::allowed);
+  }
   if (options.threads && *options.threads == 0) {
     throw InputError("-j", "the thread count must be at least 1");
   }
   const std::size_t threads =
       options.threads.value_or(std::max(1U, std::thread::hardware_concurrency()));
+  // With --csv - the CSV alone goes to standard output; the summary to standard error.
+  std::ostream& report = csv && csv->is_standard_output() ? std::cerr : std::cout;
 
+  if (g_stop.load()) {
+    report << "interrupted before the first case; nothing was recorded\n";
+    return kExitInterrupted;
+  }
   sweep::Recorder recorder(db_path, study, options.restart, db_key);
   recorder.set_metadata("last_run_started_at", sweep::utc_now());
   recorder.set_metadata("last_run_threads", std::to_string(threads));
@@ -118,7 +126,6 @@ int sweep_command(const SweepCommandOptions& options) {
   const bool lines = options.progress == ProgressStyle::lines ||
                      (options.progress == ProgressStyle::automatic && !terminal);
 
-  StopOnSignal stop_on_signal;
   sweep::RunOptions run;
   run.threads = threads;
   run.stop = &g_stop;
@@ -140,17 +147,17 @@ int sweep_command(const SweepCommandOptions& options) {
 
   recorder.set_metadata("last_run_finished_at", sweep::utc_now());
   recorder.set_metadata("state", summary.interrupted ? "interrupted" : "complete");
-  if (options.csv_path) recorder.export_csv(*options.csv_path, "--csv");
+  if (csv) csv->write([&](std::ostream& out) { recorder.export_csv(out); });
 
-  std::cout << "study " << options.study_path << ": " << study.cases.size() << " cases ("
-            << summary.skipped << " recorded before, " << summary.run << " run now, "
-            << summary.failed << " of them failed) in " << summary.elapsed_s << " s on " << threads
-            << (threads == 1 ? " thread" : " threads") << "\n"
-            << "database: " << db_path.string() << "\n";
-  if (options.csv_path) std::cout << "csv: " << *options.csv_path << "\n";
+  report << "study " << options.study_path << ": " << study.cases.size() << " cases ("
+         << summary.skipped << " recorded before, " << summary.run << " run now, " << summary.failed
+         << " of them failed) in " << summary.elapsed_s << " s on " << threads
+         << (threads == 1 ? " thread" : " threads") << "\n"
+         << "database: " << db_path.string() << "\n";
+  if (csv) report << "csv: " << csv->describe() << "\n";
   if (summary.interrupted) {
-    std::cout << "interrupted: " << study.cases.size() - summary.skipped - summary.run
-              << " cases left; run the same command again to complete the study\n";
+    report << "interrupted: " << study.cases.size() - summary.skipped - summary.run
+           << " cases left; run the same command again to complete the study\n";
     return kExitInterrupted;
   }
   return 0;

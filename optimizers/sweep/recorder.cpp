@@ -1,13 +1,18 @@
 #include "optimizers/sweep/recorder.hpp"
 
+#include <fcntl.h>
 #include <sqlite3.h>
+#include <sys/file.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <ctime>
-#include <fstream>
 
 #include "core/errors.hpp"
+#include "core/output_file.hpp"
 #include "core/version.hpp"
 
 namespace tandem::sweep {
@@ -79,65 +84,164 @@ std::string utc_now() {
   return buffer;
 }
 
+namespace {
+
+// Takes the exclusive lock of the database at `path` (see recorder.hpp) and returns its file
+// descriptor, writing this process id into the lock file for the message a second writer gets.
+int lock_database(const std::filesystem::path& path, const std::string& key) {
+  const auto lock = Recorder::lock_path(path);
+  const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+  if (fd < 0) {
+    throw InputError(key, "cannot open the study database " + path.string() +
+                              ": cannot create its lock file " + lock.string() + ": " +
+                              std::strerror(errno) + " (is the directory there and writable?)");
+  }
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    char holder[32] = {};
+    const ssize_t length = ::pread(fd, holder, sizeof holder - 1, 0);
+    ::close(fd);
+    if (error == EWOULDBLOCK) {
+      const std::string pid =
+          length > 0 ? std::string(holder, static_cast<std::size_t>(length)) : "";
+      throw InputError(key, "the study database " + path.string() +
+                                " is in use by another tandem sweep" +
+                                (pid.empty() ? "" : " (process " + pid + ")") +
+                                "; it was left untouched. Wait for that run to finish, or record "
+                                "into another database (lock file " +
+                                lock.string() + ")");
+    }
+    throw InputError(key, "cannot lock the study database " + path.string() + " (lock file " +
+                              lock.string() + "): " + std::strerror(error));
+  }
+  const std::string pid = std::to_string(::getpid());
+  // The pid is only for the message a second writer gets; the lock is what counts.
+  const bool noted = ::ftruncate(fd, 0) == 0 && ::pwrite(fd, pid.data(), pid.size(), 0) >= 0;
+  (void)noted;
+  return fd;
+}
+
+// Removes the temporary files (and their SQLite journals) that a run killed while creating the
+// database at `path` left behind; called with the lock held, so none is in use.
+void remove_leftovers(const std::filesystem::path& path) {
+  const auto directory = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  const std::string prefix = TemporaryFile::prefix_for(path);
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(directory, error)) {
+    if (entry.path().filename().string().starts_with(prefix)) {
+      std::filesystem::remove(entry.path(), error);
+    }
+  }
+}
+
+}  // namespace
+
+std::filesystem::path Recorder::lock_path(const std::filesystem::path& path) {
+  return path.string() + ".lock";
+}
+
 Recorder::Recorder(const std::filesystem::path& path, const Study& study, bool restart,
                    const std::string& key)
     : path_(path) {
-  const bool existed = std::filesystem::exists(path);
-  const int flags = existed ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
-  if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
-    const std::string message = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw InputError(key, "cannot open the study database " + path.string() + ": " + message +
-                              " (is the directory there and writable?)");
-  }
-  if (sqlite3_db_readonly(db_, "main") == 1) {
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw InputError(key, "the study database " + path.string() + " is read-only");
-  }
-  sqlite3_busy_timeout(db_, 5000);
+  lock_fd_ = lock_database(path, key);
   try {
-    if (existed) {
-      std::string recorded;
-      try {
-        recorded = metadata("study_hash");
-      } catch (const InputError&) {
-        throw InputError(key, path.string() +
-                                  " exists and is not a tandem study database; it was left "
-                                  "untouched (choose another path)");
+    remove_leftovers(path);
+    std::error_code error;
+    const auto status = std::filesystem::status(path, error);
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+      throw InputError(key, path.string() + " is not a regular file; a study database must be one");
+    }
+    // Absent, or an empty file (which holds no study): created whole.
+    if (!std::filesystem::exists(status) || std::filesystem::file_size(path, error) == 0) {
+      // A journal left beside an empty or missing database belongs to no data, but SQLite would
+      // roll it back onto the new database as a hot journal.
+      for (const char* suffix : {"-journal", "-wal", "-shm"}) {
+        std::filesystem::remove(path.string() + suffix, error);
       }
-      if (recorded != study.study_hash) {
-        if (!restart) {
-          throw InputError(key, path.string() + " holds the cases of a different study (" +
-                                    metadata("study_file") +
-                                    "), or the study or its base config has changed since; it "
-                                    "was left untouched. Use --restart to delete its cases and "
-                                    "start over, or another database path");
-        }
-      }
-      if (restart) {
-        exec("BEGIN IMMEDIATE");
-        exec("DROP TABLE IF EXISTS cases; DROP TABLE IF EXISTS metadata;");
-        create(study);
-        exec("COMMIT");
-      } else {
-        create(study);  // prepares the insert statement; the tables exist
-      }
-    } else {
+      create_whole(study, key);
+    }
+    open(key);
+    std::string recorded;
+    try {
+      recorded = metadata("study_hash");
+    } catch (const InputError&) {
+      throw InputError(key, path.string() +
+                                " exists and is not a tandem study database; it was left "
+                                "untouched (choose another path)");
+    }
+    if (recorded.empty()) {
+      throw InputError(key, path.string() +
+                                " exists and is not a tandem study database (it has no study "
+                                "metadata); it was left untouched (choose another path)");
+    }
+    if (recorded != study.study_hash && !restart) {
+      throw InputError(key, path.string() + " holds the cases of a different study (" +
+                                metadata("study_file") +
+                                "), or the study or its base config has changed since; it "
+                                "was left untouched. Use --restart to delete its cases and "
+                                "start over, or another database path");
+    }
+    if (restart) {
       exec("BEGIN IMMEDIATE");
+      exec("DROP TABLE IF EXISTS cases; DROP TABLE IF EXISTS metadata;");
       create(study);
       exec("COMMIT");
+    } else {
+      create(study);  // prepares the insert statement; the tables exist
     }
   } catch (...) {
-    sqlite3_close(db_);
-    db_ = nullptr;
-    if (!existed) std::filesystem::remove(path);
+    close();
     throw;
   }
 }
 
-Recorder::~Recorder() { sqlite3_close(db_); }
+Recorder::~Recorder() { close(); }
+
+void Recorder::close() {
+  sqlite3_close(db_);
+  db_ = nullptr;
+  if (lock_fd_ >= 0) ::close(lock_fd_);  // releases the lock
+  lock_fd_ = -1;
+}
+
+void Recorder::open(const std::string& key) {
+  if (sqlite3_open_v2(path_.c_str(), &db_, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
+    const std::string message = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw InputError(key, "cannot open the study database " + path_.string() + ": " + message +
+                              " (is the directory there and writable?)");
+  }
+  if (sqlite3_db_readonly(db_, "main") == 1) {
+    throw InputError(key, "the study database " + path_.string() + " is read-only");
+  }
+  sqlite3_busy_timeout(db_, 5000);
+}
+
+// The schema and the study metadata go into a temporary file next to the database, which is
+// renamed into place only once they are committed: the database is either absent or valid.
+void Recorder::create_whole(const Study& study, const std::string& key) {
+  TemporaryFile temporary(path_, key);
+  if (sqlite3_open_v2(temporary.path().c_str(), &db_, SQLITE_OPEN_READWRITE, nullptr) !=
+      SQLITE_OK) {
+    const std::string message = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw InputError(key, "cannot create the study database " + path_.string() + ": " + message);
+  }
+  try {
+    exec("BEGIN IMMEDIATE");
+    create(study);
+    exec("COMMIT");
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+  sqlite3_close(db_);
+  db_ = nullptr;
+  temporary.commit();
+}
 
 void Recorder::exec(const std::string& sql) const {
   char* error = nullptr;
@@ -257,41 +361,34 @@ void Recorder::write(std::span<const CaseResult> cases) {
   }
 }
 
-void Recorder::export_csv(const std::filesystem::path& path, const std::string& key) const {
-  const auto temporary = path.string() + ".part";
-  {
-    std::ofstream file(temporary);
-    if (!file) throw InputError(key, "cannot write the CSV file " + path.string());
-    Statement statement(db_, "SELECT * FROM cases ORDER BY case_index");
-    sqlite3_stmt* s = statement.get();
-    const int columns = sqlite3_column_count(s);
-    for (int i = 0; i < columns; ++i) {
-      file << (i > 0 ? "," : "") << csv_field(sqlite3_column_name(s, i));
-    }
-    file << "\n";
-    char buffer[32];
-    while (sqlite3_step(s) == SQLITE_ROW) {
-      for (int i = 0; i < columns; ++i) {
-        if (i > 0) file << ",";
-        switch (sqlite3_column_type(s, i)) {
-          case SQLITE_NULL:
-            break;
-          case SQLITE_INTEGER:
-            file << sqlite3_column_int64(s, i);
-            break;
-          case SQLITE_FLOAT:
-            std::snprintf(buffer, sizeof buffer, "%.17g", sqlite3_column_double(s, i));
-            file << buffer;
-            break;
-          default:
-            file << csv_field(reinterpret_cast<const char*>(sqlite3_column_text(s, i)));
-        }
-      }
-      file << "\n";
-    }
-    if (!file) throw InputError(key, "writing the CSV file " + path.string() + " failed");
+void Recorder::export_csv(std::ostream& out) const {
+  Statement statement(db_, "SELECT * FROM cases ORDER BY case_index");
+  sqlite3_stmt* s = statement.get();
+  const int columns = sqlite3_column_count(s);
+  for (int i = 0; i < columns; ++i) {
+    out << (i > 0 ? "," : "") << csv_field(sqlite3_column_name(s, i));
   }
-  std::filesystem::rename(temporary, path);
+  out << "\n";
+  char buffer[32];
+  while (sqlite3_step(s) == SQLITE_ROW) {
+    for (int i = 0; i < columns; ++i) {
+      if (i > 0) out << ",";
+      switch (sqlite3_column_type(s, i)) {
+        case SQLITE_NULL:
+          break;
+        case SQLITE_INTEGER:
+          out << sqlite3_column_int64(s, i);
+          break;
+        case SQLITE_FLOAT:
+          std::snprintf(buffer, sizeof buffer, "%.17g", sqlite3_column_double(s, i));
+          out << buffer;
+          break;
+        default:
+          out << csv_field(reinterpret_cast<const char*>(sqlite3_column_text(s, i)));
+      }
+    }
+    out << "\n";
+  }
 }
 
 }  // namespace tandem::sweep

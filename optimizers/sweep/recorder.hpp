@@ -4,7 +4,18 @@
 // table (the study file, the base config, the engine version, times). Rows are written in
 // transactions, so an interrupted or killed run leaves only whole cases; a database of another
 // study is refused and never modified (unless the caller asks to start over).
+//
+// One writer per database: a Recorder holds an exclusive lock (flock) on the sidecar file
+// DATABASE.lock for its whole life, and a second Recorder on the same database, in this process or
+// another, is refused. The lock file is left in place (removing it while a run holds it would let
+// a third writer in); the kernel drops the lock when the process ends, however it ends.
+//
+// A new database is created whole: its schema and the study metadata are written to a temporary
+// file next to it, which is renamed into place, so that a signal at start-up leaves either no
+// database or a valid one. An empty (0-byte) file at the path holds nothing and is replaced;
+// temporary files left by a killed run are removed by the next one.
 #include <filesystem>
+#include <ostream>
 #include <span>
 #include <string>
 #include <unordered_set>
@@ -32,9 +43,10 @@ struct CaseResult {
 
 class Recorder {
  public:
-  // Opens (or creates) the database. An existing database made by another study, or by a changed
-  // one, is an InputError unless `restart` (then its cases are deleted, in one transaction).
-  // `key` names the option or study key of the path for messages ("--db", "/database").
+  // Locks and opens (or creates) the database. An existing database made by another study, or by
+  // a changed one, is an InputError unless `restart` (then its cases are deleted, in one
+  // transaction); so is a database that another Recorder holds. `key` names the option or study
+  // key of the path for messages ("--db", "/database").
   Recorder(const std::filesystem::path& path, const Study& study, bool restart,
            const std::string& key);
   ~Recorder();
@@ -48,13 +60,20 @@ class Recorder {
   void set_metadata(const std::string& key, const std::string& value);
   [[nodiscard]] std::string metadata(const std::string& key) const;
   // Every case, ordered by case index, as CSV (header row of column names).
-  void export_csv(const std::filesystem::path& path, const std::string& key) const;
+  void export_csv(std::ostream& out) const;
+
+  // The lock file of the database at `path`: "PATH.lock".
+  [[nodiscard]] static std::filesystem::path lock_path(const std::filesystem::path& path);
 
  private:
   void exec(const std::string& sql) const;
   void create(const Study& study);
+  void create_whole(const Study& study, const std::string& key);
+  void open(const std::string& key);
+  void close();
 
   sqlite3* db_ = nullptr;
+  int lock_fd_ = -1;
   std::filesystem::path path_;
   std::string insert_sql_;
   std::size_t input_columns_ = 0;
