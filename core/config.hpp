@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -14,19 +15,59 @@
 
 namespace tandem {
 
+// Every file the engine reads goes through read_input_file: it must be a regular file (not a
+// directory, a device such as /dev/zero, a FIFO or a socket) of at most this many bytes.
+inline constexpr std::uintmax_t kMaxInputFileBytes = 64ull << 20;
+
+// The whole content of the input file at `path`. Throws InputError(pointer, "cannot open <what>
+// <path>: <reason>") when the path is empty, does not exist, is not a regular file or is larger
+// than kMaxInputFileBytes; a FIFO or a device is refused without being read.
+[[nodiscard]] std::string read_input_file(const std::filesystem::path& path,
+                                          std::string_view what = "config file",
+                                          const std::string& pointer = "");
+
+// Strict JSON: the text parsed with every error an InputError (exit 2) that names `source`, the
+// JSON pointer, and for syntax errors the line and column. Refused besides malformed JSON: a
+// number beyond the range of a double (1e400), a key given twice in one object, nesting deeper
+// than kMaxJsonDepth. Invalid UTF-8 is malformed JSON. Does not resolve "extends".
+inline constexpr std::size_t kMaxJsonDepth = 256;
+[[nodiscard]] nlohmann::json parse_strict_json(std::string_view text, const std::string& source);
+
+// read_input_file, then parse_strict_json (for files that are not configs: a study, a result).
+[[nodiscard]] nlohmann::json read_json_file(const std::filesystem::path& path,
+                                            std::string_view what, const std::string& pointer = "");
+
+// One RFC 6901 reference token: "~" as "~0", "/" as "~1"; control characters (a NUL in a key)
+// are shown as JSON escapes (backslash, u, four hex digits), so that no message is cut short.
+[[nodiscard]] std::string pointer_token(std::string_view key);
+
 // A parsed JSON config that remembers which keys were read, so that every key nobody read can be
 // reported as unknown (with the closest known key), and every error names its JSON pointer.
 // Keys named "note" (or starting with "note_") are free text for the origin of values, allowed
 // anywhere and never read.
+//
+// Composition (docs/config.md, "Composing configs"): a config with "extends": "base.json" (a path
+// relative to the extending file) is its base, resolved recursively, with the extending file's
+// keys merged over it (RFC 7396 merge patch, plus merging into arrays of named objects by name),
+// then its "overrides" ({JSON pointer: value}) applied. json() is the resolved config, without
+// "extends" and "overrides". Composition errors name the file and the pointer in it.
 class ConfigDocument {
  public:
-  // Throws InputError with line and column on malformed JSON; `source` names the file.
+  // Throws InputError with line and column on malformed JSON; `source` names the file, and
+  // "extends" is resolved relative to its directory.
   static std::shared_ptr<ConfigDocument> parse(std::string_view text, std::string source);
-  static std::shared_ptr<ConfigDocument> load(const std::filesystem::path& path);
+  // read_input_file (`what` and `pointer` name the file in messages), then parse.
+  static std::shared_ptr<ConfigDocument> load(const std::filesystem::path& path,
+                                              std::string_view what = "config file",
+                                              const std::string& pointer = "");
   static std::shared_ptr<ConfigDocument> from_json(nlohmann::json json, std::string source);
 
   [[nodiscard]] const nlohmann::json& json() const { return json_; }
   [[nodiscard]] const std::string& source() const { return source_; }
+  // The files of the extends chain, this one first, its base last (just `source` without one).
+  [[nodiscard]] const std::vector<std::string>& files() const { return files_; }
+  // The file of the chain that gave the value at `pointer` of json().
+  [[nodiscard]] std::string origin(const std::string& pointer) const;
 
   // Throws InputError for the first key that was never read nor asked for. Top-level sections
   // in `skip` are left for a later call (a driver that reads its own section after assembly).
@@ -43,6 +84,10 @@ class ConfigDocument {
 
   nlohmann::json json_;
   std::string source_;
+  std::vector<std::string> files_;
+  // Pointer of json() -> the file that set the value there (and below, unless a longer pointer
+  // says otherwise); the root maps to the last base.
+  std::map<std::string, std::string> origins_;
   mutable std::set<std::string> read_;
   mutable std::map<std::string, std::set<std::string>> asked_;
 };

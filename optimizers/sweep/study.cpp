@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <set>
 
 #include "core/errors.hpp"
@@ -35,11 +34,9 @@ nlohmann::json without_notes(const nlohmann::json& json) {
   return json;
 }
 
+// Resolved through its "extends" chain, so the study hash covers every file of the chain.
 nlohmann::json load_json(const std::filesystem::path& path, const std::string& pointer) {
-  std::ifstream file(path);
-  if (!file) throw InputError(pointer, "cannot read the base config " + path.string());
-  return ConfigDocument::parse(std::string(std::istreambuf_iterator<char>(file), {}), path.string())
-      ->json();
+  return ConfigDocument::load(path, "base config", pointer)->json();
 }
 
 std::vector<std::string> parameter_names(const Model& model) {
@@ -272,11 +269,7 @@ void leave_out_sections(const ConfigNode& root, const Registry& registry, nlohma
 }  // namespace
 
 Study read_study(const Registry& registry, const std::filesystem::path& path) {
-  std::ifstream file(path);
-  if (!file) throw InputError("", "cannot read the study file " + path.string());
-  const auto document =
-      ConfigDocument::parse(std::string(std::istreambuf_iterator<char>(file), {}), path.string());
-  return make_study(registry, document->json(), path);
+  return make_study(registry, read_json_file(path, "study file"), path);
 }
 
 Study make_study(const Registry& registry, const nlohmann::json& json,
