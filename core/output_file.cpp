@@ -86,8 +86,9 @@ OutputFile::OutputFile(std::string option, const std::string& path,
   }
   for (const RunInput& input : inputs) {
     if (same_file(target, input.path)) {
-      const std::string same =
-          input.path == path_ ? "" : " (the same file as " + input.path.string() + ")";
+      const std::string same = input.path.lexically_normal() == path_.lexically_normal()
+                                   ? ""
+                                   : " (the same file as " + input.path.string() + ")";
       throw InputError(option_, path + " is " + input.role + same +
                                     ", an input of this run; writing there would destroy it. "
                                     "Choose another path");
