@@ -132,9 +132,10 @@ TEST_CASE("converge and optimize -o refuse an input, a directory and an empty pa
   const std::string c = config.string();
   refused("converge " + c + " -o " + c, c, "is the config, an input of this run");
   refused("optimize " + c + " -o " + c, c, "is the config, an input of this run");
-  // By identity, not by spelling: another spelling, a hard link, a symlink.
-  const std::string dotted = (dir / "." / "wigeon.json").string();
-  refused("converge " + c + " -o " + dotted, dotted, "is the config (the same file as " + c + ")");
+  // By identity, not by spelling: through a linked directory, a hard link, a symlink.
+  fs::create_directory_symlink(dir, dir / "again");
+  const std::string again = (dir / "again" / "wigeon.json").string();
+  refused("converge " + c + " -o " + again, again, "is the config (the same file as " + c + ")");
   const auto hard = dir / "hard.json";
   fs::create_hard_link(config, hard);
   refused("converge " + c + " --output " + hard.string(), hard.string(), "is the config");
