@@ -32,7 +32,10 @@ int exit_code(const RunResult& run) {
 }  // namespace
 
 int converge_command(const ConvergeOptions& options) {
-  std::vector<RunInput> inputs = {{"the config", options.config_path}};
+  const Registry registry = make_registry();
+  const auto document = ConfigDocument::load(options.config_path);
+  // The output is checked before the run, against every file the run reads.
+  std::vector<RunInput> inputs = config_chain_inputs(document->files(), "the config");
   if (options.warm_start_path) inputs.push_back({"the warm-start file", *options.warm_start_path});
   std::optional<OutputFile> output;
   if (options.output_path) {
@@ -40,8 +43,6 @@ int converge_command(const ConvergeOptions& options) {
   }
   // With -o - the result JSON alone goes to standard output; the summary to standard error.
   std::ostream& report = output && output->is_standard_output() ? std::cerr : std::cout;
-  const Registry registry = make_registry();
-  const auto document = ConfigDocument::load(options.config_path);
   std::optional<nlohmann::json> warm;
   if (options.warm_start_path) warm = read_warm_start(*options.warm_start_path);
   // The optimisation section is tandem optimize's; a converge run leaves it alone.

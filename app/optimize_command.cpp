@@ -36,13 +36,14 @@ int exit_code(const OptimizationResult& result) {
 
 int optimize_command(const std::string& config_path,
                      const std::optional<std::string>& output_path) {
-  const std::vector<RunInput> inputs = {{"the config", config_path}};
+  const Registry registry = make_registry();
+  const auto document = ConfigDocument::load(config_path);
+  // The output is checked before the run, against every file the run reads.
+  const std::vector<RunInput> inputs = config_chain_inputs(document->files(), "the config");
   std::optional<OutputFile> output;
   if (output_path) output.emplace("-o/--output", *output_path, inputs, StandardOutput::allowed);
   // With -o - the result JSON alone goes to standard output; the summary to standard error.
   std::ostream& report = output && output->is_standard_output() ? std::cerr : std::cout;
-  const Registry registry = make_registry();
-  const auto document = ConfigDocument::load(config_path);
   const Problem problem = assemble_problem(registry, document, nullptr, {kSection});
   const ConfigNode root = ConfigNode::root(document);
   if (!root.has(kSection)) {

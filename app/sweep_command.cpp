@@ -93,8 +93,9 @@ int sweep_command(const SweepCommandOptions& options) {
   }
   // The outputs may be none of the run's inputs: the database is neither the study nor its base
   // config, and the CSV is none of these nor the database (or its lock file).
-  std::vector<RunInput> inputs = {{"the study file", options.study_path},
-                                  {"the base config of the study", study.base_path}};
+  std::vector<RunInput> inputs =
+      config_chain_inputs(study.base_files, "the base config of the study");
+  inputs.push_back({"the study file", options.study_path});
   const OutputFile database(db_key, db_name, inputs, StandardOutput::refused);
   const std::filesystem::path& db_path = database.path();
   std::optional<OutputFile> csv;

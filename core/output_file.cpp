@@ -62,6 +62,15 @@ bool same_file(const fs::path& a, const fs::path& b) {
   return normal(a) == normal(b);
 }
 
+std::vector<RunInput> config_chain_inputs(std::span<const std::string> files,
+                                          const std::string& role) {
+  std::vector<RunInput> inputs;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    inputs.push_back({i == 0 ? role : "a file that " + role + " extends", files[i]});
+  }
+  return inputs;
+}
+
 OutputFile::OutputFile(std::string option, const std::string& path,
                        std::span<const RunInput> inputs, StandardOutput standard_output)
     : option_(std::move(option)), path_(path) {

@@ -16,6 +16,7 @@
 #include <ostream>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace tandem {
 
@@ -24,6 +25,11 @@ struct RunInput {
   std::string role;  // "the config", "the study file", "the study database", ...
   std::filesystem::path path;
 };
+
+// A config and the files of its "extends" chain (the config first) as inputs: the first is
+// `role`, each other one "a file that <role> extends".
+[[nodiscard]] std::vector<RunInput> config_chain_inputs(std::span<const std::string> files,
+                                                        const std::string& role);
 
 enum class StandardOutput { allowed, refused };
 

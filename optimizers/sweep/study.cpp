@@ -34,11 +34,6 @@ nlohmann::json without_notes(const nlohmann::json& json) {
   return json;
 }
 
-// Resolved through its "extends" chain, so the study hash covers every file of the chain.
-nlohmann::json load_json(const std::filesystem::path& path, const std::string& pointer) {
-  return ConfigDocument::load(path, "base config", pointer)->json();
-}
-
 std::vector<std::string> parameter_names(const Model& model) {
   std::vector<std::string> names;
   for (const std::size_t v : model.parameters()) names.push_back(model.variables()[v].spec.name);
@@ -285,7 +280,12 @@ Study make_study(const Registry& registry, const nlohmann::json& json,
   // What runs at each point.
   const auto directory = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   study.base_path = directory / root.string("base_config");
-  nlohmann::json base = load_json(study.base_path, root.pointer_of("base_config"));
+  // Resolved through its "extends" chain, so the study hash covers every file of the chain (and
+  // no output of the run may be one of them).
+  const auto base_document =
+      ConfigDocument::load(study.base_path, "base config", root.pointer_of("base_config"));
+  for (const auto& file : base_document->files()) study.base_files.emplace_back(file);
+  nlohmann::json base = base_document->json();
   SectionLayout layout = SectionLayout::nested;
   if (root.has("run") && root.json()["run"].is_object()) {
     const ConfigNode run = root.object("run");

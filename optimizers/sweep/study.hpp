@@ -37,6 +37,8 @@ struct StudyOutput {
 struct Study {
   std::filesystem::path study_path;
   std::filesystem::path base_path;
+  // The base config and every file of its "extends" chain (base_path first).
+  std::vector<std::string> base_files;
   nlohmann::json study_json;  // the study file as read
   nlohmann::json base_json;   // the base config (or the discipline section) as assembled
   std::string study_hash;     // of everything that defines the cases and their results

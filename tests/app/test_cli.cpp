@@ -142,6 +142,10 @@ TEST_CASE("converge and optimize -o refuse an input, a directory and an empty pa
   const auto soft = dir / "soft.json";
   fs::create_symlink(config, soft);
   refused("optimize " + c + " -o " + soft.string(), soft.string(), "is the config");
+  // A file the config extends.
+  const auto child = dir / "child.json";
+  std::ofstream(child) << R"({"extends": "wigeon.json"})";
+  refused("converge " + child.string() + " -o " + c, c, "is a file that the config extends");
   // The warm-start file of the same run.
   const auto result = dir / "result.json";
   REQUIRE(run_tandem("-q converge " + c + " -o " + result.string()).exit_code == 0);

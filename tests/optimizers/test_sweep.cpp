@@ -728,6 +728,18 @@ TEST_CASE("class 1: no output of a sweep is an input of the same run", "[sweep][
             "is the base config of the study");
     refused("--db " + study.string(), "--db", study.string(), "is the study file");
     refused("--db " + base.string(), "--db", base.string(), "is the base config of the study");
+    // A file the base config extends.
+    const auto child = dir / "child.json";
+    std::ofstream(child) << R"({"extends": "base.json"})";
+    auto extending = study_json;
+    extending["base_config"] = child.string();
+    const auto extending_study = write_study(dir, "extending.json", extending);
+    const auto result = run_sweep_captured(extending_study.string() + " --db " + db.string() +
+                                           " --csv " + base.string());
+    CHECK(result.exit_code == 2);
+    CHECK_THAT(result.err, Catch::Contains("--csv: " + base.string() +
+                                           " is a file that the base config of the study extends"));
+    CHECK(file_bytes(base) == base_bytes);
     const auto symlink = dir / "symlink.json";
     fs::create_symlink(base, symlink);
     refused("--db " + db.string() + " --csv " + symlink.string(), "--csv", symlink.string(),
