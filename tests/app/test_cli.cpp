@@ -161,7 +161,7 @@ TEST_CASE("converge and optimize -o refuse an input, a directory and an empty pa
   CHECK(hidden_files(dir).empty());
 }
 
-TEST_CASE("-o - writes the result JSON alone to standard output", "[cli][outputs]") {
+TEST_CASE("converge -o - writes the result JSON alone to standard output", "[cli][outputs]") {
   const auto cwd_dash = fs::current_path() / "-";
   const bool dash_before = fs::exists(cwd_dash);
   const auto run = run_tandem("-q converge " + source_path("configs/wigeon.json") + " -o -");
@@ -172,7 +172,8 @@ TEST_CASE("-o - writes the result JSON alone to standard output", "[cli][outputs
   CHECK(fs::exists(cwd_dash) == dash_before);         // no file named "-"
 }
 
-TEST_CASE("-o replaces an existing result whole, keeping its permissions", "[cli][outputs]") {
+TEST_CASE("converge -o replaces an existing result whole and keeps its permissions",
+          "[cli][outputs]") {
   const auto dir = fresh_dir();
   const auto out = dir / "result.json";
   std::ofstream(out) << "old\n";
