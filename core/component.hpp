@@ -88,6 +88,9 @@ class Component {
 
  private:
   virtual void do_compute(const Inputs& in, Outputs& out) const = 0;
+  // The Model gives an input of size kSizeOfProducer its producer's size at assembly.
+  friend class Model;
+  void resolve_input_size(std::size_t input, std::size_t size) { inputs_[input].size = size; }
 
   std::string name_;
   std::string description_;

@@ -71,7 +71,16 @@ FixedPointResult solve_fixed_point(const Model& model, std::span<double> values,
   FixedPointResult result;
   const std::vector<std::size_t> slots = coupling_slots(model);
   const std::size_t n = slots.size();
-  std::vector<double> x(n), residual(n), previous_residual(n);
+  std::vector<double> x(n), change(n), residual(n), previous_residual(n);
+  // The scale of each slot's residual: its starting magnitude, floored.
+  const double floor = options.relative_tolerance > 0.0
+                           ? options.absolute_tolerance / options.relative_tolerance
+                           : 1.0;
+  std::vector<double> reference(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double start = std::abs(values[slots[i]]);
+    reference[i] = std::isfinite(start) ? std::max(start, floor) : floor;
+  }
   double omega = options.relaxation;
   double best_norm = std::numeric_limits<double>::infinity();
   std::size_t iterations_without_progress = 0;
@@ -89,17 +98,23 @@ FixedPointResult solve_fixed_point(const Model& model, std::span<double> values,
     }
     result.iterations = iteration;
 
+    // The residual of each slot is its change relative to the slot's starting magnitude (floored
+    // at absolute_tolerance / relative_tolerance, so that a variable starting at zero is measured
+    // absolutely): the norm, the stall and divergence tests and Aitken's factor then do not depend
+    // on units, and a run-away variable still grows its residual. A slot converges when its
+    // |change| <= absolute_tolerance + relative_tolerance |value|.
     double norm_squared = 0.0;
     double worst_scaled = -1.0;
     std::size_t worst_slot = 0;
     bool finite = true;
     for (std::size_t i = 0; i < n; ++i) {
-      residual[i] = values[slots[i]] - x[i];
-      finite = finite && std::isfinite(residual[i]);
-      norm_squared += residual[i] * residual[i];
-      const double scale =
+      change[i] = values[slots[i]] - x[i];
+      finite = finite && std::isfinite(change[i]);
+      const double tolerance =
           options.absolute_tolerance + options.relative_tolerance * std::abs(values[slots[i]]);
-      const double scaled = std::abs(residual[i]) / scale;
+      const double scaled = std::abs(change[i]) / tolerance;
+      residual[i] = change[i] / reference[i];
+      norm_squared += residual[i] * residual[i];
       if (scaled > worst_scaled) {
         worst_scaled = scaled;
         worst_slot = i;
@@ -110,7 +125,7 @@ FixedPointResult solve_fixed_point(const Model& model, std::span<double> values,
     if (n > 0) {
       const VariableInfo& worst = model.variables()[owner_of(model, slots[worst_slot])];
       result.worst_variable = worst.spec.name;
-      result.worst_change = residual[worst_slot];
+      result.worst_change = change[worst_slot];
       result.worst_component = model.components()[*worst.producer]->name();
     }
     if (!finite) {
@@ -148,7 +163,7 @@ FixedPointResult solve_fixed_point(const Model& model, std::span<double> values,
         omega = std::clamp(-omega * dot / diff_squared, options.aitken_min, options.aitken_max);
       }
     }
-    for (std::size_t i = 0; i < n; ++i) values[slots[i]] = x[i] + omega * residual[i];
+    for (std::size_t i = 0; i < n; ++i) values[slots[i]] = x[i] + omega * change[i];
     previous_residual = residual;
   }
   result.status = SolveStatus::max_iterations;

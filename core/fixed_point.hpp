@@ -22,8 +22,8 @@ struct FixedPointOptions {
   // Aitken's factor is clamped to [aitken_min, aitken_max], as OpenMDAO's NonlinearBlockGS.
   double aitken_min = 0.1;
   double aitken_max = 2.0;
-  // Stalled: the residual norm has not fallen below (1 - stall_tolerance) x its best value for
-  // stall_limit consecutive iterations. 0 disables the test.
+  // Stalled: the (relative) residual norm has not fallen below (1 - stall_tolerance) x its best
+  // value for stall_limit consecutive iterations. 0 disables the test.
   std::size_t stall_limit = 20;
   double stall_tolerance = 1e-3;
   // Diverged: the residual norm exceeds divergence_factor x the first one.
@@ -47,7 +47,9 @@ enum class SolveStatus {
 struct FixedPointResult {
   SolveStatus status = SolveStatus::max_iterations;
   std::size_t iterations = 0;
-  // 2-norm of the change of the coupling variables in each iteration.
+  // 2-norm of the relative change of the coupling variables in each iteration: each variable's
+  // change over its starting magnitude (at least absolute_tolerance / relative_tolerance, or 1
+  // when relative_tolerance is 0), so the figure is the same whatever units the variables have.
   std::vector<double> residual_history;
   // The coupling variable with the largest scaled change in the last iteration, its change, and
   // its producer; empty when the model has no coupling.

@@ -27,7 +27,9 @@ Model::Model(std::vector<std::unique_ptr<Component>> components,
   bindings_.resize(components_.size());
   for (std::size_t c = 0; c < components_.size(); ++c) {
     Binding& binding = bindings_[c];
-    for (const auto& spec : components_[c]->inputs()) {
+    for (std::size_t i = 0; i < components_[c]->inputs().size(); ++i) {
+      resolve_input(c, i);
+      const VariableSpec& spec = components_[c]->inputs()[i];
       const std::size_t v = declare(spec, components_[c]->name());
       VariableInfo& info = variables_[v];
       if (!info.first_consumer) {
@@ -65,6 +67,43 @@ Model::Model(std::vector<std::unique_ptr<Component>> components,
                                  " names an unknown variable " + spec.variable);
       }
       constraints_.push_back({&spec, *v, resolve(spec.lower, true), resolve(spec.upper, false)});
+    }
+  }
+}
+
+void Model::resolve_input(std::size_t c, std::size_t i) {
+  Component& component = *components_[c];
+  const VariableSpec& spec = component.inputs()[i];
+  const auto found = find(spec.name);
+  const VariableInfo* producer =
+      found && variables_[*found].producer ? &variables_[*found] : nullptr;
+  if (spec.size == kSizeOfProducer) {
+    if (producer == nullptr) {
+      throw InputError("", component.name() + " reads " + spec.name +
+                               ", whose size comes from its producer, but no discipline of the "
+                               "model produces it");
+    }
+    component.resolve_input_size(i, producer->spec.size);
+  }
+  if (producer != nullptr && producer->spec.unit != spec.unit) {
+    throw InputError("", component.name() + " reads " + spec.name + " in [" + spec.unit +
+                             "], but " + components_[*producer->producer]->name() +
+                             " produces it in [" + producer->spec.unit + "]");
+  }
+  if (found && !producer && variables_[*found].first_consumer &&
+      variables_[*found].spec.unit != spec.unit) {
+    throw InputError("", component.name() + " reads " + spec.name + " in [" + spec.unit +
+                             "], but " + components_[*variables_[*found].first_consumer]->name() +
+                             " reads it in [" + variables_[*found].spec.unit + "]");
+  }
+  if (!spec.owner.empty() && !spec.config_key.empty()) {
+    const auto owner = find(spec.owner);
+    if (owner && variables_[*owner].producer) {
+      throw InputError("/" + component.config_section() + "/" + spec.config_key,
+                       "restates " + spec.owner + ", which " +
+                           components_[*variables_[*owner].producer]->name() +
+                           " owns in this model: remove the key, and " + component.name() +
+                           " reads the owner's value");
     }
   }
 }

@@ -25,7 +25,8 @@ struct VariableInfo {
 
 // Components assembled in execution order. Every name is resolved to an index once, here; an
 // evaluation does no string look-ups. An output produced twice, or one name declared with two
-// sizes, is rejected. The model holds no values: callers own value vectors (one per thread).
+// sizes or two units, is rejected. The model holds no values: callers own value vectors (one per
+// thread).
 class Model {
  public:
   // The first `loop_size` components are iterated to the fixed point; the rest are
@@ -71,6 +72,9 @@ class Model {
   };
 
   std::size_t declare(const VariableSpec& spec, const std::string& component);
+  // Sizes an input of size kSizeOfProducer; refuses a unit that differs from its producer's (or
+  // another reader's) and a config key that restates a quantity another component owns.
+  void resolve_input(std::size_t component, std::size_t input);
   ResolvedLimit resolve(const Limit& limit, bool is_lower) const;
 
   std::vector<std::unique_ptr<Component>> components_;

@@ -33,6 +33,59 @@ class Affine final : public Component {
   OutputId x_out_;
 };
 
+// y = a x + b with x and y in the given units: two of them make a coupled linear pair.
+class Linear final : public Component {
+ public:
+  Linear(std::string name, std::string in, std::string in_unit, std::string out,
+         std::string out_unit, double factor, double offset)
+      : Component(std::move(name), "y = a x + b", "linear"), factor_(factor), offset_(offset) {
+    in_ = add_input({.name = std::move(in), .unit = std::move(in_unit)});
+    out_ = add_output({.name = std::move(out), .unit = std::move(out_unit), .default_value = 1.0});
+  }
+
+ private:
+  void do_compute(const Inputs& in, Outputs& out) const override {
+    out[out_] = factor_ * in[in_] + offset_;
+  }
+  double factor_, offset_;
+  InputId in_;
+  OutputId out_;
+};
+
+// Reads a vector whose size its producer decides, and sums it.
+class VectorSum final : public Component {
+ public:
+  VectorSum() : Component("vector_sum", "sum of a vector", "vector_sum") {
+    in_ = add_input({.name = "v", .unit = "m", .size = kSizeOfProducer});
+    out_ = add_output({.name = "sum", .unit = "m"});
+  }
+
+ private:
+  void do_compute(const Inputs& in, Outputs& out) const override {
+    double sum = 0.0;
+    for (const double v : in.vector(in_)) sum += v;
+    out[out_] = sum;
+  }
+  InputId in_;
+  OutputId out_;
+};
+
+class VectorSource final : public Component {
+ public:
+  explicit VectorSource(std::string unit) : Component("vector_source", "a vector", "source") {
+    out_ = add_output({.name = "v", .unit = std::move(unit), .size = 3});
+  }
+
+ private:
+  void do_compute(const Inputs&, Outputs& out) const override {
+    auto v = out.vector(out_);
+    v[0] = 1.0;
+    v[1] = 2.0;
+    v[2] = 4.0;
+  }
+  OutputId out_;
+};
+
 struct Sellar {
   std::unique_ptr<Model> model;
   std::vector<double> values;
@@ -215,4 +268,58 @@ TEST_CASE("Post-convergence components run once, after the fixed point", "[core]
   wrong.push_back(std::make_unique<SellarDiscipline2>());
   REQUIRE_THROWS_WITH(Model(std::move(wrong), 1),
                       Catch::Contains("d1 reads y2, which only the post-convergence analysis d2"));
+}
+
+TEST_CASE("The residual is relative: its history does not depend on the units",
+          "[core][fixed_point]") {
+  // x = 0.5 y + 1, y = 0.5 x + 2 (x, y in m), and the same pair with y in mm.
+  const auto solve = [](double y_scale) {
+    std::vector<std::unique_ptr<Component>> c;
+    const std::string unit = y_scale == 1.0 ? "m" : "mm";
+    c.push_back(std::make_unique<Linear>("first", "y", unit, "x", "m", 0.5 / y_scale, 1.0));
+    c.push_back(
+        std::make_unique<Linear>("second", "x", "m", "y", unit, 0.5 * y_scale, 2.0 * y_scale));
+    const Model model(std::move(c));
+    auto values = model.make_values();
+    values[model.variable("y").start] = 10.0 * y_scale;
+    FixedPointOptions options;
+    options.absolute_tolerance = 0.0;
+    options.relative_tolerance = 1e-12;
+    return solve_fixed_point(model, values, options);
+  };
+  const auto metres = solve(1.0);
+  const auto millimetres = solve(1000.0);
+  REQUIRE(metres.converged());
+  REQUIRE(millimetres.converged());
+  CHECK(metres.iterations == millimetres.iterations);
+  REQUIRE(metres.residual_history.size() == millimetres.residual_history.size());
+  for (std::size_t i = 0; i < metres.residual_history.size(); ++i) {
+    CHECK(metres.residual_history[i] == Approx(millimetres.residual_history[i]).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("Assembly compares units and sizes inputs from their producer", "[core][model]") {
+  SECTION("a vector input takes its producer's size") {
+    std::vector<std::unique_ptr<Component>> c;
+    c.push_back(std::make_unique<VectorSource>("m"));
+    c.push_back(std::make_unique<VectorSum>());
+    const Model model(std::move(c));
+    auto values = model.make_values();
+    model.run(values);
+    CHECK(values[model.variable("sum").start] == 7.0);
+  }
+  SECTION("a unit that differs from the producer's is refused, naming both") {
+    std::vector<std::unique_ptr<Component>> c;
+    c.push_back(std::make_unique<VectorSource>("mm"));
+    c.push_back(std::make_unique<VectorSum>());
+    CHECK_THROWS_WITH(Model(std::move(c)),
+                      Catch::Contains("vector_sum reads v in [m]") &&
+                          Catch::Contains("vector_source produces it in [mm]"));
+  }
+  SECTION("a size from a producer that does not exist is refused") {
+    std::vector<std::unique_ptr<Component>> c;
+    c.push_back(std::make_unique<VectorSum>());
+    CHECK_THROWS_WITH(Model(std::move(c)),
+                      Catch::Contains("no discipline of the model produces it"));
+  }
 }
