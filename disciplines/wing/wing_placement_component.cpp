@@ -1,5 +1,6 @@
 #include "disciplines/wing/wing_placement_component.hpp"
 
+#include <algorithm>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -7,6 +8,7 @@
 
 #include "core/text.hpp"
 #include "disciplines/aero/atmosphere.hpp"
+#include "disciplines/weights/wing_mass.hpp"
 #include "disciplines/wing/config_checks.hpp"
 #include "disciplines/wing/wing_placement.hpp"
 
@@ -17,6 +19,11 @@ namespace {
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 const std::vector<std::string> kCruiseLiftSources = {"per_wing_coefficients", "from_weight"};
+
+// How each wing's mass follows the design (shared/reference/wigeon.md section 5.1).
+enum class WingMassLaw { areal, given, roskam_cessna, raymer_general_aviation, afdd };
+const std::vector<std::string> kWingMassLaws = {"areal", "given", "roskam_cessna",
+                                                "raymer_general_aviation", "afdd"};
 
 Bounds taper_range() { return {.lower = 0.0, .upper = 1.0, .lower_open = true}; }
 Bounds angle_range_deg() { return open(-90.0, 90.0); }
@@ -29,6 +36,7 @@ struct WingIds {
   OutputId area, span, root_chord, tip_chord, mac, lift_slope, drag_slope, stall_cl, mass;
   OutputId dihedral_rad;
   std::optional<OutputId> cruise_cl_out;
+  std::optional<InputId> given_mass;  // mass_law given
 };
 
 class WingPlacementComponent final : public Component {
@@ -54,6 +62,7 @@ class WingPlacementComponent final : public Component {
     declare_design_inputs();
     front_ = declare_wing("front");
     rear_ = declare_wing("rear");
+    declare_mass_law(section);
     declare_coupled_inputs();
     declare_outputs();
     add_constraint({.name = "wing.static_stability",
@@ -114,8 +123,62 @@ class WingPlacementComponent final : public Component {
     // Read only by the static-stability constraint.
     config("wing.required_static_margin", "-", "least static margin (x_np - x_cg,aft) / c-bar",
            closed(-1.0, 1.0), "required_static_margin", 0.0);
-    areal_mass_ = config("wing.areal_mass_kg_m2", "kg/m2", "wing mass per unit wing area",
-                         non_negative(), "areal_mass_kg_m2");
+  }
+
+  void declare_mass_law(const ConfigNode& section) {
+    mass_law_ =
+        static_cast<WingMassLaw>(std::find(kWingMassLaws.begin(), kWingMassLaws.end(),
+                                           section.choice("mass_law", kWingMassLaws, "areal")) -
+                                 kWingMassLaws.begin());
+    switch (mass_law_) {
+      case WingMassLaw::areal:
+        areal_mass_ = config("wing.areal_mass_kg_m2", "kg/m2", "wing mass per unit wing area",
+                             non_negative(), "areal_mass_kg_m2");
+        return;
+      case WingMassLaw::given:
+        for (auto* w : {&front_, &rear_}) {
+          const std::string side = w == &front_ ? "front" : "rear";
+          w->given_mass = config("wing." + side + "_given_mass_kg", "kg",
+                                 "given mass of the " + side + " wing (mass_law given)",
+                                 non_negative(), side + "_mass_kg");
+        }
+        return;
+      case WingMassLaw::raymer_general_aviation:
+      case WingMassLaw::afdd:
+        thickness_ = config("wing.thickness_to_chord", "-",
+                            "thickness-to-chord ratio of the wing section (mass law)",
+                            open(0.0, 1.0), "thickness_to_chord");
+        [[fallthrough]];
+      case WingMassLaw::roskam_cessna:
+        load_factor_ = config("wing.ultimate_load_factor", "-",
+                              "ultimate load factor n_ult of the wing mass law", positive(),
+                              "ultimate_load_factor");
+        return;
+    }
+  }
+
+  // The mass of one wing by the configured law, at the MTOM of the current iterate.
+  double wing_mass(const Inputs& in, const WingIds& w, const WingResult& r) const {
+    if (mass_law_ == WingMassLaw::areal) return wing_mass_kg(r.planform.area_m2, in[areal_mass_]);
+    if (mass_law_ == WingMassLaw::given) return in[*w.given_mass];
+    const weights::WingMassInput law{
+        .take_off_mass_kg = in[mtom_],
+        .area_m2 = r.planform.area_m2,
+        .aspect_ratio = in[w.aspect_ratio],
+        .ultimate_load_factor = in[load_factor_],
+        .thickness_to_chord = mass_law_ == WingMassLaw::roskam_cessna ? 0.0 : in[thickness_],
+        .taper = in[w.taper],
+        .sweep_quarter_chord_rad = in[w.sweep_deg] * kRadPerDeg,
+        .dynamic_pressure_pa =
+            mass_law_ == WingMassLaw::raymer_general_aviation ? in[dynamic_pressure_] : 0.0};
+    switch (mass_law_) {
+      case WingMassLaw::roskam_cessna:
+        return weights::roskam_cessna_wing_mass_kg(law);
+      case WingMassLaw::raymer_general_aviation:
+        return weights::raymer_general_aviation_wing_mass_kg(law);
+      default:
+        return weights::afdd_wing_mass_kg(law);
+    }
   }
 
   WingIds declare_wing(const std::string& side) {
@@ -169,7 +232,7 @@ class WingPlacementComponent final : public Component {
                     {.lower = 0.0, .upper = 1.0, .upper_open = true});
     gravity_ = coupled("flight.gravity_m_s2", "m/s2", "gravitational acceleration", positive(),
                        aero::kIsaGravityM_S2);
-    if (from_weight_) {
+    if (from_weight_ || mass_law_ == WingMassLaw::raymer_general_aviation) {
       dynamic_pressure_ =
           coupled("flight.cruise_dynamic_pressure_pa", "Pa", "cruise dynamic pressure", positive());
     }
@@ -186,7 +249,7 @@ class WingPlacementComponent final : public Component {
     w.lift_slope = output(p + "cl_alpha_per_rad", "1/rad", "lift slope (Eq 10)" + of, true);
     w.drag_slope = output(p + "cd_alpha_per_rad", "1/rad", "drag slope in cruise (Eq 8)" + of);
     w.stall_cl = output(p + "stall_cl", "-", "lift coefficient at stall with full elevon" + of);
-    w.mass = output(p + "mass_kg", "kg", "mass" + of + " (areal mass times area)");
+    w.mass = output(p + "mass_kg", "kg", "mass" + of + " (by the wing mass law)");
     w.dihedral_rad = output(p + "dihedral_rad", "rad", "dihedral" + of);
     if (from_weight_) {
       w.cruise_cl_out = output(p + "cruise_cl", "-", "cruise lift coefficient" + of + " (W/(q S))");
@@ -251,7 +314,7 @@ class WingPlacementComponent final : public Component {
     out[w.lift_slope] = r.lift_slope_per_rad;
     out[w.drag_slope] = r.drag_slope_per_rad;
     out[w.stall_cl] = r.stall_lift_coefficient;
-    out[w.mass] = wing_mass_kg(r.planform.area_m2, in[areal_mass_]);
+    out[w.mass] = wing_mass(in, w, r);
     out[w.dihedral_rad] = in[w.dihedral_deg] * kRadPerDeg;
     if (w.cruise_cl_out) out[*w.cruise_cl_out] = cruise_cl;
   }
@@ -311,7 +374,8 @@ class WingPlacementComponent final : public Component {
   bool from_weight_ = false;
   WingIds front_{}, rear_{};
   InputId total_area_, area_ratio_, efficiency_, downwash_factor_, velocity_ratio_, shaft_power_;
-  InputId areal_mass_;
+  WingMassLaw mass_law_ = WingMassLaw::areal;
+  InputId areal_mass_, load_factor_, thickness_;
   InputId x_aft_, z_cg_, mtom_, density_, mach_, gravity_, dynamic_pressure_;
   OutputId mac_, downwash_wing_, downwash_propeller_, downwash_, cm_alpha_, neutral_point_;
   OutputId static_margin_, cg_limit_, cruise_cm_, induced_drag_, drag_;
