@@ -5,6 +5,8 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,7 @@ namespace tandem::hover {
 namespace {
 
 constexpr double kStandardGravity_m_s2 = 9.80665;
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr long kMaxRotorsPerHalfWing = static_cast<long>(kMaxRotors / 4);
 
 // Spin of a rotor in a config: +1 or -1 (see Rotor).
@@ -57,6 +60,20 @@ int lowest_rotor(RotorMask mask) { return std::countr_zero(mask); }
 int highest_rotor(RotorMask mask) { return 31 - std::countl_zero(mask); }
 
 enum class Layout { tandem_wing, explicit_list };
+
+// One rotor's hub in hover and in cruise (y is the same in both).
+struct RotorStation {
+  double hover_x_m;
+  double y_m;
+  double hover_z_m;
+  double cruise_x_m;
+  double cruise_z_m;
+};
+// The layout outputs: the five vectors, and the five scalars of each rotor (same order).
+struct StationOutputs {
+  std::array<OutputId, 5> all;
+  std::vector<std::array<OutputId, 5>> each;
+};
 
 class HoverComponent final : public Component {
  public:
@@ -120,6 +137,38 @@ class HoverComponent final : public Component {
                             .description = "distance from the wing tip in to the outermost rotor",
                             .bounds = non_negative(),
                             .config_key = "tip_inset_m"});
+    // The heights place the layout's z only (the ACAI does not depend on them): 0 when a
+    // stand-alone evaluation leaves them out.
+    const auto wing_input = [&](std::string name, std::string unit, std::string description) {
+      return add_input({.name = std::move(name),
+                        .unit = std::move(unit),
+                        .description = std::move(description),
+                        .default_value = 0.0});
+    };
+    front_z_ = wing_input("wing.front_z_m", "m", "z of the front wing: its rotors' pivot height");
+    rear_z_ = wing_input("wing.rear_z_m", "m", "z of the rear wing: its rotors' pivot height");
+    front_dihedral_ = wing_input("wing.front_dihedral_deg", "deg",
+                                 "front wing dihedral: the pivot line rises |y| tan(Gamma)");
+    rear_dihedral_ = wing_input("wing.rear_dihedral_deg", "deg",
+                                "rear wing dihedral: the pivot line rises |y| tan(Gamma)");
+    forward_offset_ = add_input({.name = "hover.rotor_forward_offset_m",
+                                 .unit = "m",
+                                 .description = "cruise: rotor hub ahead of the wing's pivot (its "
+                                                "aerodynamic centre) along the chord line",
+                                 .config_key = "rotor_forward_offset_m",
+                                 .default_value = 0.0});
+    up_offset_ = add_input({.name = "hover.rotor_up_offset_m",
+                            .unit = "m",
+                            .description = "cruise: rotor hub above the wing's chord line",
+                            .config_key = "rotor_up_offset_m",
+                            .default_value = 0.0});
+    tilt_ = add_input({.name = "hover.tilt_deg",
+                       .unit = "deg",
+                       .description = "nose-up rotation of the wings and rotors from cruise to "
+                                      "hover about the pivot (90: tilt wing; 0: fixed rotors)",
+                       .bounds = closed(0.0, 90.0),
+                       .config_key = "tilt_deg",
+                       .default_value = 90.0});
   }
 
   void read_explicit_layout(const ConfigNode& section) {
@@ -129,9 +178,21 @@ class HoverComponent final : public Component {
       const std::string base = "hover.rotors." + std::to_string(i) + ".";
       const std::string key = "rotors/" + std::to_string(i) + "/";
       spins_.push_back(read_spin(rotors[i]));
+      labels_.push_back(rotors[i].string("name", "rotor_" + std::to_string(i)));
+      const auto optional_position = [&](const std::string& quantity,
+                                         const std::string& what) -> std::optional<InputId> {
+        if (!rotors[i].has(quantity)) return std::nullopt;
+        return add_input({.name = base + quantity,
+                          .unit = "m",
+                          .description = what + " of rotor " + std::to_string(i),
+                          .config_key = key + quantity});
+      };
+      rotor_z_.push_back(optional_position("z_m", "hover z"));
+      rotor_cruise_x_.push_back(optional_position("cruise_x_m", "cruise x (default: hover x)"));
+      rotor_cruise_z_.push_back(optional_position("cruise_z_m", "cruise z (default: hover z)"));
       rotor_x_.push_back(add_input({.name = base + "x_m",
                                     .unit = "m",
-                                    .description = "x of rotor " + std::to_string(i),
+                                    .description = "hover x of rotor " + std::to_string(i),
                                     .config_key = key + "x_m"}));
       rotor_y_.push_back(add_input({.name = base + "y_m",
                                     .unit = "m",
@@ -239,10 +300,81 @@ class HoverComponent final : public Component {
                                "mass of one rotor + nacelle group on the front wing");
     rear_rotor_mass_ = output("hover.rear_rotor_mass_kg", "kg",
                               "mass of one rotor + nacelle group on the rear wing");
-    rotor_x_out_ =
-        output("hover.rotor_x_m", "m", "x of each rotor (layout order)", false, rotor_count_);
-    rotor_y_out_ =
-        output("hover.rotor_y_m", "m", "y of each rotor (layout order)", false, rotor_count_);
+    // The rotor layout: this discipline owns every rotor's position, in hover (rotors up) and in
+    // cruise (rotors forward); the mass items, the gear and the engine-out case read it.
+    const auto layout = [&](const std::string& quantity, const std::string& what) {
+      return output("hover.rotor_" + quantity, "m", what + " of each rotor (layout order)", false,
+                    rotor_count_);
+    };
+    station_outputs_.all = {layout("x_m", "hover x"), layout("y_m", "y"), layout("z_m", "hover z"),
+                            layout("cruise_x_m", "cruise x"), layout("cruise_z_m", "cruise z")};
+    for (std::size_t i = 0; i < rotor_count_; ++i) {
+      const std::string base = "hover.rotor." + rotor_label(i) + ".";
+      const std::string of = " of rotor " + rotor_label(i);
+      station_outputs_.each.push_back({output(base + "x_m", "m", "hover x" + of),
+                                       output(base + "y_m", "m", "y" + of),
+                                       output(base + "z_m", "m", "hover z" + of),
+                                       output(base + "cruise_x_m", "m", "cruise x" + of),
+                                       output(base + "cruise_z_m", "m", "cruise z" + of)});
+    }
+  }
+
+  // tandem_wing: front_port_1 ... front_port_n (1 innermost), front_starboard_1 ..., then rear;
+  // explicit: the rotor's "name", or rotor_<i>.
+  std::string rotor_label(std::size_t i) const {
+    if (layout_ == Layout::explicit_list) return labels_[i];
+    const std::size_t front_count = 2 * front_per_half_wing_;
+    const bool front = i < front_count;
+    const std::size_t n = front ? front_per_half_wing_ : rear_per_half_wing_;
+    const std::size_t j = front ? i : i - front_count;
+    const bool port = j < n;
+    const std::size_t from_inboard = port ? n - j : j - n + 1;
+    return std::string(front ? "front_" : "rear_") + (port ? "port_" : "starboard_") +
+           std::to_string(from_inboard);
+  }
+
+  // Hover and cruise positions of every rotor: the tilt-wing stations of the tandem layout, or
+  // the explicit list.
+  void place_stations(const Inputs& in, std::span<const RotorPlacement> placed,
+                      std::span<RotorStation> stations) const {
+    if (layout_ == Layout::explicit_list) {
+      for (std::size_t i = 0; i < rotor_count_; ++i) {
+        const double z = rotor_z_[i] ? in[*rotor_z_[i]] : 0.0;
+        stations[i] = {.hover_x_m = placed[i].x_m,
+                       .y_m = placed[i].y_m,
+                       .hover_z_m = z,
+                       .cruise_x_m = rotor_cruise_x_[i] ? in[*rotor_cruise_x_[i]] : placed[i].x_m,
+                       .cruise_z_m = rotor_cruise_z_[i] ? in[*rotor_cruise_z_[i]] : z};
+      }
+      return;
+    }
+    const std::size_t front_count = 2 * front_per_half_wing_;
+    for (std::size_t i = 0; i < rotor_count_; ++i) {
+      const bool front = i < front_count;
+      const double dihedral_rad = in[front ? front_dihedral_ : rear_dihedral_] * kRadPerDeg;
+      // The pivot of the wing's aerodynamic centre, at the rotor's station on the dihedral line.
+      const double pivot_z_m =
+          in[front ? front_z_ : rear_z_] + std::abs(placed[i].y_m) * std::tan(dihedral_rad);
+      const TiltedRotorStation t = tilted_rotor_station(
+          placed[i].x_m, pivot_z_m, in[forward_offset_], in[up_offset_], in[tilt_] * kRadPerDeg);
+      stations[i] = {.hover_x_m = t.hover_x_m,
+                     .y_m = placed[i].y_m,
+                     .hover_z_m = t.hover_z_m,
+                     .cruise_x_m = t.cruise_x_m,
+                     .cruise_z_m = t.cruise_z_m};
+    }
+  }
+
+  void write_layout(std::span<const RotorStation> stations, Outputs& out) const {
+    for (std::size_t i = 0; i < rotor_count_; ++i) {
+      const RotorStation& r = stations[i];
+      const std::array<double, 5> values = {r.hover_x_m, r.y_m, r.hover_z_m, r.cruise_x_m,
+                                            r.cruise_z_m};
+      for (std::size_t q = 0; q < values.size(); ++q) {
+        out.vector(station_outputs_.all[q])[i] = values[q];
+        out[station_outputs_.each[i][q]] = values[q];
+      }
+    }
   }
 
   // The rotor positions and spins of this evaluation (no thrust yet).
@@ -272,6 +404,12 @@ class HoverComponent final : public Component {
     std::array<RotorPlacement, kMaxRotors> storage;
     const std::span<RotorPlacement> placed(storage.data(), rotor_count_);
     place_rotors(in, placed);
+    std::array<RotorStation, kMaxRotors> station_storage;
+    const std::span<RotorStation> stations(station_storage.data(), rotor_count_);
+    place_stations(in, placed, stations);
+    // The ACAI sees the rotors where they are in hover.
+    for (std::size_t i = 0; i < rotor_count_; ++i) placed[i].x_m = stations[i].hover_x_m;
+    write_layout(stations, out);
     const double weight_n = in[mtom_] * in[gravity_];
     if (in[min_tw_] > in[max_tw_]) {
       fail("min_thrust_to_weight " + format_number(in[min_tw_]) +
@@ -351,12 +489,6 @@ class HoverComponent final : public Component {
                                                 in[reference_thrust_], in[mass_exponent_]);
     out[front_rotor_mass_] = group_kg;
     out[rear_rotor_mass_] = group_kg;
-    auto xs = out.vector(rotor_x_out_);
-    auto ys = out.vector(rotor_y_out_);
-    for (std::size_t i = 0; i < n; ++i) {
-      xs[i] = placed[i].x_m;
-      ys[i] = placed[i].y_m;
-    }
   }
 
   // Calls visit(mask) for every single failure, then (when enabled) every pair.
@@ -377,15 +509,20 @@ class HoverComponent final : public Component {
   std::size_t front_per_half_wing_ = 0, rear_per_half_wing_ = 0;
   SpinDirection spin_ = SpinDirection::inboard;
   InputId front_x_, rear_x_, front_span_, rear_span_, inner_y_, tip_inset_;
+  InputId front_z_, rear_z_, front_dihedral_, rear_dihedral_, forward_offset_, up_offset_, tilt_;
   // explicit layout
   std::vector<int> spins_;
+  std::vector<std::string> labels_;
   std::vector<InputId> rotor_x_, rotor_y_;
+  std::vector<std::optional<InputId>> rotor_z_, rotor_cruise_x_, rotor_cruise_z_;
+
+  StationOutputs station_outputs_;
 
   InputId mtom_, cg_fwd_, cg_aft_, gravity_, ixx_, iyy_, izz_, torque_coefficient_, threshold_;
   InputId min_tw_, max_tw_, reference_mass_, reference_thrust_, mass_exponent_;
   OutputId tw_, required_tw_, max_thrust_, acai_nominal_, worst_single_, worst_rotor_, worst_cg_;
   OutputId single_by_rotor_, worst_pair_, worst_pair_rotors_, rank_, controllable_,
-      front_rotor_mass_, rear_rotor_mass_, rotor_x_out_, rotor_y_out_;
+      front_rotor_mass_, rear_rotor_mass_;
 };
 
 }  // namespace

@@ -40,6 +40,20 @@ struct RotorPlacement {
 void place_wing_rotors(double x_m, double inner_y_m, double outer_y_m, SpinDirection spin,
                        std::span<RotorPlacement> out);
 
+// Where a rotor hub sits in cruise and in hover when it is fixed to a wing that tilts about a
+// spanwise pivot (the tilt-wing layout). In cruise the hub lies forward_offset_m ahead of the
+// pivot along the chord line and up_offset_m above it; for hover the wing with its rotors turns
+// nose-up by tilt_rad (pi/2: rotors vertical) about the pivot. x positive aft, z positive up.
+struct TiltedRotorStation {
+  double cruise_x_m;
+  double cruise_z_m;
+  double hover_x_m;
+  double hover_z_m;
+};
+[[nodiscard]] TiltedRotorStation tilted_rotor_station(double pivot_x_m, double pivot_z_m,
+                                                      double forward_offset_m, double up_offset_m,
+                                                      double tilt_rad);
+
 // y of a wing's outermost rotor: the half span less the tip inset (paper IV: 4.1 m on the
 // Wigeon's 8.2093 m span).
 [[nodiscard]] double outer_rotor_y_m(double span_m, double tip_inset_m);

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -402,11 +403,20 @@ namespace {
 nlohmann::json wigeon_section() {
   nlohmann::json section = example_section();
   section["min_thrust_to_weight"] = 12.0 * kWigeonThrustN / (kWigeonMassKg * kG);
-  section["coupled"] = {{"mass.mtom_kg", kWigeonMassKg}, {"cg.x_fwd_m", 2.541},
-                        {"cg.x_aft_m", 2.609},           {"wing.front_x_ac_m", 0.5},
-                        {"wing.rear_x_ac_m", 6.1},       {"wing.front_span_m", 8.209297},
-                        {"wing.rear_span_m", 8.209297},  {"mass.ixx_kg_m2", 8223.42},
-                        {"mass.iyy_kg_m2", 17849.35},    {"mass.izz_kg_m2", 32689.13}};
+  section["coupled"] = {{"mass.mtom_kg", kWigeonMassKg},
+                        {"cg.x_fwd_m", 2.541},
+                        {"cg.x_aft_m", 2.609},
+                        {"wing.front_x_ac_m", 0.5},
+                        {"wing.rear_x_ac_m", 6.1},
+                        {"wing.front_span_m", 8.209297},
+                        {"wing.rear_span_m", 8.209297},
+                        {"mass.ixx_kg_m2", 8223.42},
+                        {"mass.iyy_kg_m2", 17849.35},
+                        {"mass.izz_kg_m2", 32689.13},
+                        {"wing.front_z_m", 0.3},
+                        {"wing.rear_z_m", 1.705},
+                        {"wing.front_dihedral_deg", -0.5},
+                        {"wing.rear_dihedral_deg", -4.0}};
   return section;
 }
 
@@ -518,6 +528,10 @@ TEST_CASE("Hover component follows the wing spans and the explicit layout", "[ho
     list["coupled"].erase("wing.rear_x_ac_m");
     list["coupled"].erase("wing.front_span_m");
     list["coupled"].erase("wing.rear_span_m");
+    for (const char* key :
+         {"wing.front_z_m", "wing.rear_z_m", "wing.front_dihedral_deg", "wing.rear_dihedral_deg"}) {
+      list["coupled"].erase(key);
+    }
     list["layout"] = "explicit";
     list["rotors"] = nlohmann::json::array();
     for (const auto& r : wigeon_rotors()) {
@@ -696,4 +710,47 @@ TEST_CASE("tandem eval hover_controllability rejects bad input with exit 2", "[h
     input.erase("cg_x_m");
     expect(input, "/cg_x_m");
   }
+}
+
+TEST_CASE("A tilting rotor station: cruise ahead of the pivot, hover above it", "[hover]") {
+  // Hand check: pivot (2, 1), hub 0.5 m ahead and 0.1 m above the chord line in cruise.
+  const TiltedRotorStation up = tilted_rotor_station(2.0, 1.0, 0.5, 0.1, std::numbers::pi / 2.0);
+  CHECK(up.cruise_x_m == 1.5);
+  CHECK(up.cruise_z_m == 1.1);
+  CHECK(up.hover_x_m == Approx(2.1).epsilon(1e-15));  // the hub's up offset now points aft
+  CHECK(up.hover_z_m == Approx(1.5).epsilon(1e-15));
+  // No tilt: the same place in both; 30 deg: rotated by 30 deg about the pivot.
+  const TiltedRotorStation fixed = tilted_rotor_station(2.0, 1.0, 0.5, 0.1, 0.0);
+  CHECK(fixed.hover_x_m == fixed.cruise_x_m);
+  CHECK(fixed.hover_z_m == fixed.cruise_z_m);
+  const double t = std::numbers::pi / 6.0;
+  const TiltedRotorStation part = tilted_rotor_station(2.0, 1.0, 0.5, 0.1, t);
+  CHECK(part.hover_x_m == Approx(2.0 - 0.5 * std::cos(t) + 0.1 * std::sin(t)).epsilon(1e-15));
+  CHECK(std::hypot(part.hover_x_m - 2.0, part.hover_z_m - 1.0) ==
+        Approx(std::hypot(0.5, 0.1)).epsilon(1e-15));
+}
+
+TEST_CASE("The hover layout owns every rotor's position in hover and in cruise",
+          "[hover][component]") {
+  // The Wigeon's tilt wing (configs/wigeon.json): hubs 0.516287 m ahead of the aerodynamic centre
+  // in cruise (the design code's x_ac - MAC/4 - 0.2 m), turned 90 deg up for hover.
+  nlohmann::json section = wigeon_section();
+  section["rotor_forward_offset_m"] = 0.516287;
+  const Evaluated e = evaluate_section(section);
+  // Outermost front starboard rotor: y = 4.1 m on a -0.5 deg dihedral line from z = 0.3 m.
+  const double pivot_z = 0.3 + 4.1 * std::tan(-0.5 * std::numbers::pi / 180.0);
+  CHECK(e["hover.rotor.front_starboard_3.y_m"] == Approx(4.1).epsilon(1e-12));
+  CHECK(e["hover.rotor.front_starboard_3.x_m"] == Approx(0.5).epsilon(1e-15));
+  CHECK(e["hover.rotor.front_starboard_3.z_m"] == Approx(pivot_z + 0.516287).epsilon(1e-12));
+  CHECK(e["hover.rotor.front_starboard_3.cruise_x_m"] == Approx(0.5 - 0.516287).epsilon(1e-12));
+  CHECK(e["hover.rotor.front_starboard_3.cruise_z_m"] == Approx(pivot_z).epsilon(1e-12));
+  CHECK(e["hover.rotor.rear_port_1.y_m"] == Approx(-1.0).epsilon(1e-12));
+  CHECK(e["hover.rotor.rear_port_1.cruise_x_m"] == Approx(6.1 - 0.516287).epsilon(1e-12));
+  // The ACAI sees the hover positions, which are the paper's (x_ac): unchanged by the offset.
+  CHECK(e["hover.acai_nominal"] == Approx(699.6643749689274).epsilon(1e-10));
+  // The vectors hold the same numbers in layout order (index 5: front starboard outermost).
+  const auto cruise_x =
+      e.values.begin() +
+      static_cast<long>(e.problem.model->variable("hover.rotor_cruise_x_m").start);
+  CHECK(cruise_x[5] == e["hover.rotor.front_starboard_3.cruise_x_m"]);
 }
