@@ -1,5 +1,6 @@
 #include "disciplines/gear/gear_component.hpp"
 
+#include <cmath>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -85,8 +86,11 @@ class LandingGearComponent final : public Component {
                   "(paper VI, Fig 28)",
                   "landing_gear") {
     check_given_relations(section);
-    const std::size_t front_rotors = section.array("front_rotors", 1).size();
-    const std::size_t rear_rotors = section.array("rear_rotors", 1).size();
+    // The rotor discs come from the layout (hover_controllability owns it); given lists of
+    // stations are for one-discipline evals that reproduce the paper's case.
+    given_rotors_ = section.has("front_rotors") || section.has("rear_rotors");
+    const std::size_t front_rotors = given_rotors_ ? section.array("front_rotors", 1).size() : 0;
+    const std::size_t rear_rotors = given_rotors_ ? section.array("rear_rotors", 1).size() : 0;
     declare_wheels();
     declare_criteria();
     declare_bodies(front_rotors, rear_rotors);
@@ -181,12 +185,25 @@ class LandingGearComponent final : public Component {
              .unit = "m",
              .description = "spanwise station of a " + wing + " wing rotor (mirrored to port)",
              .bounds = non_negative(),
-             .config_key = wing + "_rotors/" + std::to_string(i) + "/y_m"}));
+             .config_key = wing + "_rotors/" + std::to_string(i) + "/y_m",
+             .owner = "hover.rotor_y_m"}));
       }
       return ids;
     };
     front_rotor_y_ = rotors("front", front_rotors);
     rear_rotor_y_ = rotors("rear", rear_rotors);
+    if (given_rotors_) return;
+    const auto layout = [&](const std::string& quantity, const std::string& what) {
+      return add_input({.name = "hover.rotor_" + quantity,
+                        .unit = "m",
+                        .description = what + " of each rotor (the layout, in cruise: wings "
+                                              "horizontal)",
+                        .size = kSizeOfProducer,
+                        .bounds = any_value()});
+    };
+    layout_x_ = layout("cruise_x_m", "cruise x");
+    layout_y_ = layout("y_m", "y");
+    layout_z_ = layout("cruise_z_m", "cruise z");
   }
 
   void declare_mass() {
@@ -360,6 +377,15 @@ class LandingGearComponent final : public Component {
       rotors.push_back(rotor_disc(in[rear_x_], in[y], in[rear_z_], in[rear_dihedral_] * kRadPerDeg,
                                   disc_radius_m, rotor_angle_rad));
     }
+    if (!given_rotors_) {
+      // The layout's hubs, mirrored to starboard (the criterion is symmetric); z already on the
+      // dihedral line.
+      const auto xs = in.vector(layout_x_), ys = in.vector(layout_y_), zs = in.vector(layout_z_);
+      for (std::size_t i = 0; i < ys.size(); ++i) {
+        rotors.push_back(
+            rotor_disc(xs[i], std::abs(ys[i]), zs[i], 0.0, disc_radius_m, rotor_angle_rad));
+      }
+    }
 
     const GearRequirements requirements{.wheels = wheels,
                                         .x_cg_fwd_m = in[x_fwd_],
@@ -416,7 +442,9 @@ class LandingGearComponent final : public Component {
   InputId max_turnover_, min_nose_load_, min_main_load_, wing_angle_, wing_extra_, rotor_angle_,
       rotor_ground_, tail_z_, min_tip_back_;
   InputId pivot_y_, chord_behind_, rotor_radius_;
+  bool given_rotors_ = false;
   std::vector<InputId> front_rotor_y_, rear_rotor_y_;
+  InputId layout_x_, layout_y_, layout_z_;
   InputId mtom_fraction_, nose_mass_fraction_;
   InputId x_fwd_, x_aft_, z_cg_, mtom_, root_chord_, front_z_, rear_z_, front_dihedral_,
       rear_dihedral_, front_x_, rear_x_;

@@ -81,6 +81,14 @@ double engine_out_yaw_moment_n_m(std::span<const double> engine_y_m, double thru
   return wings * thrust_per_engine_n * sum_y_m;
 }
 
+double one_side_out_yaw_moment_n_m(std::span<const double> rotor_y_m, double thrust_per_engine_n) {
+  double sum_y_m = 0.0;
+  for (const double y : rotor_y_m) {
+    if (y > 0.0) sum_y_m += y;
+  }
+  return thrust_per_engine_n * sum_y_m;
+}
+
 double asymmetric_yaw_moment_n_m(double engine_yaw_moment_n_m, double drag_moment_factor) {
   return engine_yaw_moment_n_m * (1.0 + drag_moment_factor);
 }

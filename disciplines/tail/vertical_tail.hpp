@@ -97,6 +97,12 @@ struct TailFlow {
 [[nodiscard]] double engine_out_yaw_moment_n_m(std::span<const double> engine_y_m,
                                                double thrust_per_engine_n, double wings);
 
+// Eq 23 on a rotor layout: N_E = T sum_{y_i > 0} y_i, every starboard rotor of every wing out and
+// the port ones at thrust T (the same moment, mirrored, for the port side out). Rotors on the
+// plane of symmetry give no arm.
+[[nodiscard]] double one_side_out_yaw_moment_n_m(std::span<const double> rotor_y_m,
+                                                 double thrust_per_engine_n);
+
 // Eq 22 (missing in the text, erratum 3) with Eq 24: N_a = N_E + N_D, N_D = k_D N_E (k_D = 0.25
 // for variable-pitch propellers).
 [[nodiscard]] double asymmetric_yaw_moment_n_m(double engine_yaw_moment_n_m,

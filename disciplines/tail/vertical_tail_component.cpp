@@ -6,6 +6,7 @@
 #include "disciplines/tail/components.hpp"
 #include "disciplines/tail/effectiveness.hpp"
 #include "disciplines/tail/vertical_tail.hpp"
+#include "disciplines/weights/tail_mass.hpp"
 
 namespace tandem::tail {
 
@@ -22,8 +23,15 @@ class VerticalTailComponent final : public Component {
     arm_chord_ = section.choice("arm_chord", {"mac", "mean_chord"}, "mac") == "mac"
                      ? ArmChord::mac
                      : ArmChord::mean_chord;
-    engine_wings_ = static_cast<double>(section.integer("failed_engine_wings", 1, 2, 2));
-    engine_count_ = section.array("failed_engine_y_m", 1).size();
+    // The engine-out case reads the rotor layout (hover_controllability owns it); a given list of
+    // arms is for one-discipline evals that reproduce a published case (Fig 9).
+    given_engines_ = section.has("failed_engine_y_m");
+    if (given_engines_) {
+      engine_wings_ = static_cast<double>(section.integer("failed_engine_wings", 1, 2, 2));
+      engine_count_ = section.array("failed_engine_y_m", 1).size();
+    }
+    areal_mass_ =
+        section.choice("mass_law", {"roskam_cessna", "areal"}, "roskam_cessna") == "areal";
     declare_shape(section);
     declare_requirements();
     declare_coupled();
@@ -64,9 +72,19 @@ class VerticalTailComponent final : public Component {
                             positive(), 2.0 * std::numbers::pi);
     efficiency_ = config("lift_slope_efficiency", "-", "aerofoil efficiency eta of Eq 10",
                          {.lower = 0.0, .upper = 1.0, .lower_open = true}, 0.95);
-    mass_per_area_ = config("mass_per_area_kg_m2", "kg/m2",
-                            "tail mass per m2 of tail area (Raymer Table 15.2: 5.5 lb/ft2)",
-                            non_negative(), 26.85);
+    if (areal_mass_) {
+      mass_per_area_ =
+          config("mass_per_area_kg_m2", "kg/m2", "tail mass per m2 of tail area (mass_law areal)",
+                 non_negative(), std::nullopt);
+    } else {
+      root_thickness_ = config("root_thickness_to_chord", "-",
+                               "thickness-to-chord ratio at the tail root (Roskam mass law)",
+                               open(0.0, 1.0), 0.12);
+      mtom_ = add_input({.name = "mass.mtom_kg",
+                         .unit = "kg",
+                         .description = "take-off mass of the current iterate (Roskam mass law)",
+                         .bounds = positive()});
+    }
   }
 
   void declare_requirements() {
@@ -81,9 +99,23 @@ class VerticalTailComponent final : public Component {
         config("rudder_chord_ratio", "-", "c_r / c_v (Table 2)", open_unit_interval(), 0.24);
     rudder_deflection_ = config("max_rudder_deflection_deg", "deg",
                                 "maximum rudder deflection (Table 2)", open(0.0, 90.0), 25.0);
-    engine_y_ = config("failed_engine_y_m", "m",
-                       "lateral arms y_i of the engines of one side (Eq 23), one wing", positive(),
-                       std::nullopt, engine_count_);
+    if (given_engines_) {
+      engine_y_ = add_input({.name = "tail.failed_engine_y_m",
+                             .unit = "m",
+                             .description = "lateral arms y_i of the engines of one side (Eq 23), "
+                                            "one wing",
+                             .size = engine_count_,
+                             .bounds = positive(),
+                             .config_key = "failed_engine_y_m",
+                             .owner = "hover.rotor_y_m"});
+    } else {
+      engine_y_ = add_input({.name = "hover.rotor_y_m",
+                             .unit = "m",
+                             .description = "y of each rotor; those of the starboard side fail "
+                                            "(Eq 23)",
+                             .size = kSizeOfProducer,
+                             .bounds = any_value()});
+    }
     engine_thrust_ =
         config("failed_engine_thrust_n", "N", "thrust T of each engine of the working side (Eq 23)",
                positive(), std::nullopt);
@@ -154,7 +186,7 @@ class VerticalTailComponent final : public Component {
     rudder_chord_ = out("rudder_chord_m", "m", "rudder mean chord (c_r/c_v) MAC_v");
     rudder_tau_ = out("rudder_effectiveness", "-", "rudder effectiveness tau_r (Eq 27)");
     cn_delta_r_ = out("cn_delta_r_per_rad", "1/rad", "C_n_delta_r of the sized tail (Eq 26)");
-    mass_ = out("mass_kg", "kg", "vertical tail mass (area times mass per area)");
+    mass_ = out("mass_kg", "kg", "vertical tail mass (Roskam's law, or area times areal mass)");
     cn_beta_ = out("cn_beta_per_rad", "1/rad", "C_n_beta with the sized tail (Eq 17-20)", true);
     cn_wings_ = out("cn_beta_wings_per_rad", "1/rad", "C_n_beta of both wings (Eq 17)");
     cn_fuselage_ = out("cn_beta_fuselage_per_rad", "1/rad", "C_n_beta of the fuselage (Eq 18)");
@@ -209,9 +241,11 @@ class VerticalTailComponent final : public Component {
                               .max_deflection_rad = in[rudder_deflection_] * kRadPerDeg};
     const double vmc_m_s = in[vmc_];
     const double tau_r = rudder_effectiveness(rudder.chord_ratio);
-    const double oei_moment = asymmetric_yaw_moment_n_m(
-        engine_out_yaw_moment_n_m(in.vector(engine_y_), in[engine_thrust_], engine_wings_),
-        in[drag_factor_]);
+    const double engine_moment_n_m =
+        given_engines_
+            ? engine_out_yaw_moment_n_m(in.vector(engine_y_), in[engine_thrust_], engine_wings_)
+            : one_side_out_yaw_moment_n_m(in.vector(engine_y_), in[engine_thrust_]);
+    const double oei_moment = asymmetric_yaw_moment_n_m(engine_moment_n_m, in[drag_factor_]);
     const double moment_per_volume = rudder_yaw_moment_per_volume(
         0.5 * in[density_] * vmc_m_s * vmc_m_s, lift_slope, tau_r, rudder);
     const double control_volume = oei_moment / moment_per_volume;
@@ -260,7 +294,14 @@ class VerticalTailComponent final : public Component {
     out[rudder_tau_] = tau_r;
     out[cn_delta_r_] = rudder_control_derivative_per_rad(lift_slope, sized.volume_m3, tau_r,
                                                          rudder.span_ratio, reference);
-    out[mass_] = in[mass_per_area_] * sized.area_m2;
+    out[mass_] = areal_mass_
+                     ? in[mass_per_area_] * sized.area_m2
+                     : weights::roskam_cessna_vertical_tail_mass_kg(
+                           {.take_off_mass_kg = in[mtom_],
+                            .area_m2 = sized.area_m2,
+                            .aspect_ratio = shape.aspect_ratio,
+                            .root_thickness_m = in[root_thickness_] * tail.root_chord_m,
+                            .sweep_quarter_chord_rad = vertical_tail_sweep_rad(shape, 0.25)});
     out[cn_wings_] = cn_wings;
     out[cn_fuselage_] = cn_fuselage;
     out[cn_tail_] = cn_per_volume * sized.volume_m3;
@@ -273,12 +314,15 @@ class VerticalTailComponent final : public Component {
   }
 
   bool class_one_arm_ = false;
+  bool given_engines_ = false;
+  bool areal_mass_ = false;
   ArmChord arm_chord_ = ArmChord::mac;
   double engine_wings_ = 2.0;
   std::size_t engine_count_ = 0;
   InputId volume_coefficient_, aspect_ratio_, taper_, sweep_te_, airfoil_slope_, efficiency_;
   std::optional<InputId> sweep_conversion_taper_;
-  InputId mass_per_area_, sidewash_, velocity_ratio_, target_, rudder_span_ratio_;
+  InputId mass_per_area_, root_thickness_, mtom_, sidewash_, velocity_ratio_, target_,
+      rudder_span_ratio_;
   InputId rudder_chord_ratio_, rudder_deflection_, engine_y_, engine_thrust_;
   InputId drag_factor_, front_area_, rear_area_, front_span_, rear_span_, front_cl_, rear_cl_;
   InputId fuselage_length_, fuselage_width_, fuselage_height_, mach_, density_, vmc_, x_cg_;

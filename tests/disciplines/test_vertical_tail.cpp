@@ -210,7 +210,12 @@ TEST_CASE("Wigeon tail, printed equations with the arm solved (reference section
   CHECK(e["tail.rudder_span_m"] == e["tail.span_m"]);
   CHECK(e["tail.rudder_chord_m"] == Approx(0.24 * e["tail.mac_m"]).epsilon(1e-15));
   CHECK(e["tail.z_mac_m"] == Approx(1.705 + e["tail.span_m"] / 3.0 * 1.8 / 1.4).epsilon(1e-14));
-  CHECK(e["tail.mass_kg"] == Approx(26.85 * e["tail.vertical_area_m2"]).epsilon(1e-15));
+  // Roskam's tail law at the design code's 3024.80 kg: reference 5.2 gives 13.97 kg for S_v 1.61397
+  // m2, root chord 1.53386 m and the tail's own taper; m ~ S_v^1.249 t_r^-0.747 carries it to
+  // this tail (the reference prints 4 digits).
+  CHECK(e["tail.mass_kg"] == Approx(13.97 * std::pow(e["tail.vertical_area_m2"] / 1.61397, 1.249) *
+                                    std::pow(e["tail.root_chord_m"] / 1.53386, -0.747))
+                                 .epsilon(1e-3));
   // Control sizes the tail: the rudder holds N_a exactly, and C_n_beta exceeds its target.
   CHECK(e["tail.oei_yaw_moment_n_m"] == Approx(1.25 * 2.0 * 153.634 * 8.3963655).epsilon(1e-12));
   CHECK(e["tail.rudder_yaw_moment_n_m"] == Approx(e["tail.oei_yaw_moment_n_m"]).epsilon(1e-12));
@@ -303,14 +308,44 @@ TEST_CASE("Bad vertical tail input names the key", "[tail][vertical_tail][input]
   CHECK_THAT(input_error_path(example({{"coupled", {{"flight.min_control_speed_m_s", -48.0}}}})),
              Contains("/coupled/flight.min_control_speed_m_s") && Contains("(0, inf)"));
   CHECK_THAT(input_error_path(example({{"taper", 1.5}})), Contains("/taper"));
+  // Without given arms the engine-out case reads the rotor layout, which an eval does not have.
   CHECK_THAT(input_error_path(example({{"failed_engine_y_m", nullptr}})),
-             Contains("failed_engine_y_m"));
+             Contains("hover.rotor_y_m") && Contains("no discipline of the model produces it"));
   CHECK_THAT(input_error_path(example({{"failed_engine_y_m", {1.0, -2.0, 3.0}}})),
              Contains("/failed_engine_y_m/1"));
   CHECK_THAT(input_error_path(example({{"arm", "iterated"}})),
              Contains("/arm") && Contains("class_one"));
   CHECK_THAT(input_error_path(example({{"coupled", {{"flight.mach", nullptr}}}})),
              Contains("/coupled/flight.mach"));
+}
+
+TEST_CASE("Eq 23 on a rotor layout: every starboard rotor out", "[tail][vertical_tail]") {
+  // Hand check: rotors at y = -4, -1, 0, 1, 2.5, 4 m: the starboard arms add to 7.5 m.
+  const std::vector<double> y_m = {-4.0, -1.0, 0.0, 1.0, 2.5, 4.0};
+  CHECK(one_side_out_yaw_moment_n_m(y_m, 150.0) == Approx(150.0 * 7.5).epsilon(1e-15));
+  // The Wigeon layout (|y| = 1.0, 2.55, 4.1 m on both wings) at 153.634 N per engine.
+  const std::vector<double> wigeon = {-4.1, -2.55, -1.0, 1.0, 2.55, 4.1,
+                                      -4.1, -2.55, -1.0, 1.0, 2.55, 4.1};
+  CHECK(one_side_out_yaw_moment_n_m(wigeon, 153.634) ==
+        Approx(engine_out_yaw_moment_n_m(std::vector<double>{1.0, 2.55, 4.1}, 153.634, 2.0))
+            .epsilon(1e-15));
+}
+
+TEST_CASE("A config that restates the rotor arms beside the layout is refused",
+          "[tail][vertical_tail]") {
+  // In a full model the layout of hover_controllability owns the arms: a failed_engine_y_m key
+  // next to it is refused, naming the owner.
+  const auto refused =
+      testing::run_tandem("converge " + testing::write_temp([] {
+                            auto config = nlohmann::json::parse(
+                                testing::read_file(testing::source_path("configs/wigeon.json")));
+                            config["vertical_tail"]["failed_engine_y_m"] = {4.1, 2.55, 1.0};
+                            return config.dump();
+                          }()));
+  CHECK(refused.exit_code == 2);
+  CHECK_THAT(refused.err + refused.out, Catch::Contains("/vertical_tail/failed_engine_y_m") &&
+                                            Catch::Contains("hover.rotor_y_m") &&
+                                            Catch::Contains("hover_controllability"));
 }
 
 TEST_CASE("An aft CG behind the fuselage end cannot be evaluated", "[tail][vertical_tail]") {
