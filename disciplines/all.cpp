@@ -3,8 +3,10 @@
 #include "disciplines/control/control_component.hpp"
 #include "disciplines/derivatives/derivatives_component.hpp"
 #include "disciplines/dynamics/dynamics_component.hpp"
+#include "disciplines/fuselage/fuselage_component.hpp"
 #include "disciplines/gear/gear_component.hpp"
 #include "disciplines/hover/hover_component.hpp"
+#include "disciplines/mass/cg_excursion_component.hpp"
 #include "disciplines/mass/mass_component.hpp"
 #include "disciplines/tail/components.hpp"
 #include "disciplines/wing/flight_condition_component.hpp"
@@ -18,6 +20,11 @@ Registry make_registry() {
                 .description = "ISA cruise air, Mach, dynamic pressure, V_MC (paper Table 1-2)",
                 .make = wing::make_flight_condition_component,
                 .example = wing::flight_condition_example()});
+  registry.add({.name = "fuselage",
+                .description = "fuselage geometry (the one owner of its dimensions) and class-II "
+                               "mass (reference section 5.2)",
+                .make = fuselage::make_fuselage_component,
+                .example = fuselage::example_section()});
   registry.add({.name = "wing_placement",
                 .description = "wing placement and sizing: neutral point, static margin, "
                                "pitch-control CG limit (paper III.A-B, Eq 1-10)",
@@ -29,9 +36,16 @@ Registry make_registry() {
                 .evaluate = hover::evaluate_hover,
                 .example = hover::example_section()});
   registry.add({.name = "mass",
-                .description = "mass, CG and loading diagram (paper II, Fig 2)",
+                .description = "mass build-up: OEM, MTOM, inertia, the items with their hover "
+                               "and cruise positions (paper II)",
                 .make = mass::make_mass_component,
                 .example = mass::example_section()});
+  // After the mass build-up, whose item list and positions it reads (paper section VII).
+  registry.add({.name = "cg_excursion",
+                .description = "CG excursion: loading diagram of each boarding order, CG "
+                               "envelope, CG at OEM and MTOM (paper II, Fig 2)",
+                .make = mass::make_cg_excursion_component,
+                .example = mass::cg_excursion_example()});
   registry.add({.name = "landing_gear",
                 .description = "landing-gear placement: height and track width from turn-over, "
                                "clearance and tip-back (paper VI, Eq 83-84)",

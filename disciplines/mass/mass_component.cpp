@@ -1,217 +1,176 @@
 #include "disciplines/mass/mass_component.hpp"
 
 #include <algorithm>
-#include <map>
+#include <array>
 #include <optional>
-#include <set>
+#include <span>
 
 #include "core/errors.hpp"
+#include "disciplines/mass/mass_items.hpp"
 #include "disciplines/mass/mass_properties.hpp"
 
 namespace tandem::mass {
 
 namespace {
 
-enum class Category { empty, battery, luggage, pilot, passenger };
+// The keys the combined mass-and-CG component used to read; they now belong to "cg_excursion".
+const std::vector<std::string> kMovedKeys = {"loading_order", "boarding_orders", "cg_margin_m"};
 
-const std::vector<std::string> kCategories = {"empty", "battery", "luggage", "pilot", "passenger"};
-const std::vector<std::string> kLoadingSteps = {"luggage", "pilot", "passengers"};
-const std::vector<std::string> kBoardingOrders = {"front_to_back", "back_to_front"};
+enum class Shape { point, plate, box, shell, solid_cylinder };
+const std::vector<std::string> kShapes = {"point", "plate", "box", "shell", "solid_cylinder"};
+const std::vector<std::string> kAxes = {"x", "y", "z"};
 
-Category category_of(const std::string& name) {
-  return static_cast<Category>(std::find(kCategories.begin(), kCategories.end(), name) -
-                               kCategories.begin());
-}
-
-bool is_identifier(const std::string& name) {
-  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
-  });
+// The dimensions each shape reads from its "shape" object, in the order its function takes them.
+const std::vector<std::string>& shape_dimensions(Shape shape) {
+  static const std::vector<std::vector<std::string>> dimensions = {
+      {},
+      {"span_m", "chord_m", "thickness_m"},
+      {"length_x_m", "length_y_m", "length_z_m"},
+      {"length_m", "width_m", "height_m", "wall_thickness_m"},
+      {"length_m", "radius_m"}};
+  return dimensions[static_cast<std::size_t>(shape)];
 }
 
 struct Item {
-  std::string name;
-  Category category = Category::empty;
-  long row = 0;
+  ItemKind kind;
   // Either a mass input, or a fixed fraction of MTOM (Raymer-style), one of the two.
   std::optional<InputId> mass;
   std::optional<InputId> mtom_fraction;
   // With mass_from: the part of that mass another item already carries (the change is added).
   std::optional<InputId> baseline;
-  InputId x, y, z;
+  // x, y, z in hover, and in cruise (the same inputs where no cruise position is given).
+  std::array<InputId, 3> hover{}, cruise{};
   std::optional<InputId> ixx, iyy, izz, ixz;
+  Shape shape = Shape::point;
+  Axis axis = Axis::x;
+  std::vector<InputId> dimensions;
 };
 
 class MassComponent final : public Component {
  public:
   explicit MassComponent(const ConfigNode& section)
-      : Component("mass", "mass, CG and loading: OEM, MTOM, CG envelope, inertia (paper II, Fig 2)",
+      : Component("mass",
+                  "mass build-up: OEM, MTOM, inertia and the item list with its hover and cruise "
+                  "positions (paper II)",
                   "mass") {
-    read_items(section);
-    read_loading(section);
-    margin_ = add_input({.name = "cg.margin_m",
-                         .unit = "m",
-                         .description = "widening of the CG envelope fore and aft",
-                         .bounds = non_negative(),
-                         .config_key = "cg_margin_m",
-                         .default_value = 0.0});
+    for (const auto& key : kMovedKeys) {
+      if (section.has(key)) {
+        throw InputError(section.pointer_of(key),
+                         key +
+                             " belongs to the \"cg_excursion\" section now (the CG excursion is "
+                             "its own discipline); move it there");
+      }
+    }
+    const auto nodes = section.array("items", 1);
+    const auto kinds = read_item_kinds(nodes);
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      items_.push_back(read_item(nodes[i], kinds[i], "items/" + std::to_string(i) + "/"));
+    }
     declare_outputs();
   }
 
  private:
-  void read_items(const ConfigNode& section) {
-    const auto items = section.array("items", 1);
-    std::set<std::string> names;
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      const ConfigNode& node = items[i];
-      Item item;
-      item.name = node.string("name");
-      if (!is_identifier(item.name)) {
-        throw InputError(node.pointer_of("name"),
-                         "item name \"" + item.name + "\" must use only a-z, 0-9 and _");
+  // `key`: the item's config pointer relative to the section, with a trailing slash.
+  Item read_item(const ConfigNode& node, const ItemKind& kind, const std::string& key) {
+    Item item;
+    item.kind = kind;
+    const std::string base = "mass.items." + kind.name + ".";
+    const std::string label = "of " + kind.name;
+    const bool has_mass = node.has("mass_kg") || node.has("mass_from");
+    if (node.has("mtom_fraction") == has_mass) {
+      throw InputError(node.pointer(), "give exactly one of mass_kg, mass_from and mtom_fraction");
+    }
+    if (node.has("mtom_fraction")) {
+      item.mtom_fraction = add_input({.name = base + "mtom_fraction",
+                                      .unit = "-",
+                                      .description = "mass " + label + " as a fraction of MTOM",
+                                      .bounds = {.lower = 0.0, .upper = 1.0, .upper_open = true},
+                                      .config_key = key + "mtom_fraction"});
+    } else if (node.has("mass_from")) {
+      item.mass = add_input({.name = node.string("mass_from"),
+                             .unit = "kg",
+                             .description = "mass " + label + ", from its sizing discipline",
+                             .bounds = non_negative()});
+      if (node.has("baseline_mass_kg")) {
+        item.baseline = add_input({.name = base + "baseline_mass_kg",
+                                   .unit = "kg",
+                                   .description = "mass " + label +
+                                                  " already counted in another item; only the "
+                                                  "change from it is added here",
+                                   .bounds = non_negative(),
+                                   .config_key = key + "baseline_mass_kg"});
       }
-      if (!names.insert(item.name).second) {
-        throw InputError(node.pointer_of("name"), "item name \"" + item.name + "\" is used twice");
-      }
-      item.category = category_of(node.choice("category", kCategories));
-      if (item.category == Category::passenger) item.row = node.integer("row", 1, 100);
-      const std::string base = "mass.items." + item.name + ".";
-      const std::string key = "items/" + std::to_string(i) + "/";
-      const std::string label = "of " + item.name;
-      const bool has_mass = node.has("mass_kg") || node.has("mass_from");
-      if (node.has("mtom_fraction") == has_mass) {
-        throw InputError(node.pointer(),
-                         "give exactly one of mass_kg, mass_from and mtom_fraction");
-      }
-      if (node.has("mtom_fraction")) {
-        item.mtom_fraction = add_input({.name = base + "mtom_fraction",
-                                        .unit = "-",
-                                        .description = "mass " + label + " as a fraction of MTOM",
-                                        .bounds = {.lower = 0.0, .upper = 1.0, .upper_open = true},
-                                        .config_key = key + "mtom_fraction"});
-      } else if (node.has("mass_from")) {
-        item.mass = add_input({.name = node.string("mass_from"),
-                               .unit = "kg",
-                               .description = "mass " + label + ", from its sizing discipline",
-                               .bounds = non_negative()});
-        if (node.has("baseline_mass_kg")) {
-          item.baseline = add_input({.name = base + "baseline_mass_kg",
-                                     .unit = "kg",
-                                     .description = "mass " + label +
-                                                    " already counted in another item; only the "
-                                                    "change from it is added here",
-                                     .bounds = non_negative(),
-                                     .config_key = key + "baseline_mass_kg"});
-        }
-      } else {
-        item.mass = add_input({.name = base + "mass_kg",
-                               .unit = "kg",
-                               .description = "mass " + label,
-                               .bounds = non_negative(),
-                               .config_key = key + "mass_kg"});
-      }
-      const auto position = [&](const std::string& axis) {
-        const std::string from = axis + "_from";
-        if (node.has(from)) {
-          return add_input({.name = node.string(from),
-                            .unit = "m",
-                            .description = axis + " position " + label + ", from its discipline"});
-        }
-        return add_input({.name = base + axis + "_m",
+    } else {
+      item.mass = add_input({.name = base + "mass_kg",
+                             .unit = "kg",
+                             .description = "mass " + label,
+                             .bounds = non_negative(),
+                             .config_key = key + "mass_kg"});
+    }
+    // A number under `name` or a variable under `name_from` (name without its unit suffix).
+    // `at` is the item or its shape object; `sub` its pointer below the item ("" or "shape/").
+    const auto value_or_from = [&](const ConfigNode& at, const std::string& sub,
+                                   const std::string& name, const std::string& description,
+                                   const Bounds& bounds) {
+      const std::string stem = name.substr(0, name.rfind("_m"));
+      if (at.has(stem + "_from")) {
+        return add_input({.name = at.string(stem + "_from"),
                           .unit = "m",
-                          .description = axis + " position " + label,
-                          .config_key = key + axis + "_m"});
-      };
-      item.x = position("x");
-      item.y = position("y");
-      item.z = position("z");
-      const auto own_inertia = [&](const std::string& axis) -> std::optional<InputId> {
-        const std::string name = "i" + axis + "_kg_m2";
-        if (!node.has(name)) return std::nullopt;
-        return add_input({.name = base + name,
-                          .unit = "kg m2",
-                          .description = "own moment of inertia I" + axis + " " + label,
-                          .bounds = axis == "xz" ? any_value() : non_negative(),
-                          .config_key = key + name});
-      };
-      item.ixx = own_inertia("xx");
-      item.iyy = own_inertia("yy");
-      item.izz = own_inertia("zz");
-      item.ixz = own_inertia("xz");
-      items_.push_back(item);
+                          .description = description + ", from its discipline",
+                          .bounds = bounds});
+      }
+      return add_input({.name = base + (sub.empty() ? "" : "shape.") + name,
+                        .unit = "m",
+                        .description = description,
+                        .bounds = bounds,
+                        .config_key = key + sub + name});
+    };
+    for (std::size_t a = 0; a < 3; ++a) {
+      const std::string& axis = kAxes[a];
+      item.hover[a] =
+          value_or_from(node, "", axis + "_m", axis + " position " + label, any_value());
+      // The cruise position defaults to the hover one (rotors that do not tilt, fixed parts).
+      const bool own_cruise =
+          node.has("cruise_" + axis + "_m") || node.has("cruise_" + axis + "_from");
+      item.cruise[a] = own_cruise
+                           ? value_or_from(node, "", "cruise_" + axis + "_m",
+                                           axis + " position " + label + " in cruise", any_value())
+                           : item.hover[a];
     }
-  }
-
-  void read_loading(const ConfigNode& section) {
-    // Default: luggage, pilot, passengers, each where the aircraft has such items.
-    std::vector<std::string> order;
-    for (const auto& step : kLoadingSteps) {
-      const auto category = step == "luggage" ? Category::luggage
-                            : step == "pilot" ? Category::pilot
-                                              : Category::passenger;
-      if (std::any_of(items_.begin(), items_.end(),
-                      [&](const Item& item) { return item.category == category; })) {
-        order.push_back(step);
+    const auto own_inertia = [&](const std::string& axis) -> std::optional<InputId> {
+      const std::string name = "i" + axis + "_kg_m2";
+      if (!node.has(name)) return std::nullopt;
+      return add_input({.name = base + name,
+                        .unit = "kg m2",
+                        .description = "own moment of inertia I" + axis + " " + label,
+                        .bounds = axis == "xz" ? any_value() : non_negative(),
+                        .config_key = key + name});
+    };
+    item.ixx = own_inertia("xx");
+    item.iyy = own_inertia("yy");
+    item.izz = own_inertia("zz");
+    item.ixz = own_inertia("xz");
+    if (const auto shape = node.optional_object("shape")) {
+      item.shape = static_cast<Shape>(
+          std::find(kShapes.begin(), kShapes.end(), shape->choice("type", kShapes)) -
+          kShapes.begin());
+      if (item.shape != Shape::point && (item.ixx || item.iyy || item.izz || item.ixz)) {
+        throw InputError(shape->pointer(),
+                         "give either a shape or the own inertia keys (ixx_kg_m2 ...) of " +
+                             kind.name + ", not both");
+      }
+      if (item.shape == Shape::solid_cylinder) {
+        const std::string axis = shape->choice("axis", kAxes);
+        item.axis = static_cast<Axis>(std::find(kAxes.begin(), kAxes.end(), axis) - kAxes.begin());
+      }
+      for (const auto& dimension : shape_dimensions(item.shape)) {
+        item.dimensions.push_back(value_or_from(
+            *shape, "shape/", dimension,
+            dimension + " of the " + kShapes[static_cast<std::size_t>(item.shape)] + " " + label,
+            non_negative()));
       }
     }
-    if (section.has("loading_order")) {
-      order.clear();
-      for (const auto& step : section.array("loading_order")) {
-        const std::string name = step.json().is_string() ? step.json().get<std::string>() : "";
-        if (std::find(kLoadingSteps.begin(), kLoadingSteps.end(), name) == kLoadingSteps.end()) {
-          throw InputError(step.pointer(), "loading step " + step.json().dump() +
-                                               " is not one of luggage, pilot, passengers");
-        }
-        order.push_back(name);
-      }
-    }
-    std::vector<std::string> boarding = kBoardingOrders;
-    if (section.has("boarding_orders")) {
-      boarding.clear();
-      for (const auto& step : section.array("boarding_orders", 1)) {
-        const std::string name = step.json().is_string() ? step.json().get<std::string>() : "";
-        if (std::find(kBoardingOrders.begin(), kBoardingOrders.end(), name) ==
-            kBoardingOrders.end()) {
-          throw InputError(step.pointer(), "boarding order " + step.json().dump() +
-                                               " is not one of front_to_back, back_to_front");
-        }
-        boarding.push_back(name);
-      }
-    }
-    std::set<long> rows;
-    for (const auto& item : items_) {
-      if (item.category == Category::passenger) rows.insert(item.row);
-    }
-    for (const auto& name : boarding) {
-      std::vector<std::vector<std::size_t>> steps;
-      for (const auto& step : order) {
-        if (step == "passengers") {
-          std::vector<long> sequence(rows.begin(), rows.end());
-          if (name == "back_to_front") std::reverse(sequence.begin(), sequence.end());
-          for (const long row : sequence) steps.push_back(items_of(Category::passenger, row));
-        } else {
-          const auto category = step == "luggage" ? Category::luggage : Category::pilot;
-          const auto group = items_of(category, 0);
-          if (group.empty()) {
-            throw InputError(section.pointer_of("loading_order"),
-                             "loading step \"" + step + "\" has no item of that category");
-          }
-          steps.push_back(group);
-        }
-      }
-      boarding_.push_back({name, steps});
-    }
-  }
-
-  std::vector<std::size_t> items_of(Category category, long row) const {
-    std::vector<std::size_t> result;
-    for (std::size_t i = 0; i < items_.size(); ++i) {
-      if (items_[i].category == category &&
-          (category != Category::passenger || items_[i].row == row)) {
-        result.push_back(i);
-      }
-    }
-    return result;
+    return item;
   }
 
   void declare_outputs() {
@@ -219,124 +178,122 @@ class MassComponent final : public Component {
     battery_ = output("mass.battery_kg", "kg", "battery mass");
     payload_ = output("mass.payload_kg", "kg", "payload: pilot, passengers, luggage");
     mtom_ = output("mass.mtom_kg", "kg", "maximum take-off mass (everything aboard)", true);
-    x_oem_ = output("cg.x_oem_m", "m", "x of the CG at OEM", true);
-    x_mtom_ = output("cg.x_mtom_m", "m", "x of the CG at MTOM");
-    z_mtom_ = output("cg.z_mtom_m", "m", "z of the CG at MTOM");
-    x_fwd_ = output("cg.x_fwd_m", "m", "forward end of the CG envelope (all loading states)", true);
-    x_aft_ = output("cg.x_aft_m", "m", "aft end of the CG envelope (all loading states)", true);
-    z_max_ = output("cg.z_m", "m", "highest z of the CG over all loading states", true);
-    ixx_ = output("mass.ixx_kg_m2", "kg m2", "roll inertia about the CG at MTOM");
-    iyy_ = output("mass.iyy_kg_m2", "kg m2", "pitch inertia about the CG at MTOM");
-    izz_ = output("mass.izz_kg_m2", "kg m2", "yaw inertia about the CG at MTOM");
-    ixz_ = output("mass.ixz_kg_m2", "kg m2", "product of inertia about the CG at MTOM");
-    for (const auto& order : boarding_) {
-      const std::size_t n = order.steps.size() + 1;
-      const std::string prefix = "cg.loading." + order.name + ".";
-      diagrams_.push_back(
-          {output(prefix + "mass_kg", "kg",
-                  "mass after each loading step (index 0: OEM with battery)", false, n),
-           output(prefix + "x_m", "m",
-                  "x of the CG after each loading step (index 0: OEM with battery)", false, n)});
+    ixx_ = output("mass.ixx_kg_m2", "kg m2", "roll inertia about the cruise CG at MTOM");
+    iyy_ = output("mass.iyy_kg_m2", "kg m2", "pitch inertia about the cruise CG at MTOM");
+    izz_ = output("mass.izz_kg_m2", "kg m2", "yaw inertia about the cruise CG at MTOM");
+    ixz_ = output("mass.ixz_kg_m2", "kg m2", "product of inertia about the cruise CG at MTOM");
+    const std::size_t n = items_.size();
+    const std::string order = " of each item, in the order of mass/items";
+    item_mass_ = output("mass.items.mass_kg", "kg", "mass" + order, false, n);
+    for (std::size_t a = 0; a < 3; ++a) {
+      hover_[a] = output("mass.items.hover_" + kAxes[a] + "_m", "m", kAxes[a] + " in hover" + order,
+                         false, n);
+    }
+    for (std::size_t a = 0; a < 3; ++a) {
+      cruise_[a] = output("mass.items.cruise_" + kAxes[a] + "_m", "m",
+                          kAxes[a] + " in cruise" + order, false, n);
     }
   }
 
+  Inertia own_inertia_of(const Item& item, double mass_kg, const Inputs& in) const {
+    const auto own = [&](const std::optional<InputId>& id) { return id ? in[*id] : 0.0; };
+    std::vector<double> d;
+    for (const InputId id : item.dimensions) d.push_back(in[id]);
+    switch (item.shape) {
+      case Shape::point:
+        return {.ixx_kg_m2 = own(item.ixx),
+                .iyy_kg_m2 = own(item.iyy),
+                .izz_kg_m2 = own(item.izz),
+                .ixz_kg_m2 = own(item.ixz)};
+      case Shape::plate:
+        return plate_inertia(mass_kg, d[0], d[1], d[2]);
+      case Shape::box:
+        return box_inertia(mass_kg, d[0], d[1], d[2]);
+      case Shape::shell:
+        if (!(d[3] > 0.0 && 2.0 * d[3] <= std::min(d[1], d[2]))) {
+          fail("the shell of " + item.kind.name +
+               " needs a wall thickness above 0 and at most half its width and height");
+        }
+        return elliptic_shell_inertia(mass_kg, d[0], d[1], d[2], d[3]);
+      case Shape::solid_cylinder:
+        return solid_cylinder_inertia(mass_kg, d[0], d[1], item.axis);
+    }
+    return {};
+  }
+
   void do_compute(const Inputs& in, Outputs& out) const override {
-    std::vector<PointMass> points(items_.size());
+    std::vector<double> masses(items_.size());
     double fixed_mass_kg = 0.0, fraction_sum = 0.0;
     for (std::size_t i = 0; i < items_.size(); ++i) {
       const Item& item = items_[i];
-      const auto own = [&](const std::optional<InputId>& id) { return id ? in[*id] : 0.0; };
       const double baseline_kg = item.baseline ? in[*item.baseline] : 0.0;
-      points[i] = {.mass_kg = item.mass ? in[*item.mass] - baseline_kg : 0.0,
-                   .x_m = in[item.x],
-                   .y_m = in[item.y],
-                   .z_m = in[item.z],
-                   .ixx_kg_m2 = own(item.ixx),
-                   .iyy_kg_m2 = own(item.iyy),
-                   .izz_kg_m2 = own(item.izz),
-                   .ixz_kg_m2 = own(item.ixz)};
+      masses[i] = item.mass ? in[*item.mass] - baseline_kg : 0.0;
       if (item.mtom_fraction) {
         fraction_sum += in[*item.mtom_fraction];
       } else {
-        fixed_mass_kg += points[i].mass_kg;
+        fixed_mass_kg += masses[i];
       }
     }
     if (fraction_sum >= 1.0) fail("the mtom_fraction items add up to 1 or more");
     const double mtom_kg = total_mass_with_fractions(fixed_mass_kg, fraction_sum);
     for (std::size_t i = 0; i < items_.size(); ++i) {
-      if (items_[i].mtom_fraction) points[i].mass_kg = in[*items_[i].mtom_fraction] * mtom_kg;
+      if (items_[i].mtom_fraction) masses[i] = in[*items_[i].mtom_fraction] * mtom_kg;
     }
     if (!(mtom_kg > 0.0)) fail("the total mass is not positive");
 
-    std::vector<PointMass> empty, base;
-    double battery_kg = 0.0;
-    for (std::size_t i = 0; i < items_.size(); ++i) {
-      if (items_[i].category == Category::empty) empty.push_back(points[i]);
-      if (items_[i].category == Category::empty || items_[i].category == Category::battery) {
-        base.push_back(points[i]);
-      }
-      if (items_[i].category == Category::battery) battery_kg += points[i].mass_kg;
+    // The inertia is the cruise one (the dynamics and controllers are of cruise flight).
+    std::vector<PointMass> cruise(items_.size());
+    double oem_kg = 0.0, battery_kg = 0.0, base_kg = 0.0;
+    bool has_empty = false;
+    auto item_mass = out.vector(item_mass_);
+    std::array<std::span<double>, 3> hover_out, cruise_out;
+    for (std::size_t a = 0; a < 3; ++a) {
+      hover_out[a] = out.vector(hover_[a]);
+      cruise_out[a] = out.vector(cruise_[a]);
     }
-    if (empty.empty()) fail("no item has category empty, so the OEM is undefined");
-    const MassState oem = combine(empty);
-    const MassState base_state = combine(base);
-    const MassState full = combine(points);
-    const Inertia inertia = inertia_about(points, full);
+    for (std::size_t i = 0; i < items_.size(); ++i) {
+      const Item& item = items_[i];
+      const Inertia own = own_inertia_of(item, masses[i], in);
+      cruise[i] = {.mass_kg = masses[i],
+                   .x_m = in[item.cruise[0]],
+                   .y_m = in[item.cruise[1]],
+                   .z_m = in[item.cruise[2]],
+                   .ixx_kg_m2 = own.ixx_kg_m2,
+                   .iyy_kg_m2 = own.iyy_kg_m2,
+                   .izz_kg_m2 = own.izz_kg_m2,
+                   .ixz_kg_m2 = own.ixz_kg_m2};
+      item_mass[i] = masses[i];
+      for (std::size_t a = 0; a < 3; ++a) {
+        hover_out[a][i] = in[item.hover[a]];
+        cruise_out[a][i] = in[item.cruise[a]];
+      }
+      if (item.kind.category == Category::empty) {
+        has_empty = true;
+        oem_kg += masses[i];
+      }
+      if (item.kind.category == Category::battery) battery_kg += masses[i];
+      // OEM with battery, summed in item order as the CG excursion's base state is.
+      if (item.kind.category == Category::empty || item.kind.category == Category::battery) {
+        base_kg += masses[i];
+      }
+    }
+    if (!has_empty) fail("no item has category empty, so the OEM is undefined");
+    const MassState full = combine(cruise);
+    const Inertia inertia = inertia_about(cruise, full);
 
-    out[oem_] = oem.mass_kg;
+    out[oem_] = oem_kg;
     out[battery_] = battery_kg;
-    out[payload_] = full.mass_kg - base_state.mass_kg;
+    out[payload_] = full.mass_kg - base_kg;
     out[mtom_] = full.mass_kg;
-    out[x_oem_] = oem.x_m;
-    out[x_mtom_] = full.x_m;
-    out[z_mtom_] = full.z_m;
     out[ixx_] = inertia.ixx_kg_m2;
     out[iyy_] = inertia.iyy_kg_m2;
     out[izz_] = inertia.izz_kg_m2;
     out[ixz_] = inertia.ixz_kg_m2;
-
-    std::vector<MassState> all_states;
-    for (std::size_t b = 0; b < boarding_.size(); ++b) {
-      std::vector<std::vector<PointMass>> steps;
-      for (const auto& step : boarding_[b].steps) {
-        std::vector<PointMass> group;
-        for (const std::size_t i : step) group.push_back(points[i]);
-        steps.push_back(std::move(group));
-      }
-      const auto states = loading_sequence(base_state, steps);
-      auto masses = out.vector(diagrams_[b].mass);
-      auto xs = out.vector(diagrams_[b].x);
-      masses[0] = base_state.mass_kg;
-      xs[0] = base_state.x_m;
-      for (std::size_t s = 0; s < states.size(); ++s) {
-        masses[s + 1] = states[s].mass_kg;
-        xs[s + 1] = states[s].x_m;
-      }
-      all_states.insert(all_states.end(), states.begin(), states.end());
-    }
-    // With no loading steps at all, the only flight state is the aircraft as built.
-    if (all_states.empty()) all_states.push_back(full);
-    const CgEnvelope range = envelope(all_states, in[margin_]);
-    out[x_fwd_] = range.x_fwd_m;
-    out[x_aft_] = range.x_aft_m;
-    out[z_max_] = range.z_max_m;
   }
 
-  struct Boarding {
-    std::string name;
-    std::vector<std::vector<std::size_t>> steps;
-  };
-  struct Diagram {
-    OutputId mass;
-    OutputId x;
-  };
-
   std::vector<Item> items_;
-  std::vector<Boarding> boarding_;
-  std::vector<Diagram> diagrams_;
-  InputId margin_;
-  OutputId oem_, battery_, payload_, mtom_, x_oem_, x_mtom_, z_mtom_, x_fwd_, x_aft_, z_max_;
-  OutputId ixx_, iyy_, izz_, ixz_;
+  OutputId oem_, battery_, payload_, mtom_, ixx_, iyy_, izz_, ixz_, item_mass_;
+  std::array<OutputId, 3> hover_, cruise_;
 };
 
 }  // namespace

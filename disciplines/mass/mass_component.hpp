@@ -8,7 +8,12 @@
 
 namespace tandem::mass {
 
-// The mass, CG and loading discipline (paper section II, Fig 2), built from the "mass" section.
+// The mass build-up (paper section II; section VII step 3), built from the "mass" section: the
+// items' masses (given, from their sizing discipline, or a fraction of MTOM), their hover and
+// cruise positions and their own inertia (given, or from a shape), summed into OEM, battery,
+// payload, MTOM and the inertia about the cruise CG at MTOM. Publishes the item list as vectors in
+// item order (mass.items.mass_kg, mass.items.hover_x_m ..., mass.items.cruise_x_m ...), which the
+// CG excursion (cg_excursion_component.hpp) turns into the loading diagram and the CG envelope.
 [[nodiscard]] std::unique_ptr<Component> make_mass_component(const ConfigNode& section);
 
 // A small valid "mass" section (one empty item, a pilot, a passenger row, luggage) for listings.

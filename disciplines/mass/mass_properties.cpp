@@ -59,13 +59,54 @@ CgEnvelope envelope(std::span<const MassState> states, double margin_m) {
                     .x_aft_m = -std::numeric_limits<double>::infinity(),
                     .z_max_m = -std::numeric_limits<double>::infinity()};
   for (const auto& s : states) {
-    result.x_fwd_m = std::min(result.x_fwd_m, s.x_m);
-    result.x_aft_m = std::max(result.x_aft_m, s.x_m);
+    if (s.x_m < result.x_fwd_m) {
+      result.x_fwd_m = s.x_m;
+      result.mass_at_fwd_kg = s.mass_kg;
+    }
+    if (s.x_m > result.x_aft_m) {
+      result.x_aft_m = s.x_m;
+      result.mass_at_aft_kg = s.mass_kg;
+    }
     result.z_max_m = std::max(result.z_max_m, s.z_m);
   }
   result.x_fwd_m -= margin_m;
   result.x_aft_m += margin_m;
   return result;
+}
+
+Inertia box_inertia(double mass_kg, double lx_m, double ly_m, double lz_m) {
+  const double xx = lx_m * lx_m, yy = ly_m * ly_m, zz = lz_m * lz_m;
+  return {.ixx_kg_m2 = mass_kg * (yy + zz) / 12.0,
+          .iyy_kg_m2 = mass_kg * (xx + zz) / 12.0,
+          .izz_kg_m2 = mass_kg * (xx + yy) / 12.0};
+}
+
+Inertia plate_inertia(double mass_kg, double span_m, double chord_m, double thickness_m) {
+  const double bb = span_m * span_m, cc = chord_m * chord_m, tt = thickness_m * thickness_m;
+  return {.ixx_kg_m2 = mass_kg * (bb + tt) / 12.0,
+          .iyy_kg_m2 = mass_kg * (cc + tt) / 12.0,
+          .izz_kg_m2 = mass_kg * (bb + cc) / 12.0};
+}
+
+Inertia elliptic_shell_inertia(double mass_kg, double length_m, double width_m, double height_m,
+                               double wall_thickness_m) {
+  const double a = width_m / 2.0, b = height_m / 2.0;
+  const double ai = a - wall_thickness_m, bi = b - wall_thickness_m;
+  const double outer_area = a * b, inner_area = ai * bi;  // pi cancels
+  const double m_outer = mass_kg * outer_area / (outer_area - inner_area);
+  const double m_inner = mass_kg * inner_area / (outer_area - inner_area);
+  const double axial = mass_kg * length_m * length_m / 12.0;
+  return {.ixx_kg_m2 = (m_outer * (a * a + b * b) - m_inner * (ai * ai + bi * bi)) / 4.0,
+          .iyy_kg_m2 = axial + (m_outer * b * b - m_inner * bi * bi) / 4.0,
+          .izz_kg_m2 = axial + (m_outer * a * a - m_inner * ai * ai) / 4.0};
+}
+
+Inertia solid_cylinder_inertia(double mass_kg, double length_m, double radius_m, Axis axis) {
+  const double along = mass_kg * radius_m * radius_m / 2.0;
+  const double across = mass_kg * (length_m * length_m + 3.0 * radius_m * radius_m) / 12.0;
+  return {.ixx_kg_m2 = axis == Axis::x ? along : across,
+          .iyy_kg_m2 = axis == Axis::y ? along : across,
+          .izz_kg_m2 = axis == Axis::z ? along : across};
 }
 
 double total_mass_with_fractions(double fixed_mass_kg, double fraction_sum) {

@@ -1,12 +1,14 @@
-// Mass, CG and loading discipline (paper section II, Fig 2).
+// Mass build-up discipline (paper section II), with the CG excursion after it where a test reads
+// the CG (tests/disciplines/test_cg_excursion.cpp has that discipline's own tests).
 #include <catch2/catch.hpp>
 
 #include "core/config.hpp"
 #include "core/errors.hpp"
 #include "core/problem.hpp"
-#include "disciplines/all.hpp"
+#include "disciplines/mass/cg_excursion_component.hpp"
 #include "disciplines/mass/mass_component.hpp"
 #include "disciplines/mass/mass_properties.hpp"
+#include "tests/support/input_error.hpp"
 #include "tests/support/run_cli.hpp"
 
 using namespace tandem;
@@ -26,6 +28,8 @@ struct Solved {
 Solved solve_config(const std::string& text) {
   Registry registry;
   registry.add({.name = "mass", .description = "mass", .make = make_mass_component});
+  registry.add(
+      {.name = "cg_excursion", .description = "cg excursion", .make = make_cg_excursion_component});
   Problem problem = assemble_problem(registry, ConfigDocument::parse(text, "test"));
   RunResult run = converge(problem, problem.start);
   return {std::move(problem), std::move(run)};
@@ -49,7 +53,8 @@ const char* kSmallAircraft = R"({
       {"name": "p2", "category": "passenger", "row": 2, "mass_kg": 100, "x_m": 4, "y_m": -0.5, "z_m": 1},
       {"name": "bags", "category": "luggage", "mass_kg": 50, "x_m": 6, "y_m": 0, "z_m": 0.5}
     ]
-  }
+  },
+  "cg_excursion": {}
 })";
 
 }  // namespace
@@ -114,7 +119,7 @@ TEST_CASE("Loading diagram and envelope of a small aircraft, by hand", "[mass]")
 
 TEST_CASE("CG margin widens the envelope on both sides", "[mass]") {
   std::string text = kSmallAircraft;
-  text.insert(text.rfind(']') + 1, R"(, "cg_margin_m": 0.05)");
+  text.insert(text.rfind("{}") + 1, R"("cg_margin_m": 0.05)");
   const Solved s = solve_config(text);
   CHECK(s["cg.x_fwd_m"] == Approx(3800.0 / 1250.0 - 0.05));
   CHECK(s["cg.x_aft_m"] == Approx(3500.0 / 1050.0 + 0.05));
@@ -187,19 +192,20 @@ TEST_CASE("Bad mass input is rejected with the key named", "[mass][bad_input]") 
              "x_m": 1, "y_m": 0, "z_m": 0}]}})"),
              Catch::Contains("/mass/items/1/name") && Catch::Contains("used twice"));
   CHECK_THAT(error_of(R"({"mass": {"items": [{"name": "a", "category": "empty", "mass_kg": 5,
-             "x_m": 1, "y_m": 0, "z_m": 0}], "cg_margin_m": -0.1}})"),
-             Catch::Contains("/mass/cg_margin_m") && Catch::Contains("-0.1 m"));
+             "x_m": 1, "y_m": 0, "z_m": 0}], "cg_margin_m": 0.1}})"),
+             Catch::Contains("/mass/cg_margin_m") &&
+                 Catch::Contains("belongs to the \"cg_excursion\" section"));
   CHECK_THAT(error_of(R"({"mass": {"items": [{"name": "a", "category": "empty", "mass_kg": 5,
              "x_m": 1, "y_m": 0, "z_m": 0}], "loading_order": ["pilot"]}})"),
-             Catch::Contains("/mass/loading_order") && Catch::Contains("no item of that category"));
+             Catch::Contains("/mass/loading_order") &&
+                 Catch::Contains("belongs to the \"cg_excursion\" section"));
 }
 
 TEST_CASE("Mass fractions that reach 1 are an analysis failure, not garbage", "[mass]") {
   const Solved s = solve_config(R"({"mass": {"items": [
       {"name": "a", "category": "empty", "mass_kg": 5, "x_m": 1, "y_m": 0, "z_m": 0},
       {"name": "b", "category": "empty", "mtom_fraction": 0.6, "x_m": 1, "y_m": 0, "z_m": 0},
-      {"name": "c", "category": "empty", "mtom_fraction": 0.5, "x_m": 1, "y_m": 0, "z_m": 0}],
-      "loading_order": []}})");
+      {"name": "c", "category": "empty", "mtom_fraction": 0.5, "x_m": 1, "y_m": 0, "z_m": 0}]}})");
   CHECK(s.run.solve.status == SolveStatus::analysis_failed);
   CHECK_THAT(s.run.solve.message, Catch::Contains("add up to 1 or more"));
 }
@@ -209,13 +215,18 @@ TEST_CASE("tandem eval mass and converge from the command line", "[mass][cli]") 
   using tandem::testing::write_temp;
   const std::string section = R"({"items": [
       {"name": "a", "category": "empty", "mass_kg": 10, "x_m": 1, "y_m": 0, "z_m": 0},
-      {"name": "b", "category": "pilot", "mass_kg": 10, "x_m": 3, "y_m": 0, "z_m": 0}],
-      "loading_order": ["pilot"], "boarding_orders": ["front_to_back"]})";
+      {"name": "b", "category": "pilot", "mass_kg": 10, "x_m": 3, "y_m": 0, "z_m": 0},
+      {"name": "c", "category": "empty", "mass_kg": 20, "x_m": 2, "y_m": 0, "z_m": 0,
+       "cruise_x_m": 1}]})";
   const auto eval = run_tandem("eval mass " + write_temp(section));
   REQUIRE(eval.exit_code == 0);
   const auto json = nlohmann::json::parse(eval.out);
-  CHECK(json["outputs"]["mass.mtom_kg"].get<double>() == Approx(20.0));
-  CHECK(json["outputs"]["cg.x_aft_m"].get<double>() == Approx(2.0));
+  CHECK(json["outputs"]["mass.mtom_kg"].get<double>() == Approx(40.0));
+  // The item list with positions, in the order of the items.
+  CHECK(json["outputs"]["mass.items.mass_kg"] == nlohmann::json{10.0, 10.0, 20.0});
+  CHECK(json["outputs"]["mass.items.hover_x_m"] == nlohmann::json{1.0, 3.0, 2.0});
+  CHECK(json["outputs"]["mass.items.cruise_x_m"] == nlohmann::json{1.0, 3.0, 1.0});
+  CHECK_FALSE(json["outputs"].contains("cg.x_aft_m"));  // the CG excursion's, not the mass's
 
   const auto converged = run_tandem(
       "converge " + tandem::testing::source_path("tests/data/wigeon_mass_design_code.json"));
@@ -230,9 +241,112 @@ TEST_CASE("A sized part can replace the share another item already carries", "[m
       {"name": "fuselage", "category": "empty", "mass_kg": 1000, "x_m": 3, "y_m": 0, "z_m": 1},
       {"name": "tail_change", "category": "empty", "mass_from": "tail.mass_kg",
        "baseline_mass_kg": 40, "x_from": "tail.x_m", "y_m": 0, "z_m": 2}],
-      "loading_order": [],
-      "coupled": {"tail.mass_kg": 50, "tail.x_m": 7}}})");
+      "coupled": {"tail.mass_kg": 50, "tail.x_m": 7}}, "cg_excursion": {}})");
   REQUIRE(s.run.solve.converged());
   CHECK(s["mass.oem_kg"] == Approx(1010.0));
   CHECK(s["cg.x_oem_m"] == Approx((3000.0 + 70.0) / 1010.0));
+  // Sized below its baseline, the part removes mass: a negative change that the CG excursion
+  // takes as it is (a converging design passes through such iterates).
+  const Solved lighter = solve_config(R"({"mass": {"items": [
+      {"name": "fuselage", "category": "empty", "mass_kg": 1000, "x_m": 3, "y_m": 0, "z_m": 1},
+      {"name": "tail_change", "category": "empty", "mass_from": "tail.mass_kg",
+       "baseline_mass_kg": 40, "x_from": "tail.x_m", "y_m": 0, "z_m": 2}],
+      "coupled": {"tail.mass_kg": 30, "tail.x_m": 7}}, "cg_excursion": {}})");
+  REQUIRE(lighter.run.solve.converged());
+  CHECK(lighter["mass.oem_kg"] == Approx(990.0));
+  CHECK(lighter["cg.x_oem_m"] == Approx((3000.0 - 70.0) / 990.0));
+}
+
+TEST_CASE("Own inertia of the item shapes, against the reference's check values", "[mass]") {
+  // shared/reference/wigeon.md section 5.3 (the design code's Weight.MMI, checked there to all
+  // printed digits); each value below is that table's contribution, to its 0.1 kg m2.
+  // Wing: plate b 8.209297 x MAC 1.265148 x 0.17 MAC, 299.205 kg: 1681.5 / 41.1 / 1720.3.
+  const double mac = 1.265148;
+  const Inertia wing = plate_inertia(299.205, 8.209297, mac, 0.17 * mac);
+  CHECK(wing.ixx_kg_m2 == Approx(1681.5).margin(0.05));
+  CHECK(wing.iyy_kg_m2 == Approx(41.1).margin(0.05));
+  CHECK(wing.izz_kg_m2 == Approx(1720.3).margin(0.05));
+  CHECK(wing.ixz_kg_m2 == 0.0);
+  // Fuselage: hollow circular cylinder R_o 0.775, wall 0.05, l = 7.348879 m, 174.458 kg: roll
+  // 98.2, pitch = yaw 834.3.
+  const Inertia fuselage = elliptic_shell_inertia(174.458, 7.348879, 1.55, 1.55, 0.05);
+  CHECK(fuselage.ixx_kg_m2 == Approx(98.2).margin(0.05));
+  CHECK(fuselage.iyy_kg_m2 == Approx(834.3).margin(0.05));
+  CHECK(fuselage.izz_kg_m2 == Approx(834.3).margin(0.05));
+  // Rotors: 12 solid cylinders l 0.4, r 0.12, axis x, 41.8834 kg each: 3.6 / 8.5 / 8.5.
+  const Inertia rotor = solid_cylinder_inertia(41.8834, 0.4, 0.12, Axis::x);
+  CHECK(12.0 * rotor.ixx_kg_m2 == Approx(3.6).margin(0.05));
+  CHECK(12.0 * rotor.iyy_kg_m2 == Approx(8.5).margin(0.05));
+  CHECK(12.0 * rotor.izz_kg_m2 == Approx(8.5).margin(0.05));
+  // Battery: box 0.4 l_f x 1.0 x 0.2 m, 886.187 kg: 76.8 / 641.1 / 712.0.
+  const Inertia battery = box_inertia(886.187, 0.4 * 7.348879, 1.0, 0.2);
+  CHECK(battery.ixx_kg_m2 == Approx(76.8).margin(0.05));
+  CHECK(battery.iyy_kg_m2 == Approx(641.1).margin(0.05));
+  CHECK(battery.izz_kg_m2 == Approx(712.0).margin(0.05));
+}
+
+TEST_CASE("Own inertia of the item shapes, by hand", "[mass]") {
+  // Box 12 kg of 1 x 2 x 3 m: Ixx = 12 (4 + 9) / 12 = 13, Iyy = 1 + 9 = 10, Izz = 1 + 4 = 5.
+  const Inertia box = box_inertia(12.0, 1.0, 2.0, 3.0);
+  CHECK(box.ixx_kg_m2 == 13.0);
+  CHECK(box.iyy_kg_m2 == 10.0);
+  CHECK(box.izz_kg_m2 == 5.0);
+  // Plate 12 kg, span 3 (y), chord 1 (x), thickness 2 (z): the same box turned.
+  const Inertia plate = plate_inertia(12.0, 3.0, 1.0, 2.0);
+  CHECK(plate.ixx_kg_m2 == 13.0);
+  CHECK(plate.iyy_kg_m2 == 5.0);
+  CHECK(plate.izz_kg_m2 == 10.0);
+  // Cylinder 12 kg, l 2, r 1 along z: about z 12/2 = 6; across 12 (4 + 3) / 12 = 7.
+  const Inertia cylinder = solid_cylinder_inertia(12.0, 2.0, 1.0, Axis::z);
+  CHECK(cylinder.izz_kg_m2 == 6.0);
+  CHECK(cylinder.ixx_kg_m2 == 7.0);
+  CHECK(cylinder.iyy_kg_m2 == 7.0);
+  // Elliptic shell 10 kg, l 6, width 4, height 2, wall 0.5: semi-axes (2, 1) outer, (1.5, 0.5)
+  // inner; areas (pi) 2 and 0.75, so m_o = 16, m_i = 6. Ixx = (16 * 5 - 6 * 2.5) / 4 = 16.25;
+  // Iyy = 10 * 36 / 12 + (16 * 1 - 6 * 0.25) / 4 = 30 + 3.625; Izz = 30 + (16 * 4 - 6 * 2.25) / 4
+  // = 30 + 12.625.
+  const Inertia shell = elliptic_shell_inertia(10.0, 6.0, 4.0, 2.0, 0.5);
+  CHECK(shell.ixx_kg_m2 == Approx(16.25).epsilon(1e-14));
+  CHECK(shell.iyy_kg_m2 == Approx(33.625).epsilon(1e-14));
+  CHECK(shell.izz_kg_m2 == Approx(42.625).epsilon(1e-14));
+}
+
+TEST_CASE("A mass item's shape gives its own inertia, its dimensions by value or by name",
+          "[mass]") {
+  // Two 12 kg items 2 m apart in x at z 0: the point-mass sum gives Iyy = Izz = 2 * 12 * 1 = 24.
+  // The first is the 1 x 2 x 3 box above (13 / 10 / 5), the second a plate whose span comes from
+  // another discipline (wing.span_m = 3) and whose chord and thickness are given (plate above:
+  // 13 / 5 / 10).
+  const Solved s = solve_config(R"({"mass": {"items": [
+      {"name": "a", "category": "empty", "mass_kg": 12, "x_m": 0, "y_m": 0, "z_m": 0,
+       "shape": {"type": "box", "length_x_m": 1, "length_y_m": 2, "length_z_m": 3}},
+      {"name": "b", "category": "empty", "mass_kg": 12, "x_m": 2, "y_m": 0, "z_m": 0,
+       "shape": {"type": "plate", "span_from": "wing.span_m", "chord_m": 1, "thickness_m": 2}}],
+      "coupled": {"wing.span_m": 3}}})");
+  REQUIRE(s.run.solve.converged());
+  CHECK(s["mass.ixx_kg_m2"] == Approx(26.0).epsilon(1e-14));
+  CHECK(s["mass.iyy_kg_m2"] == Approx(24.0 + 15.0).epsilon(1e-14));
+  CHECK(s["mass.izz_kg_m2"] == Approx(24.0 + 15.0).epsilon(1e-14));
+  CHECK(s["mass.ixz_kg_m2"] == 0.0);
+
+  const auto error_of = [](const std::string& text) {
+    return tandem::testing::error_of([&] { (void)solve_config(text); });
+  };
+  CHECK_THAT(error_of(R"({"mass": {"items": [{"name": "a", "category": "empty", "mass_kg": 5,
+             "x_m": 1, "y_m": 0, "z_m": 0, "ixx_kg_m2": 1, "shape": {"type": "box",
+             "length_x_m": 1, "length_y_m": 1, "length_z_m": 1}}]}})"),
+             Catch::Contains("/mass/items/0/shape") && Catch::Contains("not both"));
+  CHECK_THAT(error_of(R"({"mass": {"items": [{"name": "a", "category": "empty", "mass_kg": 5,
+             "x_m": 1, "y_m": 0, "z_m": 0, "shape": {"type": "cone"}}]}})"),
+             Catch::Contains("/mass/items/0/shape/type") && Catch::Contains("not one of"));
+  CHECK_THAT(
+      error_of(R"({"mass": {"items": [{"name": "a", "category": "empty", "mass_kg": 5,
+             "x_m": 1, "y_m": 0, "z_m": 0, "shape": {"type": "solid_cylinder", "axis": "x",
+             "length_m": 1}}]}})"),
+      Catch::Contains("/mass/items/0/shape/radius_m") && Catch::Contains("missing required key"));
+  const Solved thick = solve_config(R"({"mass": {"items": [{"name": "a", "category": "empty",
+      "mass_kg": 5, "x_m": 1, "y_m": 0, "z_m": 0, "shape": {"type": "shell", "length_m": 5,
+      "width_m": 1, "height_m": 1, "wall_thickness_m": 0.6}}]}})");
+  CHECK(thick.run.solve.status == SolveStatus::analysis_failed);
+  CHECK_THAT(thick.run.solve.message, Catch::Contains("wall thickness"));
 }

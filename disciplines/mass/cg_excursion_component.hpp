@@ -1,0 +1,22 @@
+#pragma once
+
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "core/component.hpp"
+#include "core/config.hpp"
+
+namespace tandem::mass {
+
+// The CG excursion (paper section II, Fig 2; section VII step 3 after the mass build-up): the
+// loading diagram of each boarding order, the CG envelope with its margin, the highest CG, the CG
+// at OEM and at MTOM, in cruise and in hover. Built from the "cg_excursion" section. The items are
+// those of the "mass" section (names, categories and rows read from it at assembly; masses and
+// positions from the mass discipline's mass.items.* outputs), unless the section gives its own
+// "items" with mass and position (a stand-alone evaluation, `tandem eval cg_excursion`).
+[[nodiscard]] std::unique_ptr<Component> make_cg_excursion_component(const ConfigNode& section);
+
+// A small valid stand-alone "cg_excursion" section (its own items) for listings.
+[[nodiscard]] nlohmann::json cg_excursion_example();
+
+}  // namespace tandem::mass
