@@ -112,8 +112,9 @@ TEST_CASE("The design-code positions do not close: the forward CG is ahead of th
           "[integration][wigeon]") {
   // wigeon.md section 1: with the published positions the forward CG (2.162 m) falls ahead of the
   // pitch-controllability limit at stall (about 2.22 m), so the design would not close.
-  const Converged c = converge_json(nlohmann::json::parse(
-      tandem::testing::read_file(tandem::testing::source_path("configs/wigeon_design_code.json"))));
+  const Converged c = converge_json(
+      tandem::ConfigDocument::load(tandem::testing::source_path("configs/wigeon_design_code.json"))
+          ->json());
   REQUIRE(c.run.solve.converged());
   CHECK_FALSE(c.run.all_constraints_hold());
   bool controllability_violated = false;

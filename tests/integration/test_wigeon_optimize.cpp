@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "core/config.hpp"
 #include "tests/support/run_cli.hpp"
 
 using tandem::testing::read_file;
@@ -19,8 +20,9 @@ nlohmann::json optimize(const nlohmann::json& config) {
   return nlohmann::json::parse(read_file(out));
 }
 
+// Resolved: the file extends configs/wigeon.json, and the copy is written elsewhere.
 nlohmann::json config() {
-  return nlohmann::json::parse(read_file(source_path("configs/wigeon_optimize.json")));
+  return tandem::ConfigDocument::load(source_path("configs/wigeon_optimize.json"))->json();
 }
 
 double variable(const nlohmann::json& result, const std::string& name) {
