@@ -16,7 +16,7 @@ namespace tandem::app {
 namespace {
 
 nlohmann::json read_warm_start(const std::string& path) {
-  const auto document = ConfigDocument::load(path);
+  const auto document = ConfigDocument::load(path, "warm-start file", "--warm-start");
   const auto& json = document->json();
   if (!json.contains("outputs") || !json["outputs"].is_object()) {
     throw InputError("/outputs", path + " is not a tandem result (it has no \"outputs\" object)");
