@@ -17,6 +17,12 @@ InputId Component::add_input(VariableSpec spec) {
   return {inputs_.size() - 1};
 }
 
+InputId Component::owned_input(VariableSpec spec, bool given) {
+  if (spec.owner.empty()) spec.owner = spec.name;
+  if (!given) spec.config_key.clear();
+  return add_input(std::move(spec));
+}
+
 InputId Component::coupled(std::string name, std::string unit, std::string description,
                            Bounds bounds) {
   return add_input({.name = std::move(name),

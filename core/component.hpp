@@ -76,6 +76,10 @@ class Component {
  protected:
   Component(std::string name, std::string description, std::string config_section);
   InputId add_input(VariableSpec spec);
+  // An input whose quantity another component owns (a fuselage dimension): with `given` (a
+  // one-discipline eval that reproduces a published case), the value comes from spec.config_key,
+  // and assembly refuses that key when the owner is in the model; otherwise it is read by name.
+  InputId owned_input(VariableSpec spec, bool given);
   // An input another discipline produces (no config key).
   InputId coupled(std::string name, std::string unit, std::string description, Bounds bounds = {});
   OutputId add_output(VariableSpec spec);

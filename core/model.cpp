@@ -97,11 +97,20 @@ void Model::resolve_input(std::size_t c, std::size_t i) {
                              " reads it in [" + variables_[*found].spec.unit + "]");
   }
   if (!spec.owner.empty() && !spec.config_key.empty()) {
+    // The owner produces the quantity, or (a part described by its own config section) is the
+    // component that reads it first from its own key.
     const auto owner = find(spec.owner);
+    std::optional<std::size_t> by;
     if (owner && variables_[*owner].producer) {
+      by = variables_[*owner].producer;
+    } else if (owner && variables_[*owner].first_consumer &&
+               *variables_[*owner].first_consumer != c &&
+               !variables_[*owner].spec.config_key.empty()) {
+      by = variables_[*owner].first_consumer;
+    }
+    if (by) {
       throw InputError("/" + component.config_section() + "/" + spec.config_key,
-                       "restates " + spec.owner + ", which " +
-                           components_[*variables_[*owner].producer]->name() +
+                       "restates " + spec.owner + ", which " + components_[*by]->name() +
                            " owns in this model: remove the key, and " + component.name() +
                            " reads the owner's value");
     }

@@ -91,7 +91,7 @@ class LandingGearComponent final : public Component {
     given_rotors_ = section.has("front_rotors") || section.has("rear_rotors");
     const std::size_t front_rotors = given_rotors_ ? section.array("front_rotors", 1).size() : 0;
     const std::size_t rear_rotors = given_rotors_ ? section.array("rear_rotors", 1).size() : 0;
-    declare_wheels();
+    declare_wheels(section);
     declare_criteria();
     declare_bodies(front_rotors, rear_rotors);
     declare_mass();
@@ -111,7 +111,7 @@ class LandingGearComponent final : public Component {
                       .default_value = fallback});
   }
 
-  void declare_wheels() {
+  void declare_wheels(const ConfigNode& section) {
     nose_x_ = config("nose_wheel_x_m", "m", "x of the two nose (steering) wheels", any_value());
     main_x_ = config("main_wheel_x_m", "m", "x of the two main wheels", any_value());
     track_ratio_ = config("nose_track_ratio", "-",
@@ -121,17 +121,20 @@ class LandingGearComponent final : public Component {
     max_track_ = config("max_track_width_m", "m",
                         "widest track width allowed (nose or main); beyond it no placement exists",
                         positive());
-    fuselage_width_ = add_input({.name = "fuselage.width_m",
-                                 .unit = "m",
-                                 .description = "fuselage width (the gear stands outboard of it)",
-                                 .bounds = positive(),
-                                 .config_key = "fuselage_width_m"});
+    // The fuselage section owns these; an eval of the gear alone may give them.
+    fuselage_width_ = owned_input({.name = "fuselage.width_m",
+                                   .unit = "m",
+                                   .description = "fuselage width (the gear stands outboard of it)",
+                                   .bounds = positive(),
+                                   .config_key = "fuselage_width_m"},
+                                  section.has("fuselage_width_m"));
     fuselage_length_ =
-        add_input({.name = "fuselage.length_m",
-                   .unit = "m",
-                   .description = "fuselage length: its end is the tail-strike point",
-                   .bounds = positive(),
-                   .config_key = "fuselage_length_m"});
+        owned_input({.name = "fuselage.length_m",
+                     .unit = "m",
+                     .description = "fuselage length: its end is the tail-strike point",
+                     .bounds = positive(),
+                     .config_key = "fuselage_length_m"},
+                    section.has("fuselage_length_m"));
   }
 
   void declare_criteria() {

@@ -26,6 +26,7 @@ class VerticalTailComponent final : public Component {
     // The engine-out case reads the rotor layout (hover_controllability owns it); a given list of
     // arms is for one-discipline evals that reproduce a published case (Fig 9).
     given_engines_ = section.has("failed_engine_y_m");
+    given_fuselage_height_ = section.has("fuselage_height_m");
     if (given_engines_) {
       engine_wings_ = static_cast<double>(section.integer("failed_engine_wings", 1, 2, 2));
       engine_count_ = section.array("failed_engine_y_m", 1).size();
@@ -142,11 +143,13 @@ class VerticalTailComponent final : public Component {
     fuselage_length_ = coupled("fuselage.length_m", "m", "fuselage length", positive());
     fuselage_width_ =
         coupled("fuselage.width_m", "m", "fuselage maximum width (Eq 19)", positive());
-    fuselage_height_ = add_input({.name = "fuselage.height_m",
-                                  .unit = "m",
-                                  .description = "fuselage height: the tail root sits on top",
-                                  .bounds = positive(),
-                                  .config_key = "fuselage_height_m"});
+    // The fuselage section owns it; an eval of the tail alone may give it.
+    fuselage_height_ = owned_input({.name = "fuselage.height_m",
+                                    .unit = "m",
+                                    .description = "fuselage height: the tail root sits on top",
+                                    .bounds = positive(),
+                                    .config_key = "fuselage_height_m"},
+                                   given_fuselage_height_);
     mach_ = coupled("flight.mach", "-", "cruise Mach number (Eq 10)",
                     {.lower = 0.0, .upper = 1.0, .upper_open = true});
     density_ = coupled("flight.density_kg_m3", "kg/m3", "air density (Eq 28)", positive());
@@ -315,6 +318,7 @@ class VerticalTailComponent final : public Component {
 
   bool class_one_arm_ = false;
   bool given_engines_ = false;
+  bool given_fuselage_height_ = false;
   bool areal_mass_ = false;
   ArmChord arm_chord_ = ArmChord::mac;
   double engine_wings_ = 2.0;
