@@ -28,6 +28,16 @@ fs::path resolved(const fs::path& path) {
   return error ? path : target;
 }
 
+// A device, a FIFO, or a file reached through /dev or /proc (/dev/stdout, /dev/fd/3) is written
+// where it is: a rename would replace the device node, or the file a shell opened for us.
+bool written_in_place(const fs::path& path) {
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);  // the kernel follows /proc's links
+  if (fs::exists(status) && !fs::is_regular_file(status) && !fs::is_directory(status)) return true;
+  const std::string absolute = fs::absolute(path, error).lexically_normal().string();
+  return absolute.starts_with("/dev/") || absolute.starts_with("/proc/");
+}
+
 fs::path directory_of(const fs::path& path) {
   return path.has_parent_path() ? path.parent_path() : fs::path(".");
 }
@@ -87,14 +97,13 @@ OutputFile::OutputFile(std::string option, const std::string& path,
     }
     throw InputError(option_, "\"-\" (standard output) cannot be used here; give a file path");
   }
-  const fs::path target = resolved(path_);
   std::error_code error;
-  const fs::file_status status = fs::status(target, error);
+  const fs::file_status status = fs::status(path_, error);
   if (fs::is_directory(status) || !path_.has_filename()) {
     throw InputError(option_, path + " is a directory; give the path of a file");
   }
   for (const RunInput& input : inputs) {
-    if (same_file(target, input.path)) {
+    if (same_file(path_, input.path)) {
       const std::string same = input.path.lexically_normal() == path_.lexically_normal()
                                    ? ""
                                    : " (the same file as " + input.path.string() + ")";
@@ -103,11 +112,11 @@ OutputFile::OutputFile(std::string option, const std::string& path,
                                     "Choose another path");
     }
   }
-  if (fs::exists(status) && ::access(target.c_str(), W_OK) != 0) {
+  if (fs::exists(status) && ::access(path_.c_str(), W_OK) != 0) {
     throw InputError(option_, path + " cannot be written: it exists and is not writable");
   }
-  if (fs::exists(status) && !fs::is_regular_file(status)) return;  // a device or FIFO
-  const fs::path directory = directory_of(target);
+  if (written_in_place(path_)) return;
+  const fs::path directory = directory_of(resolved(path_));
   if (!fs::is_directory(directory, error) || ::access(directory.c_str(), W_OK | X_OK) != 0) {
     throw InputError(option_, path + " cannot be written: the directory " + directory.string() +
                                   " does not exist or is not writable");
@@ -125,18 +134,15 @@ void OutputFile::write(const std::function<void(std::ostream&)>& content) const 
     if (!std::cout) throw InputError(option_, "writing to standard output failed");
     return;
   }
-  const fs::path target = resolved(path_);
-  std::error_code error;
-  const fs::file_status status = fs::status(target, error);
-  if (fs::exists(status) && !fs::is_regular_file(status)) {
-    std::ofstream file(target);
+  if (written_in_place(path_)) {
+    std::ofstream file(path_);
     if (!file) throw InputError(option_, "cannot write " + path_.string());
     content(file);
     file.flush();
     if (!file) throw InputError(option_, "writing " + path_.string() + " failed");
     return;
   }
-  TemporaryFile temporary(target, option_);
+  TemporaryFile temporary(path_, option_);
   {
     std::ofstream file(temporary.path(), std::ios::binary | std::ios::trunc);
     if (!file) throw InputError(option_, "cannot write " + temporary.path().string());

@@ -53,9 +53,9 @@ class OutputFile {
   // The path for messages: the path as given, or "standard output".
   [[nodiscard]] std::string describe() const;
 
-  // Writes the file whole (see above); `content` streams into it. A device or a FIFO (/dev/null)
-  // is written directly: there is nothing to replace. InputError(option, ...) when writing fails;
-  // the temporary file is removed then.
+  // Writes the file whole (see above); `content` streams into it. A device, a FIFO, or a path in
+  // /dev or /proc (/dev/null, /dev/stdout) is written directly: there is nothing to replace.
+  // InputError(option, ...) when writing fails; the temporary file is removed then.
   void write(const std::function<void(std::ostream&)>& content) const;
 
  private:

@@ -170,6 +170,12 @@ TEST_CASE("converge -o - writes the result JSON alone to standard output", "[cli
   CHECK(result["status"] == "converged");
   CHECK_THAT(run.err, Catch::Contains("converged"));  // the summary, on standard error
   CHECK(fs::exists(cwd_dash) == dash_before);         // no file named "-"
+  // /dev/stdout is written in place, not replaced by a rename (which would swap out the file the
+  // shell redirected standard output to).
+  const auto dev =
+      run_tandem("-q converge " + source_path("configs/wigeon.json") + " -o /dev/stdout");
+  REQUIRE(dev.exit_code == 0);
+  CHECK_THAT(dev.out, Catch::Contains("\"status\": \"converged\"") && Catch::Contains(": converged after"));
 }
 
 TEST_CASE("converge -o replaces an existing result whole and keeps its permissions",
