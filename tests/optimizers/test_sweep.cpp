@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -861,32 +862,47 @@ TEST_CASE("class 3: the database is created whole; leftovers never block a later
       dir, "s.json", wing_study({{{"name", "wing.area_ratio"}, {"values", {0.9, 1.0, 1.1}}}}));
   const std::string hash = read_study(registry(), study_path).study_hash;
 
-  SECTION("SIGKILL at any moment of start-up leaves no database or a valid one") {
+  SECTION("SIGKILL, SIGINT or SIGTERM at any moment of start-up: no database or a valid one") {
     // Start-up (reading the study, creating the database) takes some 20-60 ms here: the delays
-    // kill before, during and after the creation.
-    for (int delay_ms = 0; delay_ms <= 100; delay_ms += 5) {
-      const auto db = dir / ("kill_" + std::to_string(delay_ms) + ".sqlite");
-      std::fflush(nullptr);  // else the child flushes a copy of the buffered output
-      const pid_t pid = fork();
-      REQUIRE(pid >= 0);
-      if (pid == 0) {
-        const std::string db_arg = db.string();
-        const std::string study_arg = study_path.string();
-        std::freopen("/dev/null", "w", stdout);
-        std::freopen("/dev/null", "w", stderr);
-        execl(TANDEM_EXECUTABLE, TANDEM_EXECUTABLE, "sweep", study_arg.c_str(), "-j", "1", "--db",
-              db_arg.c_str(), "--progress", "none", static_cast<char*>(nullptr));
-        _exit(127);
+    // signal before, during and after the creation.
+    for (const int signal_number : {SIGKILL, SIGINT, SIGTERM}) {
+      const int step_ms = signal_number == SIGKILL ? 5 : 10;
+      for (int delay_ms = 0; delay_ms <= 100; delay_ms += step_ms) {
+        const auto db = dir / ("kill_" + std::to_string(signal_number) + "_" +
+                               std::to_string(delay_ms) + ".sqlite");
+        std::fflush(nullptr);  // else the child flushes a copy of the buffered output
+        // The signal may come before the child has exec'd: it must meet the default action, not
+        // the test framework's handlers the child inherits.
+        sigset_t block, previous;
+        sigemptyset(&block);
+        sigaddset(&block, SIGINT);
+        sigaddset(&block, SIGTERM);
+        sigprocmask(SIG_BLOCK, &block, &previous);
+        const pid_t pid = fork();
+        if (pid == 0) {
+          std::signal(SIGINT, SIG_DFL);
+          std::signal(SIGTERM, SIG_DFL);
+          sigprocmask(SIG_SETMASK, &previous, nullptr);
+          const std::string db_arg = db.string();
+          const std::string study_arg = study_path.string();
+          std::freopen("/dev/null", "w", stdout);
+          std::freopen("/dev/null", "w", stderr);
+          execl(TANDEM_EXECUTABLE, TANDEM_EXECUTABLE, "sweep", study_arg.c_str(), "-j", "1", "--db",
+                db_arg.c_str(), "--progress", "none", static_cast<char*>(nullptr));
+          _exit(127);
+        }
+        sigprocmask(SIG_SETMASK, &previous, nullptr);
+        REQUIRE(pid >= 0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+        ::kill(pid, signal_number);
+        int status = 0;
+        waitpid(pid, &status, 0);
+        INFO("signal " << signal_number << " after " << delay_ms << " ms");
+        if (fs::exists(db)) CHECK(recorded_study_hash(db) == hash);
+        // Whatever the moment, the next run completes the study.
+        CHECK(run_sweep(study_path.string() + " --db " + db.string()) == 0);
+        CHECK(row_count(db) == 3);
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-      ::kill(pid, SIGKILL);
-      int status = 0;
-      waitpid(pid, &status, 0);
-      INFO("killed after " << delay_ms << " ms");
-      if (fs::exists(db)) CHECK(recorded_study_hash(db) == hash);
-      // Whatever the moment, the next run completes the study.
-      CHECK(run_sweep(study_path.string() + " --db " + db.string()) == 0);
-      CHECK(row_count(db) == 3);
     }
     CHECK(names_starting(dir, ".kill_").empty());  // no temporary file is left
   }
