@@ -1,6 +1,11 @@
 // CG excursion discipline (paper section II, Fig 2): loading diagram and CG envelope.
+#include <unistd.h>
+
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/config.hpp"
 #include "core/errors.hpp"
@@ -270,4 +275,52 @@ TEST_CASE("The Wigeon stand-alone example gives the paper's envelope", "[cg_excu
   CHECK(out["cg.x_fwd_m"].get<double>() == Approx(2.541).epsilon(5e-4));
   CHECK(out["cg.x_aft_m"].get<double>() == Approx(2.609).epsilon(5e-4));
   CHECK(out["cg.mass_at_aft_kg"].get<double>() == Approx(2608.1729).epsilon(1e-12));
+}
+
+TEST_CASE("The Fig 2 loading study records the envelope and the diagrams", "[cg_excursion][cli]") {
+  // configs/studies/fig02_loading.json on two battery positions: the design code's 0.5 m and the
+  // calibrated 1.54 m, where the envelope is the eval example's (2.5409 m forward, Fig 2).
+  auto study = nlohmann::json::parse(
+      tandem::testing::read_file(source_path("configs/studies/fig02_loading.json")));
+  study["base_config"] = source_path("configs/eval/cg_excursion.json");
+  study["inputs"] = {{{"name", "cg_excursion.items.battery.x_m"}, {"values", {0.5, 1.54}}}};
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("tandem_fig02_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  study["database"] = (dir / "fig02.sqlite").string();
+  const auto csv = (dir / "fig02.csv").string();
+  const auto run =
+      run_tandem("sweep --progress none -j 1 --csv " + csv + " " + write_temp(study.dump()));
+  REQUIRE(run.exit_code == 0);
+  std::istringstream lines(tandem::testing::read_file(csv));
+  std::string header, first, second;
+  std::getline(lines, header);
+  std::getline(lines, first);
+  std::getline(lines, second);
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream stream(line);
+    for (std::string cell; std::getline(stream, cell, ',');) cells.push_back(cell);
+    return cells;
+  };
+  const auto names = split(header);
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    REQUIRE(it != names.end());
+    return static_cast<std::size_t>(it - names.begin());
+  };
+  for (const char* name : {"cg.x_aft_m", "cg.mass_at_fwd_kg", "cg.loading.front_to_back.x_m[4]",
+                           "cg.loading.back_to_front.mass_kg[0]"}) {
+    INFO(name);
+    (void)column(name);
+  }
+  const auto calibrated = split(second);
+  CHECK(std::stod(calibrated[column("cg_excursion.items.battery.x_m")]) == 1.54);
+  CHECK(std::stod(calibrated[column("cg.x_fwd_m")]) == Approx(2.5409).epsilon(1e-4));
+  CHECK(std::stod(calibrated[column("cg.x_aft_m")]) == Approx(2.6090).epsilon(1e-4));
+  // The battery forward moves the whole envelope forward.
+  CHECK(std::stod(split(first)[column("cg.x_aft_m")]) <
+        std::stod(calibrated[column("cg.x_fwd_m")]));
+  std::filesystem::remove_all(dir);
 }

@@ -350,3 +350,21 @@ TEST_CASE("A mass item's shape gives its own inertia, its dimensions by value or
   CHECK(thick.run.solve.status == SolveStatus::analysis_failed);
   CHECK_THAT(thick.run.solve.message, Catch::Contains("wall thickness"));
 }
+
+TEST_CASE("The Wigeon's items with shapes give the reference's consistent inertia",
+          "[mass][wigeon]") {
+  // shared/reference/wigeon.md section 5.3: the calibrated layout with wings as plates, the
+  // fuselage a 1.38 m shell 0.05 m thick, the battery a box, the rotors solid cylinders, the rest
+  // points: Ixx 8630, Iyy 13518, Izz 20452, Ixz 2198 kg m2 (quoted to the kg m2; our positions are
+  // the converged ones of 927b39a, within 1.5 kg m2 of them). Pinned at full precision too (ours).
+  const Solved s = solve_file("tests/data/wigeon_mass_shapes.json");
+  REQUIRE(s.run.solve.converged());
+  CHECK(s["mass.ixx_kg_m2"] == Approx(8630.0).margin(1.5));
+  CHECK(s["mass.iyy_kg_m2"] == Approx(13518.0).margin(1.5));
+  CHECK(s["mass.izz_kg_m2"] == Approx(20452.0).margin(1.5));
+  CHECK(s["mass.ixz_kg_m2"] == Approx(2198.0).margin(1.5));
+  CHECK(s["mass.ixx_kg_m2"] == Approx(8631.184403322364).epsilon(1e-12));
+  CHECK(s["mass.iyy_kg_m2"] == Approx(13518.87645211703).epsilon(1e-12));
+  CHECK(s["mass.izz_kg_m2"] == Approx(20451.798847828286).epsilon(1e-12));
+  CHECK(s["mass.ixz_kg_m2"] == Approx(2197.041640127341).epsilon(1e-12));
+}
