@@ -52,13 +52,49 @@ TEST_CASE("The Wigeon converges with every constraint holding", "[integration][w
   // pass is needed (pinned; tolerance 1e-9 of solver.relative_tolerance).
   CHECK(c.run.solve.iterations > 2);
   CHECK(c.run.solve.iterations <= 15);
-  // Design values at the converged point (ours, pinned to 1e-6 relative: the solver tolerance is
-  // 1e-9 absolute and relative). MTOM near the reference's 2784 kg (gear 4 % of it, rotors
-  // following the sized thrust); the CG envelope the calibrated 2.541-2.609 m.
-  CHECK(c["mass.mtom_kg"] == Approx(2782.956718).epsilon(1e-6));
-  CHECK(c["cg.x_fwd_m"] == Approx(2.54096).epsilon(1e-5));
-  CHECK(c["cg.x_aft_m"] == Approx(2.60908).epsilon(1e-5));
+  // The self-consistent Wigeon (ours, pinned to 1e-6 relative: the solver tolerance is 1e-9
+  // absolute and relative). Every mass from its law at the MTOM of the iterate: the kilogram wing
+  // law (127.5 kg per wing instead of the published 311.99 "kg", which is pounds: reference 5.1)
+  // makes it 458 kg lighter than the paper's 2790.1 kg. The CG envelope is the calibrated
+  // 2.4698-2.5378 m (the paper's 6.8 cm width, at the published static margin 0.037).
+  CHECK(c["mass.mtom_kg"] == Approx(2324.742376).epsilon(1e-6));
+  CHECK(c["mass.oem_kg"] == Approx(963.552376).epsilon(1e-6));
+  CHECK(c["wing.front_mass_kg"] == Approx(127.471979).epsilon(1e-6));
+  CHECK(c["tail.mass_kg"] == Approx(11.707046).epsilon(1e-6));
+  CHECK(c["cg.x_fwd_m"] == Approx(2.469849).epsilon(1e-6));
+  CHECK(c["cg.x_aft_m"] == Approx(2.537833).epsilon(1e-6));
+  CHECK(c["cg.x_aft_m"] - c["cg.x_fwd_m"] == Approx(0.068).margin(1e-4));
+  CHECK(c["wing.static_margin"] == Approx(0.0369573).epsilon(1e-5));
   CHECK(c["gear.mass_kg"] == Approx(0.04 * c["mass.mtom_kg"]).epsilon(1e-9));
+  // The tilt wing: in hover the rotors stand 0.516 m further aft than in cruise, so the hover CG
+  // at MTOM lies 9.3 cm behind the cruise CG.
+  CHECK(c["cg.hover_x_mtom_m"] - c["cg.x_mtom_m"] == Approx(0.0930016).epsilon(1e-5));
+}
+
+TEST_CASE("The published Wigeon keeps the paper's OEM, MTOM and CG envelope",
+          "[integration][wigeon]") {
+  // configs/wigeon_published.json: the design code's masses as given values (wing 311.99, fuselage
+  // 185.04, no tail item, gear 4 % of MTOM, rotors sized by hover) and the calibrated positions of
+  // reference section 1. Paper Table 1: MTOM 2790.1 kg, OEM 1428.9 kg; the reference's item sum
+  // gives 2784 / 1423 kg (gear 4 % of this MTOM rather than of the contingency MTOM), and ours
+  // pins that. Paper Fig 2 / reference section 1: the envelope 2.541-2.609 m.
+  const Converged c = converge_json(
+      ConfigDocument::load(tandem::testing::source_path("configs/wigeon_published.json"))->json());
+  REQUIRE(c.run.solve.converged());
+  CHECK(c.run.all_constraints_hold());
+  CHECK(c["mass.mtom_kg"] == Approx(2782.803954).epsilon(1e-6));
+  CHECK(c["mass.mtom_kg"] == Approx(2790.1).epsilon(3e-3));  // paper Table 1: -0.26 %
+  CHECK(c["mass.oem_kg"] == Approx(1421.613954).epsilon(1e-6));
+  CHECK(c["mass.oem_kg"] == Approx(1428.9).epsilon(6e-3));  // paper Table 1: -0.51 %
+  CHECK(c["cg.x_fwd_m"] == Approx(2.541).margin(5e-4));
+  CHECK(c["cg.x_aft_m"] == Approx(2.609).margin(5e-4));
+  // The item-based inertia of these masses with the shapes of reference section 5.3 (ours): the
+  // reference's own sum (circular 1.38 m fuselage shell, rotors without dihedral) is 8630 / 13518
+  // / 20452 / 2198 kg m2; ours differs by -0.7 / -0.4 / -0.1 / -5.5 %.
+  CHECK(c["mass.ixx_kg_m2"] == Approx(8572.139249).epsilon(1e-6));
+  CHECK(c["mass.iyy_kg_m2"] == Approx(13457.390216).epsilon(1e-6));
+  CHECK(c["mass.izz_kg_m2"] == Approx(20432.496832).epsilon(1e-6));
+  CHECK(c["mass.ixz_kg_m2"] == Approx(2076.599191).epsilon(1e-6));
 }
 
 TEST_CASE("Perturbed starting values converge to the same design", "[integration][wigeon]") {
