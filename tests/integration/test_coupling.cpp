@@ -1,0 +1,184 @@
+// One aircraft away from the design point (issue 14): the Wigeon converged at other wing pairs and
+// total areas, where every discipline must read the layout, the masses and the geometry of the
+// design being converged, not the Wigeon's.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/problem.hpp"
+#include "disciplines/all.hpp"
+#include "disciplines/weights/tail_mass.hpp"
+#include "disciplines/weights/wing_mass.hpp"
+#include "tests/support/run_cli.hpp"
+
+using namespace tandem;
+
+namespace {
+
+struct Converged {
+  Problem problem;
+  RunResult run;
+  double operator[](const std::string& name) const {
+    return run.values[problem.model->variable(name).start];
+  }
+  std::vector<double> vector(const std::string& name) const {
+    const VariableInfo& info = problem.model->variable(name);
+    return {run.values.begin() + static_cast<long>(info.start),
+            run.values.begin() + static_cast<long>(info.start + info.spec.size)};
+  }
+};
+
+// configs/wigeon.json with one wing_placement input changed; the post-convergence analyses are
+// left out (they read the converged design, they do not shape it).
+Converged converge_wigeon(const std::string& key, double value) {
+  auto config = ConfigDocument::load(testing::source_path("configs/wigeon.json"))->json();
+  for (const char* post : {"stability_derivatives", "cruise_dynamics", "cruise_control"}) {
+    config.erase(post);
+  }
+  config["wing_placement"][key] = value;
+  Problem problem = assemble_problem(make_registry(), ConfigDocument::from_json(config, "test"));
+  RunResult run = converge(problem, problem.start);
+  return {std::move(problem), std::move(run)};
+}
+
+// The index of each mass item by name, in the order of configs/wigeon.json.
+std::map<std::string, std::size_t> item_index() {
+  const auto config = ConfigDocument::load(testing::source_path("configs/wigeon.json"))->json();
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < config["mass"]["items"].size(); ++i) {
+    index[config["mass"]["items"][i]["name"].get<std::string>()] = i;
+  }
+  return index;
+}
+
+bool reads(const Converged& c, const std::string& component, const std::string& name) {
+  for (const auto& entry : c.problem.model->components()) {
+    if (entry->name() != component) continue;
+    for (const auto& input : entry->inputs()) {
+      if (input.name == name) return true;
+    }
+  }
+  return false;
+}
+
+const char* const kRotors[] = {"front_port_1",      "front_port_3", "front_starboard_2",
+                               "front_starboard_3", "rear_port_1",  "rear_starboard_3"};
+
+}  // namespace
+
+TEST_CASE("Every discipline reads the design being converged", "[integration][coupling]") {
+  struct Design {
+    const char* key;
+    double value;
+  };
+  const Converged base = converge_wigeon("area_ratio", 1.0);
+  REQUIRE(base.run.solve.converged());
+  const auto items = item_index();
+  for (const Design d : {Design{"front_aspect_ratio", 6.8}, Design{"front_aspect_ratio", 9.0},
+                         Design{"area_ratio", 0.8}, Design{"area_ratio", 1.2},
+                         Design{"total_area_m2", 17.0}, Design{"total_area_m2", 23.0}}) {
+    INFO(d.key << " = " << d.value);
+    const Converged c = converge_wigeon(d.key, d.value);
+    REQUIRE(c.run.solve.converged());
+
+    // The rotor mass items stand at the layout's hubs: hover and cruise positions.
+    const auto hover_x = c.vector("mass.items.hover_x_m");
+    const auto hover_y = c.vector("mass.items.hover_y_m");
+    const auto cruise_x = c.vector("mass.items.cruise_x_m");
+    const auto cruise_z = c.vector("mass.items.cruise_z_m");
+    for (const std::string rotor : kRotors) {
+      INFO(rotor);
+      const std::size_t i = items.at("rotor_" + rotor);
+      const std::string at = "hover.rotor." + rotor + ".";
+      CHECK(hover_x[i] == c[at + "x_m"]);
+      CHECK(hover_y[i] == c[at + "y_m"]);
+      CHECK(cruise_x[i] == c[at + "cruise_x_m"]);
+      CHECK(cruise_z[i] == c[at + "cruise_z_m"]);
+    }
+    // The outermost rotors follow the spans (b/2 less the tip inset, configs/wigeon.json).
+    CHECK(c["hover.rotor.front_starboard_3.y_m"] ==
+          Approx(0.5 * c["wing.front_span_m"] - 0.0046485).epsilon(1e-12));
+    CHECK(c["hover.rotor.rear_starboard_3.y_m"] ==
+          Approx(0.5 * c["wing.rear_span_m"] - 0.0046485).epsilon(1e-12));
+    // The gear's rotor clearance and the engine-out case read the layout, not lists of their own.
+    CHECK(reads(c, "landing_gear", "hover.rotor_y_m"));
+    CHECK(reads(c, "landing_gear", "hover.rotor_cruise_z_m"));
+    CHECK(reads(c, "vertical_tail", "hover.rotor_y_m"));
+    // Eq 22-24: N_a = (1 + 0.25) T sum of the starboard arms, at the fixed cruise thrust
+    // 153.634 N per engine (configs/wigeon.json).
+    double starboard_arms_m = 0.0;
+    for (const double y : c.vector("hover.rotor_y_m")) starboard_arms_m += y > 0.0 ? y : 0.0;
+    CHECK(c["tail.oei_yaw_moment_n_m"] == Approx(1.25 * 153.634 * starboard_arms_m).epsilon(1e-12));
+    // Wing and tail masses are their laws at this design's MTOM and sizes (the wings see the MTOM
+    // of the last pass, which the solver's 1e-9 relative tolerance ties to the final one).
+    const double mtom_kg = c["mass.mtom_kg"];
+    for (const std::string side : {"front", "rear"}) {
+      const double aspect_ratio =
+          side == "front" ? c["wing.front_aspect_ratio"] : c["wing.rear_aspect_ratio"];
+      CHECK(c["wing." + side + "_mass_kg"] ==
+            Approx(weights::roskam_cessna_wing_mass_kg({.take_off_mass_kg = mtom_kg,
+                                                        .area_m2 = c["wing." + side + "_area_m2"],
+                                                        .aspect_ratio = aspect_ratio,
+                                                        .ultimate_load_factor = 4.8,
+                                                        .thickness_to_chord = 0.0,
+                                                        .taper = 0.45,
+                                                        .sweep_quarter_chord_rad = 0.0,
+                                                        .dynamic_pressure_pa = 0.0}))
+                .epsilon(1e-9));
+    }
+    CHECK(c["tail.mass_kg"] > 0.0);
+    CHECK(c["fuselage.mass_kg"] > 0.0);
+  }
+}
+
+TEST_CASE("Masses and inertia move with the design, as physics says", "[integration][coupling]") {
+  const Converged base = converge_wigeon("front_aspect_ratio", 6.8);
+  const Converged long_front = converge_wigeon("front_aspect_ratio", 9.0);
+  const Converged small = converge_wigeon("total_area_m2", 17.0);
+  const Converged large = converge_wigeon("total_area_m2", 23.0);
+  for (const Converged* c : {&base, &long_front, &small, &large}) REQUIRE(c->run.solve.converged());
+  // A longer front wing (A^1.712 in Roskam's law) is heavier, and so is the aircraft; the outer
+  // rotors and the wing plate move outboard, so the roll and yaw inertias grow.
+  CHECK(long_front["wing.front_mass_kg"] > 1.4 * base["wing.front_mass_kg"]);
+  CHECK(long_front["mass.mtom_kg"] > base["mass.mtom_kg"]);
+  CHECK(long_front["hover.rotor.front_starboard_3.y_m"] >
+        base["hover.rotor.front_starboard_3.y_m"] + 0.5);
+  CHECK(long_front["mass.ixx_kg_m2"] > base["mass.ixx_kg_m2"]);
+  CHECK(long_front["mass.izz_kg_m2"] > base["mass.izz_kg_m2"]);
+  // More wing area: heavier wings, longer spans, larger roll, pitch and yaw inertias.
+  CHECK(large["wing.front_mass_kg"] > small["wing.front_mass_kg"]);
+  CHECK(large["mass.ixx_kg_m2"] > small["mass.ixx_kg_m2"]);
+  CHECK(large["mass.iyy_kg_m2"] > small["mass.iyy_kg_m2"]);
+  CHECK(large["mass.izz_kg_m2"] > small["mass.izz_kg_m2"]);
+  // A larger tail is a heavier tail (Roskam: S_v^1.249), at whatever MTOM.
+  const Converged* by_area[] = {&base, &long_front, &small, &large};
+  for (const Converged* a : by_area) {
+    for (const Converged* b : by_area) {
+      if ((*a)["tail.vertical_area_m2"] > 1.05 * (*b)["tail.vertical_area_m2"]) {
+        CHECK((*a)["tail.mass_kg"] > (*b)["tail.mass_kg"]);
+      }
+    }
+  }
+}
+
+TEST_CASE("Every shipped config assembles: none restates an owned quantity",
+          "[integration][coupling]") {
+  // Assembly refuses a key that restates what another section or discipline owns (the rotor
+  // arms, the fuselage dimensions), naming the owner; eval configs (configs/eval/) are exempt.
+  for (const char* name : {"wigeon.json", "wigeon_published.json", "wigeon_design_code.json",
+                           "wigeon_optimize.json"}) {
+    INFO(name);
+    const auto run =
+        testing::run_tandem("list " + testing::source_path(std::string("configs/") + name));
+    CHECK(run.exit_code == 0);
+  }
+  auto config = ConfigDocument::load(testing::source_path("configs/wigeon.json"))->json();
+  config["landing_gear"]["fuselage_width_m"] = 1.38;
+  const auto restated = testing::run_tandem("converge " + testing::write_temp(config.dump()));
+  CHECK(restated.exit_code == 2);
+  CHECK_THAT(restated.err, Catch::Contains("/landing_gear/fuselage_width_m") &&
+                               Catch::Contains("restates fuselage.width_m") &&
+                               Catch::Contains("which fuselage owns"));
+}
