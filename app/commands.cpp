@@ -111,7 +111,22 @@ int eval_command(const std::string& discipline, const std::string& input_path) {
 
 namespace {
 
-void print_variables(const char* title, std::span<const VariableSpec> specs, bool inputs) {
+// Where an input without a config key comes from: in an assembled model the component that
+// produces it (or whose section gives it), else "another discipline".
+std::string source_of(const Model* model, const std::string& name) {
+  if (model == nullptr) return "another discipline";
+  const auto v = model->find(name);
+  if (!v) return "another discipline";
+  const VariableInfo& info = model->variables()[*v];
+  if (info.producer) return model->components()[*info.producer]->name();
+  if (info.first_consumer && !info.spec.config_key.empty()) {
+    return "the " + model->components()[*info.first_consumer]->config_section() + " section";
+  }
+  return "the section's \"coupled\" object";
+}
+
+void print_variables(const char* title, std::span<const VariableSpec> specs, bool inputs,
+                     const Model* model) {
   std::cout << "  " << title << "\n";
   for (const auto& spec : specs) {
     std::string line = "    " + spec.name;
@@ -119,7 +134,7 @@ void print_variables(const char* title, std::span<const VariableSpec> specs, boo
     line += " [" + spec.unit + "] " + spec.description;
     if (inputs) {
       line += spec.config_key.empty()
-                  ? " (from another discipline)"
+                  ? " (from " + source_of(model, spec.name) + ")"
                   : " (config " + spec.config_key + ", " + spec.bounds.describe() + ")";
     }
     std::cout << line << "\n";
@@ -136,17 +151,30 @@ int list_command(const std::optional<std::string>& config_path) {
   std::cout << (config ? " (structure from " + *config_path + ")"
                        : " (structure from built-in examples)")
             << "\n";
+  // With a config, the assembled model: every input names its producer, and a config that does
+  // not assemble is refused (exit 2) as converge would refuse it.
+  std::optional<Problem> problem;
+  if (config) problem = assemble_problem(registry, config, nullptr, {"optimization"});
   for (const auto& entry : registry.entries()) {
-    std::unique_ptr<Component> component;
-    if (config && config->json().contains(entry.name)) {
-      component = entry.make(ConfigNode::root(config).object(entry.name));
-    } else {
-      const auto example = ConfigDocument::from_json({{entry.name, entry.example}}, "example");
-      component = entry.make(ConfigNode::root(example).object(entry.name));
+    std::unique_ptr<Component> example_component;
+    const Component* component = nullptr;
+    if (problem) {
+      for (const auto& c : problem->model->components()) {
+        if (c->name() == entry.name) component = c.get();
+      }
     }
-    std::cout << "\n" << entry.name << ": " << entry.description << "\n";
-    print_variables("inputs", component->inputs(), true);
-    print_variables("outputs", component->outputs(), false);
+    if (component == nullptr) {
+      const auto example = ConfigDocument::from_json({{entry.name, entry.example}}, "example");
+      example_component = entry.make(ConfigNode::root(example).object(entry.name));
+      component = example_component.get();
+    }
+    const bool in_model = problem && component != example_component.get();
+    std::cout << "\n"
+              << entry.name << ": " << entry.description
+              << (problem && !in_model ? " (not in this config: its built-in example)" : "")
+              << "\n";
+    print_variables("inputs", component->inputs(), true, in_model ? problem->model.get() : nullptr);
+    print_variables("outputs", component->outputs(), false, nullptr);
     if (!component->constraints().empty()) {
       std::cout << "  constraints\n";
       for (const auto& c : component->constraints()) {

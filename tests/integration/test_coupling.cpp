@@ -174,8 +174,19 @@ TEST_CASE("Every shipped config assembles: none restates an owned quantity",
         testing::run_tandem("list " + testing::source_path(std::string("configs/") + name));
     CHECK(run.exit_code == 0);
   }
+  // tandem list names the producer of every coupled input: the gear's rotor discs come from the
+  // layout of hover_controllability, the tail's fuselage height from the fuselage section.
+  const auto listing = testing::run_tandem("list " + testing::source_path("configs/wigeon.json"));
+  CHECK_THAT(listing.out,
+             Catch::Contains("hover.rotor_cruise_z_m[12] [m] cruise z of each rotor (the layout, "
+                             "in cruise: wings horizontal) (from hover_controllability)") &&
+                 Catch::Contains("(from cg_excursion)") &&
+                 Catch::Contains("fuselage.height_m [m] fuselage height: the tail root sits on "
+                                 "top (from the fuselage section)"));
   auto config = ConfigDocument::load(testing::source_path("configs/wigeon.json"))->json();
   config["landing_gear"]["fuselage_width_m"] = 1.38;
+  // list assembles the model as converge does, so it refuses the same config.
+  CHECK(testing::run_tandem("list " + testing::write_temp(config.dump())).exit_code == 2);
   const auto restated = testing::run_tandem("converge " + testing::write_temp(config.dump()));
   CHECK(restated.exit_code == 2);
   CHECK_THAT(restated.err, Catch::Contains("/landing_gear/fuselage_width_m") &&
