@@ -193,3 +193,20 @@ TEST_CASE("Every shipped config assembles: none restates an owned quantity",
                                Catch::Contains("restates fuselage.width_m") &&
                                Catch::Contains("which fuselage owns"));
 }
+
+TEST_CASE("Wiring a quantity to a reader of another unit is refused at assembly",
+          "[integration][coupling]") {
+  // A mass item placed at a mass: the mass discipline reads wing.front_mass_kg as a position in
+  // [m], which wing_placement produces in [kg].
+  auto config = ConfigDocument::load(testing::source_path("configs/wigeon.json"))->json();
+  for (auto& item : config["mass"]["items"]) {
+    if (item["name"] == "luggage") {
+      item.erase("x_m");
+      item["x_from"] = "wing.front_mass_kg";
+    }
+  }
+  const auto run = testing::run_tandem("converge " + testing::write_temp(config.dump()));
+  CHECK(run.exit_code == 2);
+  CHECK_THAT(run.err, Catch::Contains("mass reads wing.front_mass_kg in [m]") &&
+                          Catch::Contains("wing_placement produces it in [kg]"));
+}
