@@ -93,7 +93,7 @@ class LandingGearComponent final : public Component {
     const std::size_t rear_rotors = given_rotors_ ? section.array("rear_rotors", 1).size() : 0;
     declare_wheels(section);
     declare_criteria();
-    declare_bodies(front_rotors, rear_rotors);
+    declare_bodies(section, front_rotors, rear_rotors);
     declare_mass();
     declare_coupled();
     declare_outputs();
@@ -168,9 +168,13 @@ class LandingGearComponent final : public Component {
                            kAngleDeg, 15.0);
   }
 
-  void declare_bodies(std::size_t front_rotors, std::size_t rear_rotors) {
-    pivot_y_ = config("wing_pivot_y_m", "m",
-                      "spanwise station y_rot of the front wing's pivot (Eq 84)", non_negative());
+  void declare_bodies(const ConfigNode& section, std::size_t front_rotors,
+                      std::size_t rear_rotors) {
+    // Default: the pivot fittings at the fuselage sides, y = fuselage width / 2.
+    if (section.has("wing_pivot_y_m")) {
+      pivot_y_ = config("wing_pivot_y_m", "m",
+                        "spanwise station y_rot of the front wing's pivot (Eq 84)", non_negative());
+    }
     chord_behind_ = config("wing_chord_behind_pivot_fraction", "-",
                            "share of the root chord behind the pivot: r_rot / root chord, how far "
                            "the vertical wing reaches below its pivot line (Eq 84)",
@@ -359,14 +363,14 @@ class LandingGearComponent final : public Component {
            ")");
     }
 
-    const ClearanceBody wing =
-        rotated_wing_lowest_point({.pivot_x_m = in[front_x_],
-                                   .pivot_y_m = in[pivot_y_],
-                                   .root_z_m = in[front_z_],
-                                   .dihedral_rad = in[front_dihedral_] * kRadPerDeg,
-                                   .chord_behind_pivot_m = in[chord_behind_] * in[root_chord_],
-                                   .extra_clearance_m = in[wing_extra_],
-                                   .clearance_angle_rad = in[wing_angle_] * kRadPerDeg});
+    const ClearanceBody wing = rotated_wing_lowest_point(
+        {.pivot_x_m = in[front_x_],
+         .pivot_y_m = pivot_y_ ? in[*pivot_y_] : 0.5 * in[fuselage_width_],
+         .root_z_m = in[front_z_],
+         .dihedral_rad = in[front_dihedral_] * kRadPerDeg,
+         .chord_behind_pivot_m = in[chord_behind_] * in[root_chord_],
+         .extra_clearance_m = in[wing_extra_],
+         .clearance_angle_rad = in[wing_angle_] * kRadPerDeg});
     const double disc_radius_m = in[rotor_radius_] + in[rotor_ground_];
     const double rotor_angle_rad = in[rotor_angle_] * kRadPerDeg;
     std::vector<ClearanceBody> rotors;
@@ -444,7 +448,8 @@ class LandingGearComponent final : public Component {
   InputId nose_x_, main_x_, track_ratio_, max_track_, fuselage_width_, fuselage_length_;
   InputId max_turnover_, min_nose_load_, min_main_load_, wing_angle_, wing_extra_, rotor_angle_,
       rotor_ground_, tail_z_, min_tip_back_;
-  InputId pivot_y_, chord_behind_, rotor_radius_;
+  std::optional<InputId> pivot_y_;
+  InputId chord_behind_, rotor_radius_;
   bool given_rotors_ = false;
   std::vector<InputId> front_rotor_y_, rear_rotor_y_;
   InputId layout_x_, layout_y_, layout_z_;

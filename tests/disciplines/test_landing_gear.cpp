@@ -426,7 +426,7 @@ TEST_CASE("bad input is rejected naming the key", "[gear][input]") {
     }
   }
   section = wigeon_section();
-  section.erase("wing_pivot_y_m");
+  section["wing_pivot_y_m"] = -0.1;
   rejects(section, "wing_pivot_y_m");
   section = wigeon_section();
   section["front_rotors"] = nlohmann::json::array();
@@ -463,4 +463,15 @@ TEST_CASE("tandem eval landing_gear", "[gear][cli]") {
   const auto bad = testing::run_tandem("eval landing_gear " + testing::write_temp(section.dump()));
   CHECK(bad.exit_code == 2);
   CHECK_THAT(bad.err + bad.out, Catch::Contains("nose_wheel_x_m"));
+}
+
+TEST_CASE("Without wing_pivot_y_m the pivot sits at the fuselage side", "[gear]") {
+  // The default y_rot = fuselage width / 2: the Wigeon's 0.69 m (1.38 m fuselage) gives the same
+  // gear as the explicit key.
+  nlohmann::json section = wigeon_section();
+  const Evaluated given = evaluate(section);
+  section.erase("wing_pivot_y_m");
+  const Evaluated by_width = evaluate(section);
+  CHECK(by_width.outputs.at("gear.height_m") == given.outputs.at("gear.height_m"));
+  CHECK(by_width.outputs.at("gear.track_width_m") == given.outputs.at("gear.track_width_m"));
 }
