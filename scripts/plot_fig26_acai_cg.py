@@ -10,9 +10,9 @@ from plot_common import arguments, load_cases, ok, plt, require, save
 
 db, out = arguments("STUDY.sqlite OUT.png")
 cases = load_cases(db)
-require(cases, "cg.x_aft_m", "hover.acai_nominal", "hover.worst_single_failure_acai")
+require(cases, "cg.hover_x_aft_m", "hover.acai_nominal", "hover.worst_single_failure_acai")
 good = ok(cases)
-x = cases["cg.x_aft_m"][good]
+x = cases["cg.hover_x_aft_m"][good]
 fig, ax = plt.subplots(figsize=(8.5, 4.5))
 ax.plot(x, cases["hover.acai_nominal"][good], label="all rotors")
 # One curve per failed rotor, when the study records the per-failure vector output.

@@ -206,8 +206,14 @@ class HoverComponent final : public Component {
                        .unit = "kg",
                        .description = "hover mass (MTOM)",
                        .bounds = positive()});
-    cg_fwd_ = add_input({.name = "cg.x_fwd_m", .unit = "m", .description = "forward CG limit"});
-    cg_aft_ = add_input({.name = "cg.x_aft_m", .unit = "m", .description = "aft CG limit"});
+    // The CG envelope with the hover positions (rotors up): a tilt wing's hover CG lies aft of
+    // its cruise CG.
+    cg_fwd_ = add_input({.name = "cg.hover_x_fwd_m",
+                         .unit = "m",
+                         .description = "forward end of the CG envelope in hover"});
+    cg_aft_ = add_input({.name = "cg.hover_x_aft_m",
+                         .unit = "m",
+                         .description = "aft end of the CG envelope in hover"});
     gravity_ = add_input({.name = "flight.gravity_m_s2",
                           .unit = "m/s2",
                           .description = "gravitational acceleration",

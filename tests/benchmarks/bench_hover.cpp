@@ -103,8 +103,8 @@ BENCHMARK(BM_ThrustSizing);
 // One compute of the hover component inside a model (layout, sizing, failures, rank, masses).
 void BM_ComponentCompute(benchmark::State& state) {
   nlohmann::json section = example_section();
-  section["coupled"] = {{"mass.mtom_kg", 2790.1},       {"cg.x_fwd_m", kCgFwdM},
-                        {"cg.x_aft_m", kCgAftM},        {"wing.front_x_ac_m", 0.5},
+  section["coupled"] = {{"mass.mtom_kg", 2790.1},       {"cg.hover_x_fwd_m", kCgFwdM},
+                        {"cg.hover_x_aft_m", kCgAftM},        {"wing.front_x_ac_m", 0.5},
                         {"wing.rear_x_ac_m", 6.1},      {"wing.front_span_m", 8.209297},
                         {"wing.rear_span_m", 8.209297}, {"mass.ixx_kg_m2", 8223.42},
                         {"mass.iyy_kg_m2", 17849.35},   {"mass.izz_kg_m2", 32689.13}};

@@ -404,8 +404,8 @@ nlohmann::json wigeon_section() {
   nlohmann::json section = example_section();
   section["min_thrust_to_weight"] = 12.0 * kWigeonThrustN / (kWigeonMassKg * kG);
   section["coupled"] = {{"mass.mtom_kg", kWigeonMassKg},
-                        {"cg.x_fwd_m", 2.541},
-                        {"cg.x_aft_m", 2.609},
+                        {"cg.hover_x_fwd_m", 2.541},
+                        {"cg.hover_x_aft_m", 2.609},
                         {"wing.front_x_ac_m", 0.5},
                         {"wing.rear_x_ac_m", 6.1},
                         {"wing.front_span_m", 8.209297},
