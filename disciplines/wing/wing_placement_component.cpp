@@ -31,7 +31,9 @@ Bounds angle_range_deg() { return open(-90.0, 90.0); }
 // The inputs and outputs of one wing ("front" or "rear").
 struct WingIds {
   InputId aspect_ratio, taper, sweep_deg, dihedral_deg, airfoil_lift_slope, cm_ac, cd0, oswald;
-  InputId x_ac, z, cl_max, elevon_delta_cl, thrust_coefficient;
+  InputId x_ac, cl_max, elevon_delta_cl, thrust_coefficient;
+  std::optional<InputId> z;  // given; else on the fuselage top, an output
+  std::optional<OutputId> z_out;
   std::optional<InputId> cruise_cl;  // given (per_wing_coefficients); else an output
   OutputId area, span, root_chord, tip_chord, mac, lift_slope, drag_slope, stall_cl, mass;
   OutputId dihedral_rad;
@@ -60,8 +62,8 @@ class WingPlacementComponent final : public Component {
       }
     }
     declare_design_inputs();
-    front_ = declare_wing("front");
-    rear_ = declare_wing("rear");
+    front_ = declare_wing(section, "front");
+    rear_ = declare_wing(section, "rear");
     declare_mass_law(section);
     declare_coupled_inputs();
     declare_outputs();
@@ -157,6 +159,10 @@ class WingPlacementComponent final : public Component {
     }
   }
 
+  double fuselage_top_z_m(const Inputs& in) const {
+    return in[fuselage_top_->bottom_z] + in[fuselage_top_->height];
+  }
+
   // The mass of one wing by the configured law, at the MTOM of the current iterate.
   double wing_mass(const Inputs& in, const WingIds& w, const WingResult& r) const {
     if (mass_law_ == WingMassLaw::areal) return wing_mass_kg(r.planform.area_m2, in[areal_mass_]);
@@ -181,7 +187,7 @@ class WingPlacementComponent final : public Component {
     }
   }
 
-  WingIds declare_wing(const std::string& side) {
+  WingIds declare_wing(const ConfigNode& section, const std::string& side) {
     const std::string p = "wing." + side + "_";
     const std::string k = side + "_";
     const std::string of = " of the " + side + " wing";
@@ -204,7 +210,17 @@ class WingPlacementComponent final : public Component {
                       {.lower = 0.0, .upper = 1.0, .lower_open = true}, k + "oswald_factor");
     w.x_ac =
         config(p + "x_ac_m", "m", "x of the aerodynamic centre" + of, any_value(), k + "x_ac_m");
-    w.z = config(p + "z_m", "m", "z of the aerodynamic centre" + of, any_value(), k + "z_m");
+    // A wing on top of the fuselage takes its height from the fuselage section, which owns it.
+    if (section.boolean(k + "on_fuselage_top", false)) {
+      if (!fuselage_top_) {
+        fuselage_top_ = {
+            coupled("fuselage.height_m", "m", "fuselage height", positive()),
+            coupled("fuselage.bottom_z_m", "m", "z of the fuselage bottom", any_value())};
+      }
+      w.z_out = output(p + "z_m", "m", "z of the aerodynamic centre" + of + ": the fuselage top");
+    } else {
+      w.z = config(p + "z_m", "m", "z of the aerodynamic centre" + of, any_value(), k + "z_m");
+    }
     w.cl_max =
         config(p + "cl_max", "-", "lift coefficient at stall" + of, positive(), k + "cl_max");
     w.elevon_delta_cl =
@@ -290,7 +306,7 @@ class WingPlacementComponent final : public Component {
             .zero_lift_drag_coefficient = in[w.cd0],
             .oswald_factor = in[w.oswald],
             .x_ac_m = in[w.x_ac],
-            .z_ac_m = in[w.z],
+            .z_ac_m = w.z ? in[*w.z] : fuselage_top_z_m(in),
             .cruise_lift_coefficient = cruise_cl,
             .max_lift_coefficient = in[w.cl_max],
             .elevon_delta_cl = in[w.elevon_delta_cl],
@@ -317,6 +333,7 @@ class WingPlacementComponent final : public Component {
     out[w.mass] = wing_mass(in, w, r);
     out[w.dihedral_rad] = in[w.dihedral_deg] * kRadPerDeg;
     if (w.cruise_cl_out) out[*w.cruise_cl_out] = cruise_cl;
+    if (w.z_out) out[*w.z_out] = fuselage_top_z_m(in);
   }
 
   void do_compute(const Inputs& in, Outputs& out) const override {
@@ -374,6 +391,10 @@ class WingPlacementComponent final : public Component {
   bool from_weight_ = false;
   WingIds front_{}, rear_{};
   InputId total_area_, area_ratio_, efficiency_, downwash_factor_, velocity_ratio_, shaft_power_;
+  struct FuselageTop {
+    InputId height, bottom_z;
+  };
+  std::optional<FuselageTop> fuselage_top_;
   WingMassLaw mass_law_ = WingMassLaw::areal;
   InputId areal_mass_, load_factor_, thickness_;
   InputId x_aft_, z_cg_, mtom_, density_, mach_, gravity_, dynamic_pressure_;

@@ -210,3 +210,24 @@ TEST_CASE("Wiring a quantity to a reader of another unit is refused at assembly"
   CHECK_THAT(run.err, Catch::Contains("mass reads wing.front_mass_kg in [m]") &&
                           Catch::Contains("wing_placement produces it in [kg]"));
 }
+
+TEST_CASE("The rear wing on the fuselage top follows the fuselage height",
+          "[integration][coupling]") {
+  // configs/wigeon.json: rear_on_fuselage_top, so wing.rear_z_m is the fuselage section's height
+  // (1.705 m), and a taller fuselage lifts the wing, its rotors and the tail root with it.
+  auto config = ConfigDocument::load(testing::source_path("configs/wigeon.json"))->json();
+  for (const char* post : {"stability_derivatives", "cruise_dynamics", "cruise_control"}) {
+    config.erase(post);
+  }
+  config["fuselage"]["height_m"] = 1.8;
+  Problem problem = assemble_problem(make_registry(), ConfigDocument::from_json(config, "test"));
+  const RunResult run = converge(problem, problem.start);
+  REQUIRE(run.solve.converged());
+  const auto value = [&](const char* name) {
+    return run.values[problem.model->variable(name).start];
+  };
+  CHECK(value("wing.rear_z_m") == 1.8);
+  CHECK(value("hover.rotor.rear_starboard_1.cruise_z_m") ==
+        Approx(1.8 + 1.0 * std::tan(-4.0 * 3.14159265358979323846 / 180.0)).epsilon(1e-12));
+  CHECK(value("tail.z_mac_m") > 1.8);
+}
