@@ -104,7 +104,7 @@ BENCHMARK(BM_ThrustSizing);
 void BM_ComponentCompute(benchmark::State& state) {
   nlohmann::json section = example_section();
   section["coupled"] = {{"mass.mtom_kg", 2790.1},       {"cg.hover_x_fwd_m", kCgFwdM},
-                        {"cg.hover_x_aft_m", kCgAftM},        {"wing.front_x_ac_m", 0.5},
+                        {"cg.hover_x_aft_m", kCgAftM},  {"wing.front_x_ac_m", 0.5},
                         {"wing.rear_x_ac_m", 6.1},      {"wing.front_span_m", 8.209297},
                         {"wing.rear_span_m", 8.209297}, {"mass.ixx_kg_m2", 8223.42},
                         {"mass.iyy_kg_m2", 17849.35},   {"mass.izz_kg_m2", 32689.13}};

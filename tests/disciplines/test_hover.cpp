@@ -403,20 +403,13 @@ namespace {
 nlohmann::json wigeon_section() {
   nlohmann::json section = example_section();
   section["min_thrust_to_weight"] = 12.0 * kWigeonThrustN / (kWigeonMassKg * kG);
-  section["coupled"] = {{"mass.mtom_kg", kWigeonMassKg},
-                        {"cg.hover_x_fwd_m", 2.541},
-                        {"cg.hover_x_aft_m", 2.609},
-                        {"wing.front_x_ac_m", 0.5},
-                        {"wing.rear_x_ac_m", 6.1},
-                        {"wing.front_span_m", 8.209297},
-                        {"wing.rear_span_m", 8.209297},
-                        {"mass.ixx_kg_m2", 8223.42},
-                        {"mass.iyy_kg_m2", 17849.35},
-                        {"mass.izz_kg_m2", 32689.13},
-                        {"wing.front_z_m", 0.3},
-                        {"wing.rear_z_m", 1.705},
-                        {"wing.front_dihedral_deg", -0.5},
-                        {"wing.rear_dihedral_deg", -4.0}};
+  section["coupled"] = {{"mass.mtom_kg", kWigeonMassKg},   {"cg.hover_x_fwd_m", 2.541},
+                        {"cg.hover_x_aft_m", 2.609},       {"wing.front_x_ac_m", 0.5},
+                        {"wing.rear_x_ac_m", 6.1},         {"wing.front_span_m", 8.209297},
+                        {"wing.rear_span_m", 8.209297},    {"mass.ixx_kg_m2", 8223.42},
+                        {"mass.iyy_kg_m2", 17849.35},      {"mass.izz_kg_m2", 32689.13},
+                        {"wing.front_z_m", 0.3},           {"wing.rear_z_m", 1.705},
+                        {"wing.front_dihedral_deg", -0.5}, {"wing.rear_dihedral_deg", -4.0}};
   return section;
 }
 

@@ -395,9 +395,11 @@ TEST_CASE("results do not depend on the thread count, values and order alike", "
 }
 
 TEST_CASE("tied inputs take one value, and fixed values apply to every case", "[sweep][study]") {
-  // The Fig 26 study itself: x_cg swept with cg.hover_x_fwd_m = cg.hover_x_aft_m, thrust held fixed.
+  // The Fig 26 study itself: x_cg swept with cg.hover_x_fwd_m = cg.hover_x_aft_m, thrust held
+  // fixed.
   const Study study = read_study(registry(), source("configs/studies/fig26_acai_cg.json"));
-  REQUIRE(study.inputs[0].names == std::vector<std::string>{"cg.hover_x_fwd_m", "cg.hover_x_aft_m"});
+  REQUIRE(study.inputs[0].names ==
+          std::vector<std::string>{"cg.hover_x_fwd_m", "cg.hover_x_aft_m"});
   REQUIRE(study.outputs[0].column == "hover.acai_nominal");
   const auto results = run_all(study, 2);
   const auto x = [&](std::size_t i) { return study.cases[i][0]; };
@@ -974,8 +976,8 @@ TEST_CASE("every plot script draws its figure from a small study", "[sweep][plot
               {{{"name", "wing.front_aspect_ratio"}, {"values", {4.0, 6.8, 10.0}}},
                {{"name", "wing.rear_aspect_ratio"}, {"values", {4.0, 6.8, 10.0}}}})},
       {"plot_fig26_acai_cg.py",
-       shrink("fig26_acai_cg.json",
-              {{{"name", {"cg.hover_x_fwd_m", "cg.hover_x_aft_m"}}, {"linspace", lin(1.5, 5.1, 5)}}})},
+       shrink("fig26_acai_cg.json", {{{"name", {"cg.hover_x_fwd_m", "cg.hover_x_aft_m"}},
+                                      {"linspace", lin(1.5, 5.1, 5)}}})},
       {"plot_fig27_acai_k_mu.py",
        shrink("fig27_acai_k_mu.json",
               {{{"name", "hover.torque_coefficient_m"}, {"linspace", lin(0, 0.2, 3)}}})},
