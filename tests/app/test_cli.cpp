@@ -175,7 +175,8 @@ TEST_CASE("converge -o - writes the result JSON alone to standard output", "[cli
   const auto dev =
       run_tandem("-q converge " + source_path("configs/wigeon.json") + " -o /dev/stdout");
   REQUIRE(dev.exit_code == 0);
-  CHECK_THAT(dev.out, Catch::Contains("\"status\": \"converged\"") && Catch::Contains(": converged after"));
+  CHECK_THAT(dev.out,
+             Catch::Contains("\"status\": \"converged\"") && Catch::Contains(": converged after"));
 }
 
 TEST_CASE("converge -o replaces an existing result whole and keeps its permissions",
