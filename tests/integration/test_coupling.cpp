@@ -174,6 +174,20 @@ TEST_CASE("Every shipped config assembles: none restates an owned quantity",
         testing::run_tandem("list " + testing::source_path(std::string("configs/") + name));
     CHECK(run.exit_code == 0);
   }
+  // A mass item sized by a discipline is placed by its owner too: with mass_from, its x and z
+  // come from a variable (y may be the plane of symmetry), never a number that copies the layout.
+  for (const char* name : {"wigeon.json", "wigeon_published.json", "wigeon_design_code.json",
+                           "wigeon_optimize.json"}) {
+    const auto config =
+        ConfigDocument::load(testing::source_path(std::string("configs/") + name))->json();
+    for (const auto& item : config["mass"]["items"]) {
+      if (!item.contains("mass_from")) continue;
+      INFO(name << ": " << item["name"].get<std::string>());
+      CHECK(item.contains("x_from"));
+      CHECK(item.contains("z_from"));
+      CHECK((item.contains("y_from") || item.value("y_m", 1.0) == 0.0));
+    }
+  }
   // tandem list names the producer of every coupled input: the gear's rotor discs come from the
   // layout of hover_controllability, the tail's fuselage height from the fuselage section.
   const auto listing = testing::run_tandem("list " + testing::source_path("configs/wigeon.json"));
