@@ -79,10 +79,18 @@ class DerivativesComponent final : public Component {
     drag_ = config("derivatives.cruise_drag_coefficient", "-",
                    "total cruise drag coefficient of the aircraft (C_X_u = -3 C_D, Eq 43)",
                    positive(), "cruise_drag_coefficient", std::nullopt);
-    tail_q_ = config("derivatives.tail_dynamic_pressure_ratio", "-",
-                     "(V_v/V)^2 at the vertical tail in Eq 57-61 and the rudder terms",
-                     {.lower = 0.0, .upper = 1.5, .lower_open = true},
-                     "tail_dynamic_pressure_ratio", 1.0);
+    // The tail's (V_v/V)^2 is the vertical tail's, which sized it (Eq 20): one ratio for the
+    // sizing and the dynamics. An eval that reproduces Table 5 may give its own.
+    const bool given_tail_q = section.has("tail_dynamic_pressure_ratio");
+    tail_q_ = owned_input({.name = given_tail_q ? "derivatives.tail_dynamic_pressure_ratio"
+                                                : "tail.dynamic_pressure_ratio",
+                           .unit = "-",
+                           .description = "(V_v/V)^2 at the vertical tail in Eq 57-61 and the "
+                                          "rudder terms",
+                           .bounds = {.lower = 0.0, .upper = 1.5, .lower_open = true},
+                           .config_key = "tail_dynamic_pressure_ratio",
+                           .owner = "tail.dynamic_pressure_ratio"},
+                          given_tail_q);
     theta0_ = config("derivatives.theta0_deg", "deg", "initial pitch angle (Eq 75-76)",
                      open(-90.0, 90.0), "theta0_deg", 0.0);
     // Paper III.D.10: the front wing no lower than about -0.5 deg (ground clearance in hover),

@@ -189,6 +189,9 @@ class VerticalTailComponent final : public Component {
     rudder_chord_ = out("rudder_chord_m", "m", "rudder mean chord (c_r/c_v) MAC_v");
     rudder_tau_ = out("rudder_effectiveness", "-", "rudder effectiveness tau_r (Eq 27)");
     cn_delta_r_ = out("cn_delta_r_per_rad", "1/rad", "C_n_delta_r of the sized tail (Eq 26)");
+    dynamic_pressure_ratio_ =
+        out("dynamic_pressure_ratio", "-",
+            "(V_v/V)^2 at the tail, which the derivatives read (Eq 20, 57-61)");
     mass_ = out("mass_kg", "kg", "vertical tail mass (Roskam's law, or area times areal mass)");
     cn_beta_ = out("cn_beta_per_rad", "1/rad", "C_n_beta with the sized tail (Eq 17-20)", true);
     cn_wings_ = out("cn_beta_wings_per_rad", "1/rad", "C_n_beta of both wings (Eq 17)");
@@ -305,6 +308,7 @@ class VerticalTailComponent final : public Component {
                             .aspect_ratio = shape.aspect_ratio,
                             .root_thickness_m = in[root_thickness_] * tail.root_chord_m,
                             .sweep_quarter_chord_rad = vertical_tail_sweep_rad(shape, 0.25)});
+    out[dynamic_pressure_ratio_] = in[velocity_ratio_] * in[velocity_ratio_];
     out[cn_wings_] = cn_wings;
     out[cn_fuselage_] = cn_fuselage;
     out[cn_tail_] = cn_per_volume * sized.volume_m3;
@@ -333,7 +337,7 @@ class VerticalTailComponent final : public Component {
   OutputId area_, stability_area_, control_area_, sizing_, class_one_area_, span_, root_chord_;
   OutputId tip_chord_, mac_, z_mac_, sweep_le_, arm_, x_ac_, lift_slope_, rudder_span_;
   OutputId rudder_chord_, rudder_tau_, cn_delta_r_, mass_, cn_beta_, cn_wings_, cn_fuselage_;
-  OutputId cn_tail_, oei_moment_, rudder_moment_;
+  OutputId cn_tail_, oei_moment_, rudder_moment_, dynamic_pressure_ratio_;
 };
 
 }  // namespace

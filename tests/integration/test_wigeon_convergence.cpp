@@ -66,6 +66,11 @@ TEST_CASE("The Wigeon converges with every constraint holding", "[integration][w
   CHECK(c["cg.x_aft_m"] - c["cg.x_fwd_m"] == Approx(0.068).margin(1e-4));
   CHECK(c["wing.static_margin"] == Approx(0.0369573).epsilon(1e-5));
   CHECK(c["gear.mass_kg"] == Approx(0.04 * c["mass.mtom_kg"]).epsilon(1e-9));
+  // One tail dynamic-pressure ratio (issue 15 item 3): the derivatives read the vertical tail's
+  // (V_v/V)^2 = 1 (the paper's V_v = V), so the aircraft that flies has the C_n_beta the tail was
+  // sized for: 0.05736 against the target 0.0571 (+0.45 %: Eq 59's wing and fuselage terms differ
+  // slightly from Eq 17-18's; with the former 0.95 it was 0.05352, -6.3 %).
+  CHECK(c["derivatives.Cnb"] == Approx(0.0571).epsilon(6e-3));
   // The tilt wing: in hover the rotors stand 0.516 m further aft than in cruise, so the hover CG
   // at MTOM lies 9.3 cm behind the cruise CG.
   CHECK(c["cg.hover_x_mtom_m"] - c["cg.x_mtom_m"] == Approx(0.0930016).epsilon(1e-5));
