@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "core/text.hpp"
 
 namespace tandem::tail {
 
@@ -43,6 +47,54 @@ double aileron_area_ratio(double root_chord_m, double tip_chord_m, double inner_
                           double outer_edge_y_m, double wing_area_m2) {
   return (tip_chord_m + root_chord_m) / 2.0 * 2.0 * (outer_edge_y_m - inner_edge_y_m) /
          wing_area_m2;
+}
+
+namespace {
+
+void check_elevon(const TaperedElevon& elevon) {
+  if (!(elevon.mean_chord_m > 0.0 && elevon.span_m > 0.0)) {
+    throw std::invalid_argument("tapered elevon: mean chord " + format_number(elevon.mean_chord_m) +
+                                " m and span " + format_number(elevon.span_m) +
+                                " m must both be > 0");
+  }
+  if (!(elevon.taper > 0.0 && elevon.taper <= 1.0)) {
+    throw std::invalid_argument("tapered elevon: taper " + format_number(elevon.taper) +
+                                " is outside (0, 1]");
+  }
+}
+
+}  // namespace
+
+double elevon_root_chord_m(const TaperedElevon& elevon) {
+  check_elevon(elevon);
+  return 2.0 * elevon.mean_chord_m / (1.0 + elevon.taper);
+}
+
+double elevon_tip_chord_m(const TaperedElevon& elevon) {
+  return elevon.taper * elevon_root_chord_m(elevon);
+}
+
+double elevon_chord_at_m(const TaperedElevon& elevon, double y_m) {
+  const double root_chord_m = elevon_root_chord_m(elevon);
+  const double tip_y_m = elevon.inner_edge_y_m + elevon.span_m / 2.0;
+  if (!(y_m >= elevon.inner_edge_y_m && y_m <= tip_y_m)) {
+    throw std::invalid_argument(
+        "tapered elevon: y = " + format_number(y_m) + " m is off the elevon, which runs from " +
+        format_number(elevon.inner_edge_y_m) + " to " + format_number(tip_y_m) + " m");
+  }
+  return root_chord_m *
+         (1.0 - 2.0 * (1.0 - elevon.taper) * (y_m - elevon.inner_edge_y_m) / elevon.span_m);
+}
+
+double tapered_aileron_area_ratio(const TaperedElevon& elevon, double inner_edge_y_m,
+                                  double outer_edge_y_m, double wing_area_m2) {
+  if (!(outer_edge_y_m >= inner_edge_y_m)) {
+    throw std::invalid_argument(
+        "tapered aileron: outer edge y2 = " + format_number(outer_edge_y_m) +
+        " m is inboard of y1 = " + format_number(inner_edge_y_m) + " m");
+  }
+  return aileron_area_ratio(elevon_chord_at_m(elevon, inner_edge_y_m), elevon_tip_chord_m(elevon),
+                            inner_edge_y_m, outer_edge_y_m, wing_area_m2);
 }
 
 }  // namespace tandem::tail

@@ -49,4 +49,37 @@ struct RollWing {
                                         double inner_edge_y_m, double outer_edge_y_m,
                                         double wing_area_m2);
 
+// The elevon of one side of wing i as the design code draws it for Eq 38 (reference section 5.5
+// item 1, `Aileron_Sizing.py`): a trapezoid with the wing's taper over the elevon's own span, from
+// its root at the fuselage clearance outward. Its mean chord is the elevon discipline's chord
+// (c_e/c-bar) c-bar, so S_e/S_i = c_e b_e / S_i is unchanged; its chord is not a fixed fraction of
+// the local wing chord (Wigeon: 28.1 % at y = 0.5 m, 25.9 % at the tip) and not constant.
+struct TaperedElevon {
+  double inner_edge_y_m;  // y_e1: the fuselage clearance w_clear (0.5 m, III.C.2)
+  double span_m;          // b_e, both sides together (Wigeon 0.868 b = 7.12567 m)
+  double mean_chord_m;    // c_e = (c_e/c-bar) c-bar (Wigeon 0.25 x 1.265148 = 0.316287 m)
+  double taper;           // lambda in (0, 1]: the wing's (0.45)
+};
+
+// The elevon's root chord at y_e1, c_e,r = 2 c_e / (1 + lambda) (a trapezoid of mean chord c_e;
+// Wigeon 0.436258 m). Throws std::invalid_argument for a chord or span <= 0 or a taper outside
+// (0, 1].
+[[nodiscard]] double elevon_root_chord_m(const TaperedElevon& elevon);
+
+// The elevon's tip chord at y_e1 + b_e/2, c_e,t = lambda c_e,r (Wigeon 0.196316 m). The design
+// code's aileron ends at b2 = 0.99 b/2 with this chord (reference section 5.5 item 2).
+[[nodiscard]] double elevon_tip_chord_m(const TaperedElevon& elevon);
+
+// The elevon's chord at y, c_e(y) = c_e,r [1 - 2 (1 - lambda)(y - y_e1) / b_e], for y from its
+// root y_e1 to its tip y_e1 + b_e/2 (Wigeon at y = 1.93044 m: 0.33992 m). Throws
+// std::invalid_argument for a y off the elevon.
+[[nodiscard]] double elevon_chord_at_m(const TaperedElevon& elevon, double y_m);
+
+// Eq 38 with the design code's chords (reference section 5.5 item 2): the aileron is the elevon's
+// full chord from y1 = b1 b/2 to y2 = b2 b/2, with root chord c_a,r = c_e(y1) and tip chord
+// c_a,t = c_e,t, so S_a / S_i = (c_e,t + c_e(y1))/2 * 2 (y2 - y1) / S_i (Wigeon at b1 = 0.470306,
+// b2 = 0.99: 0.115420). Throws std::invalid_argument for y1 off the elevon or y2 < y1.
+[[nodiscard]] double tapered_aileron_area_ratio(const TaperedElevon& elevon, double inner_edge_y_m,
+                                                double outer_edge_y_m, double wing_area_m2);
+
 }  // namespace tandem::tail

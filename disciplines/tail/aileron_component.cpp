@@ -6,16 +6,35 @@
 #include "disciplines/tail/aileron.hpp"
 #include "disciplines/tail/components.hpp"
 #include "disciplines/tail/effectiveness.hpp"
+#include "disciplines/tail/elevon.hpp"
 #include "disciplines/tail/requirement_search.hpp"
 
 namespace tandem::tail {
 
 namespace {
 
+// How S_a/S_i is found (config key `sizing`).
+enum class AileronSizing {
+  // Eq 38 with the design code's tapered elevon meets Eq 33 (reference section 5.5): the paper's
+  // Fig 12 intersection, 0.1154 at b1 = 0.4703 b/2.
+  kTaperedElevonIntersection,
+  // Eq 38 with a constant-chord elevon strip (c_e at every y) meets Eq 33: 0.1262 at 0.5083.
+  kConstantChordIntersection,
+  // S_a/S_i given; Eq 38 (tapered elevon) is the constraint aileron.inside_elevon.
+  kGivenAreaRatio,
+};
+
 struct AileronWing {
   InputId area, span, root_chord, taper, lift_slope, airfoil_lift_slope, airfoil_cd0;
   InputId elevon_chord;
-  OutputId inner_edge_y, aileron_span;
+  OutputId inner_edge_y, aileron_span, aileron_root_chord, aileron_tip_chord;
+};
+
+// The elevon offer of Eq 38 on one wing between b1 and b2 (y in m).
+struct ElevonOffer {
+  double area_ratio;    // S_a/S_i of the full elevon chord between b1 and b2
+  double root_chord_m;  // the elevon chord at b1: c_a,r
+  double tip_chord_m;   // c_a,t
 };
 
 // The aileron at one inner edge (a fraction of each wing's half span).
@@ -34,8 +53,14 @@ class AileronComponent final : public Component {
                   "ailerons inside the elevons: inner edge and area ratio for 60 deg of bank in "
                   "1.3 s at V_MC (Eq 32-38)",
                   "aileron") {
-    given_area_ = section.choice("sizing", {"intersection", "given_area_ratio"}, "intersection") ==
-                  "given_area_ratio";
+    const std::string sizing = section.choice(
+        "sizing",
+        {"tapered_elevon_intersection", "constant_chord_intersection", "given_area_ratio"},
+        "tapered_elevon_intersection");
+    sizing_ = sizing == "given_area_ratio"              ? AileronSizing::kGivenAreaRatio
+              : sizing == "constant_chord_intersection" ? AileronSizing::kConstantChordIntersection
+                                                        : AileronSizing::kTaperedElevonIntersection;
+    given_area_ = sizing_ == AileronSizing::kGivenAreaRatio;
     exposed_front_ = section.choice("front_roll_damping", {"exposed_span", "full_span"},
                                     "exposed_span") == "exposed_span";
     if (given_area_) {
@@ -130,6 +155,15 @@ class AileronComponent final : public Component {
     front_.aileron_span = out("front_span_m", "m", "aileron span b2 - b1 on the front wing");
     rear_.inner_edge_y = out("rear_inner_edge_y_m", "m", "inner edge b1 on the rear wing");
     rear_.aileron_span = out("rear_span_m", "m", "aileron span b2 - b1 on the rear wing");
+    for (auto& [w, side] : {std::pair<AileronWing&, std::string>{front_, "front"},
+                            std::pair<AileronWing&, std::string>{rear_, "rear"}}) {
+      w.aileron_root_chord = out(
+          side + "_root_chord_m", "m",
+          "elevon chord at b1 on the " + side + " wing: the aileron's root chord c_a,r (Eq 38)");
+      w.aileron_tip_chord = out(side + "_tip_chord_m", "m",
+                                "elevon chord at the tip on the " + side +
+                                    " wing: the aileron's tip chord c_a,t (Eq 38)");
+    }
     add_constraint({.name = "aileron.roll_rate",
                     .variable = "aileron.roll_rate_rad_s",
                     .description = "rolls through the bank angle in the time at V_MC (Eq 33)",
@@ -173,12 +207,9 @@ class AileronComponent final : public Component {
     const double max_deflection_rad = in[max_deflection_] * kRadPerDeg;
 
     const auto at = [&](double inner) {
-      const auto in_elevon = [&](const RollWing& wing, const AileronWing& w) {
-        return aileron_area_ratio(in[w.elevon_chord], in[w.elevon_chord], inner * wing.span_m / 2.0,
-                                  outer * wing.span_m / 2.0, wing.area_m2);
-      };
       AileronPoint p{};
-      p.area_in_elevon = std::min(in_elevon(front, front_), in_elevon(rear, rear_));
+      p.area_in_elevon = std::min(offer(in, front, front_, inner).area_ratio,
+                                  offer(in, rear, rear_, inner).area_ratio);
       p.area_ratio = given_area_ ? in[*area_ratio_] : p.area_in_elevon;
       p.effectiveness = area_ratio_effectiveness(p.area_ratio);
       const auto wing_derivative = [&](const RollWing& wing) {
@@ -205,9 +236,44 @@ class AileronComponent final : public Component {
     out[required_rate_] = required;
     out[area_in_elevon_] = p.area_in_elevon;
     for (const auto& [wing, w] : {std::pair{front, front_}, std::pair{rear, rear_}}) {
+      const ElevonOffer chords = offer(in, wing, w, inner);
       out[w.inner_edge_y] = inner * wing.span_m / 2.0;
       out[w.aileron_span] = (outer - inner) * wing.span_m / 2.0;
+      out[w.aileron_root_chord] = chords.root_chord_m;
+      out[w.aileron_tip_chord] = chords.tip_chord_m;
     }
+  }
+
+  // Eq 38 on one wing at the inner edge `inner` (fraction of the half span): the design code's
+  // tapered elevon (reference section 5.5), or with constant_chord_intersection a strip of the
+  // elevon's mean chord. The elevon runs from the clearance to the outer edge, b_e = b2 b - 2
+  // w_clear (Wigeon 0.868187 b; the design code rounds it to 0.868 b, which lowers S_a/S_i at a
+  // given b1 by 4e-5 of itself and moves the intersection by 2e-5).
+  ElevonOffer offer(const Inputs& in, const RollWing& wing, const AileronWing& w,
+                    double inner) const {
+    const double outer_y_m = in[outer_edge_] * wing.span_m / 2.0;
+    const double mean_chord_m = in[w.elevon_chord];
+    if (sizing_ == AileronSizing::kConstantChordIntersection) {
+      return {.area_ratio = aileron_area_ratio(mean_chord_m, mean_chord_m,
+                                               inner * wing.span_m / 2.0, outer_y_m, wing.area_m2),
+              .root_chord_m = mean_chord_m,
+              .tip_chord_m = mean_chord_m};
+    }
+    const TaperedElevon elevon{
+        .inner_edge_y_m = in[clearance_],
+        .span_m = elevon_span_ratio(wing.span_m, {.outer_edge_fraction = in[outer_edge_],
+                                                  .fuselage_clearance_m = in[clearance_]}) *
+                  wing.span_m,
+        .mean_chord_m = mean_chord_m,
+        .taper = wing.taper};
+    // b1 lies on the elevon (do_compute checks it), but the searched edge may round to just
+    // inside the clearance on the wing that sets it, and the search starts at b1 = b2.
+    const double inner_y_m =
+        std::clamp(inner * wing.span_m / 2.0, in[clearance_],
+                   std::min(outer_y_m, elevon.inner_edge_y_m + elevon.span_m / 2.0));
+    return {.area_ratio = tapered_aileron_area_ratio(elevon, inner_y_m, outer_y_m, wing.area_m2),
+            .root_chord_m = elevon_chord_at_m(elevon, inner_y_m),
+            .tip_chord_m = elevon_tip_chord_m(elevon)};
   }
 
   // The given inner edge (fraction of the half span), which must lie on the elevon.
@@ -230,6 +296,7 @@ class AileronComponent final : public Component {
         .value_or(innermost);
   }
 
+  AileronSizing sizing_ = AileronSizing::kTaperedElevonIntersection;
   bool given_area_ = false;
   bool exposed_front_ = true;
   std::optional<InputId> area_ratio_, inner_edge_given_;
