@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Paper Fig 12: steady roll rate p at full aileron and V_MC over the area ratio S_a/S_i and the
 inner edge b_1 (fraction of the half span), with the roll requirement of Eq 33 (60 deg in 1.3 s),
-the geometric constraint of Eq 38 (the area the elevon strip offers from b_1 to b_2) and their
-intersection, and the paper's design (S_a/S_i = 0.115, b_1 = 0.4703 b/2).
+the geometric constraint of Eq 38 (the area the design code's tapered elevon offers from b_1 to
+b_2, reference section 5.5) and their intersection, and the paper's design (S_a/S_i = 0.115,
+b_1 = 0.4703 b/2).
 Usage: plot_fig12_aileron.py fig12_aileron_roll_rate.sqlite fig12.png"""
 import numpy as np
 
@@ -41,7 +42,7 @@ ax.clabel(lines, fontsize=7, fmt="%.0f")
 if np.nanmin(rate) < required < np.nanmax(rate):
     ax.contour(xs, ys, rate, levels=[required], colors="black", linewidths=2)
 ax.plot([], [], "k", lw=2, label=f"Eq 33: $p$ = 60 deg / 1.3 s = {required:.1f} deg/s")
-ax.plot(strip, ys, "r--", lw=2, label="Eq 38: $S_a/S_i(b_1)$ of the elevon strip")
+ax.plot(strip, ys, "r--", lw=2, label="Eq 38: $S_a/S_i(b_1)$ of the tapered elevon")
 if crossing.size:
     i = crossing[0]
     b1 = edges[i] - excess[i] * (edges[i + 1] - edges[i]) / (excess[i + 1] - excess[i])
