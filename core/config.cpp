@@ -439,7 +439,7 @@ void apply_overrides(json& target, const json& overrides, Merge& merge) {
                                  " is not a JSON pointer (it starts with \"/\"; \"~\" is written "
                                  "\"~0\" and a \"/\" in a key \"~1\")");
     }
-    const auto fail = [&](const std::string& at, const std::string& reason) {
+    const auto fail = [&, &pointer = pointer](const std::string& at, const std::string& reason) {
       return InputError(from, merge.file + ": the pointer " + quote_text(pointer) +
                                   " does not resolve in the config it extends (" + merge.base +
                                   "): " + shown_pointer(at) + " " + reason);
