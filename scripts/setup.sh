@@ -8,6 +8,9 @@ packages=(
   libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev nlohmann-json3-dev libspdlog-dev
   catch2 libcli11-dev libbenchmark-dev libsqlite3-dev
   python3 python3-matplotlib
+  # The fuzz stage of scripts/test.sh: -fsanitize=fuzzer,address,undefined needs clang's runtime
+  # libraries (libclang-rt-14-dev), which clang does not pull in without recommends.
+  clang libclang-rt-14-dev libfuzzer-14-dev
 )
 
 missing=()
