@@ -12,6 +12,7 @@ endif()
 option(TANDEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TANDEM_TESTS "Build the Catch2 test suite" ON)
 option(TANDEM_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(TANDEM_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -80,3 +81,7 @@ add_subdirectory(optimizers)
 
 add_subdirectory(app)
 add_subdirectory(tests)
+# Last: it instruments the libraries declared above.
+if(TANDEM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
