@@ -57,7 +57,8 @@ CLI::App* add_sweep_subcommand(CLI::App& app, SweepCommandOptions& options) {
       "sweep", "run a parameter study (grid, Latin hypercube, Sobol), recorded and resumable");
   command->add_option("study", options.study_path, "study file (JSON, see configs/studies/)")
       ->required();
-  command->add_option("-j,--jobs", options.threads, "threads (default: every core)");
+  command->add_option("-j,--jobs", options.threads,
+                      "threads, 1 to " + std::to_string(kMaxThreads) + " (default: every core)");
   command->add_flag("--restart", options.restart,
                     "delete the cases recorded for a changed study and start over");
   command->add_option("--db", options.database_path,
@@ -78,6 +79,10 @@ int sweep_command(const SweepCommandOptions& options) {
   // From the start, so that Ctrl-C while the study is read or the database created stops the run
   // cleanly too (before any case starts, then).
   StopOnSignal stop_on_signal;
+  if (options.threads && (*options.threads < 1 || *options.threads > kMaxThreads)) {
+    throw InputError("-j", "the thread count must be in [1, " + std::to_string(kMaxThreads) +
+                               "], got " + std::to_string(*options.threads));
+  }
   const Registry registry = make_registry();
   const sweep::Study study = sweep::read_study(registry, options.study_path);
 
@@ -104,11 +109,10 @@ int sweep_command(const SweepCommandOptions& options) {
     inputs.push_back({"the lock file of the study database", sweep::Recorder::lock_path(db_path)});
     csv.emplace("--csv", *options.csv_path, inputs, StandardOutput::allowed);
   }
-  if (options.threads && *options.threads == 0) {
-    throw InputError("-j", "the thread count must be at least 1");
-  }
   const std::size_t threads =
-      options.threads.value_or(std::max(1U, std::thread::hardware_concurrency()));
+      options.threads ? static_cast<std::size_t>(*options.threads)
+                      : std::min<std::size_t>(std::max(1U, std::thread::hardware_concurrency()),
+                                              static_cast<std::size_t>(kMaxThreads));
   // With --csv - the CSV alone goes to standard output; the summary to standard error.
   std::ostream& report = csv && csv->is_standard_output() ? std::cerr : std::cout;
 
@@ -150,14 +154,14 @@ int sweep_command(const SweepCommandOptions& options) {
   recorder.set_metadata("state", summary.interrupted ? "interrupted" : "complete");
   if (csv) csv->write([&](std::ostream& out) { recorder.export_csv(out); });
 
-  report << "study " << options.study_path << ": " << study.cases.size() << " cases ("
+  report << "study " << options.study_path << ": " << study.case_count << " cases ("
          << summary.skipped << " recorded before, " << summary.run << " run now, " << summary.failed
          << " of them failed) in " << summary.elapsed_s << " s on " << threads
          << (threads == 1 ? " thread" : " threads") << "\n"
          << "database: " << db_path.string() << "\n";
   if (csv) report << "csv: " << csv->describe() << "\n";
   if (summary.interrupted) {
-    report << "interrupted: " << study.cases.size() - summary.skipped - summary.run
+    report << "interrupted: " << study.case_count - summary.skipped - summary.run
            << " cases left; run the same command again to complete the study\n";
     return kExitInterrupted;
   }

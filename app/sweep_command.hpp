@@ -7,6 +7,10 @@
 
 namespace tandem::app {
 
+// The most threads a sweep starts (-j); more is refused rather than clamped, so the metadata
+// records what ran.
+inline constexpr long long kMaxThreads = 1024;
+
 // Exit code of a study stopped by Ctrl-C (SIGINT) or SIGTERM: 128 + SIGINT, as shells report.
 inline constexpr int kExitInterrupted = 130;
 
@@ -14,7 +18,7 @@ enum class ProgressStyle { automatic, bar, lines, none };
 
 struct SweepCommandOptions {
   std::string study_path;
-  std::optional<std::size_t> threads;        // -j N; default: every core
+  std::optional<long long> threads;          // -j N in [1, kMaxThreads]; default: every core
   bool restart = false;                      // --restart: delete recorded cases, start over
   std::optional<std::string> database_path;  // --db: else the study's "database", else
                                              // <study name>.sqlite in the working directory

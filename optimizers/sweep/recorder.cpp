@@ -289,7 +289,7 @@ void Recorder::create(const Study& study) {
     set_metadata("mode", to_string(study.mode));
     set_metadata("discipline", study.discipline);
     set_metadata("design", to_string(study.design));
-    set_metadata("case_count", std::to_string(study.cases.size()));
+    set_metadata("case_count", std::to_string(study.case_count));
     set_metadata("engine_version", kVersion);
     set_metadata("created_at", utc_now());
   }

@@ -47,12 +47,12 @@ std::string clock_text(double seconds) {
 
 }  // namespace
 
-CaseResult run_case(const Study& study, std::size_t index, std::vector<double>& values) {
+CaseResult run_case(const Study& study, std::size_t index, const std::vector<double>& inputs,
+                    std::vector<double>& values) {
   const Problem& problem = *study.problem;
   const auto start = Clock::now();
   CaseResult result;
   result.index = index;
-  const std::vector<double>& inputs = study.cases[index];
   result.hash = case_hash(study, inputs);
   for (std::size_t i = 0; i < study.inputs.size(); ++i) {
     for (std::size_t k = 0; k < study.inputs[i].names.size(); ++k)
@@ -99,16 +99,37 @@ CaseResult run_case(const Study& study, std::size_t index, std::vector<double>& 
 RunSummary run_study(const Study& study, const std::unordered_set<std::string>& recorded,
                      const RunOptions& options) {
   const auto start = Clock::now();
-  std::vector<std::size_t> pending;
-  for (std::size_t i = 0; i < study.cases.size(); ++i) {
-    if (!recorded.contains(case_hash(study, study.cases[i]))) pending.push_back(i);
-  }
   RunSummary summary;
-  summary.skipped = study.cases.size() - pending.size();
 
-  std::atomic<std::size_t> next{0};
+  // The cases not yet recorded, handed out a few at a time in case order.
+  struct Pending {
+    std::size_t index;
+    std::vector<double> inputs;
+  };
+  std::mutex cursor_mutex;
+  CaseCursor cursor(study);
+  std::atomic<std::size_t> skipped{0};
+  std::atomic<bool> abandon{false};  // the sink failed: take no more cases
+  auto take = [&](std::vector<Pending>& out) {
+    constexpr std::size_t kTake = 8;
+    out.clear();
+    const std::lock_guard lock(cursor_mutex);
+    std::uint64_t index = 0;
+    std::vector<double> inputs;
+    while (out.size() < kTake && !abandon.load() && cursor.next(index, inputs)) {
+      if (recorded.contains(case_hash(study, inputs))) {
+        ++skipped;
+        continue;
+      }
+      out.push_back({static_cast<std::size_t>(index), inputs});
+    }
+  };
+
   std::mutex mutex;
   std::condition_variable wake;
+  std::condition_variable room;  // the backlog fell below kMaxBacklog
+  constexpr std::size_t kMaxBacklog = 16384;
+  std::size_t queued = 0;             // results in the main thread's batch (guarded by mutex)
   std::vector<CaseResult> completed;  // guarded by mutex
   std::size_t running = std::max<std::size_t>(options.threads, 1);
   const auto stopping = [&] { return options.stop != nullptr && options.stop->load(); };
@@ -122,17 +143,26 @@ RunSummary run_study(const Study& study, const std::unordered_set<std::string>& 
     std::vector<CaseResult> local;
     auto handed = Clock::now();
     auto hand_over = [&] {
-      const std::lock_guard lock(mutex);
+      std::unique_lock lock(mutex);
+      // Back-pressure: when the sink falls behind (a large database writes more slowly), the
+      // workers wait instead of piling results up in memory.
+      room.wait(lock, [&] { return completed.size() + queued < kMaxBacklog || abandon.load(); });
       std::move(local.begin(), local.end(), std::back_inserter(completed));
       local.clear();
       handed = Clock::now();
     };
-    for (;;) {
-      if (stopping()) break;
-      const std::size_t k = next.fetch_add(1);
-      if (k >= pending.size()) break;
-      local.push_back(run_case(study, pending[k], values));
-      if (local.size() >= kChunk || Clock::now() - handed >= kChunkTime) hand_over();
+    std::vector<Pending> mine;
+    for (bool more = true; more;) {
+      take(mine);
+      more = !mine.empty();
+      for (const Pending& c : mine) {
+        if (stopping() || abandon.load()) {
+          more = false;
+          break;
+        }
+        local.push_back(run_case(study, c.index, c.inputs, values));
+        if (local.size() >= kChunk || Clock::now() - handed >= kChunkTime) hand_over();
+      }
     }
     hand_over();
     const std::lock_guard lock(mutex);
@@ -151,7 +181,8 @@ RunSummary run_study(const Study& study, const std::unordered_set<std::string>& 
   auto report = [&](bool finished) {
     if (!options.progress) return;
     Progress p;
-    p.total = study.cases.size();
+    summary.skipped = skipped.load();
+    p.total = study.case_count;
     p.skipped = summary.skipped;
     p.done = summary.skipped + summary.run;
     p.failed = summary.failed;
@@ -180,8 +211,15 @@ RunSummary run_study(const Study& study, const std::unordered_set<std::string>& 
         all_done = running == 0;
         std::move(completed.begin(), completed.end(), std::back_inserter(batch));
         completed.clear();
+        queued = batch.size();
       }
-      if (all_done || Clock::now() - last_flush >= options.flush_interval) flush();
+      const bool full = batch.size() >= kMaxBacklog / 2;
+      if (all_done || full || Clock::now() - last_flush >= options.flush_interval) {
+        flush();
+        const std::lock_guard lock(mutex);
+        queued = 0;
+      }
+      room.notify_all();
       if (Clock::now() - last_progress >= options.progress_interval) {
         report(false);
         last_progress = Clock::now();
@@ -189,12 +227,17 @@ RunSummary run_study(const Study& study, const std::unordered_set<std::string>& 
     }
   } catch (...) {
     // The sink failed (disk full, database locked): stop the workers before unwinding.
-    next.store(pending.size());
+    {
+      const std::lock_guard lock(mutex);
+      abandon.store(true);
+    }
+    room.notify_all();
     for (auto& thread : threads) thread.join();
     throw;
   }
   for (auto& thread : threads) thread.join();
-  summary.interrupted = summary.run + summary.skipped < study.cases.size();
+  summary.skipped = skipped.load();
+  summary.interrupted = summary.run + summary.skipped < study.case_count;
   summary.elapsed_s = seconds_since(start);
   report(true);
   return summary;

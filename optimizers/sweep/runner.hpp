@@ -16,10 +16,11 @@
 
 namespace tandem::sweep {
 
-// Runs one case (thread-safe). `values` is scratch space, reused across calls by one thread.
-// A failing case (AnalysisError, a non-converged solve) is a status, never an exception.
+// Runs one case (thread-safe): case `index`, whose values (one per input, from a CaseCursor) are
+// `inputs`. `values` is scratch space, reused across calls by one thread. A failing case
+// (AnalysisError, a non-converged solve) is a status, never an exception.
 [[nodiscard]] CaseResult run_case(const Study& study, std::size_t index,
-                                  std::vector<double>& values);
+                                  const std::vector<double>& inputs, std::vector<double>& values);
 
 struct Progress {
   std::size_t done = 0;     // cases finished, this run and recorded before
@@ -51,7 +52,8 @@ struct RunSummary {
   double elapsed_s = 0.0;
 };
 
-// Runs every case whose hash is not in `recorded`.
+// Runs every case whose hash is not in `recorded`. The cases are generated as the threads take
+// them, a few at a time, so memory does not grow with the study.
 RunSummary run_study(const Study& study, const std::unordered_set<std::string>& recorded,
                      const RunOptions& options);
 

@@ -1,6 +1,7 @@
 #include "optimizers/sweep/sampling.hpp"
 
 #include <array>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -68,59 +69,97 @@ std::vector<double> linspace(double from, double to, std::size_t count) {
   return values;
 }
 
-Points full_factorial(const std::vector<std::vector<double>>& levels) {
-  std::size_t count = levels.empty() ? 0 : 1;
-  for (const auto& level : levels) count *= level.size();
-  Points points(count, std::vector<double>(levels.size()));
-  for (std::size_t i = 0; i < count; ++i) {
-    std::size_t rest = i;
-    for (std::size_t d = levels.size(); d-- > 0;) {
-      points[i][d] = levels[d][rest % levels[d].size()];
-      rest /= levels[d].size();
+FullFactorial::FullFactorial(std::vector<std::vector<double>> levels) : levels_(std::move(levels)) {
+  count_ = levels_.empty() ? 0 : 1;
+  for (const auto& level : levels_) {
+    if (__builtin_mul_overflow(count_, static_cast<std::uint64_t>(level.size()), &count_)) {
+      overflow_ = true;
+      count_ = std::numeric_limits<std::uint64_t>::max();
+      return;
     }
   }
+}
+
+void FullFactorial::point(std::uint64_t index, std::span<double> out) const {
+  std::uint64_t rest = index;
+  for (std::size_t d = levels_.size(); d-- > 0;) {
+    out[d] = levels_[d][rest % levels_[d].size()];
+    rest /= levels_[d].size();
+  }
+}
+
+Points full_factorial(const std::vector<std::vector<double>>& levels) {
+  const FullFactorial design(levels);
+  if (design.overflows()) throw std::length_error("full factorial: more than 2^64 - 1 points");
+  Points points(design.count(), std::vector<double>(levels.size()));
+  for (std::size_t i = 0; i < points.size(); ++i) design.point(i, points[i]);
   return points;
+}
+
+LatinHypercubeCursor::LatinHypercubeCursor(std::size_t count, std::size_t dimensions,
+                                           std::uint64_t seed) {
+  if (count > std::numeric_limits<std::uint32_t>::max()) {
+    throw std::length_error("Latin hypercube: at most 2^32 - 1 points");
+  }
+  auto plan = std::make_shared<Plan>();
+  plan->count = count;
+  plan->strata.assign(dimensions, std::vector<std::uint32_t>(count));
+  std::mt19937_64 rng(seed);
+  for (std::size_t d = 0; d < dimensions; ++d) {
+    auto& strata = plan->strata[d];
+    for (std::size_t i = 0; i < count; ++i) strata[i] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = count; i-- > 1;) std::swap(strata[i], strata[rng() % (i + 1)]);
+    plan->jitter.push_back(rng);
+    rng.discard(count);  // this dimension's jitter, drawn by the cursor
+  }
+  jitter_ = plan->jitter;
+  plan_ = std::move(plan);
+}
+
+void LatinHypercubeCursor::next(std::span<double> out) {
+  const Plan& plan = *plan_;
+  for (std::size_t d = 0; d < plan.strata.size(); ++d) {
+    out[d] = (static_cast<double>(plan.strata[d][index_]) + unit_random(jitter_[d])) /
+             static_cast<double>(plan.count);
+  }
+  ++index_;
 }
 
 Points latin_hypercube(std::size_t count, std::size_t dimensions, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
+  LatinHypercubeCursor cursor(count, dimensions, seed);
   Points points(count, std::vector<double>(dimensions));
-  std::vector<std::size_t> strata(count);
-  for (std::size_t d = 0; d < dimensions; ++d) {
-    for (std::size_t i = 0; i < count; ++i) strata[i] = i;
-    for (std::size_t i = count; i-- > 1;) std::swap(strata[i], strata[rng() % (i + 1)]);
-    for (std::size_t i = 0; i < count; ++i) {
-      points[i][d] =
-          (static_cast<double>(strata[i]) + unit_random(rng)) / static_cast<double>(count);
-    }
-  }
+  for (auto& point : points) cursor.next(point);
   return points;
 }
 
-Points sobol(std::size_t count, std::size_t dimensions, std::uint64_t seed) {
+SobolSequence::SobolSequence(std::size_t dimensions, std::uint64_t seed) {
   if (dimensions > kSobolMaxDimensions) {
     throw std::invalid_argument("Sobol sequence supports at most 12 dimensions");
   }
-  std::vector<std::array<std::uint32_t, kBits>> v(dimensions);
-  std::vector<std::uint32_t> shift(dimensions, 0);
+  shift_.assign(dimensions, 0);
   std::mt19937_64 rng(seed);
   for (std::size_t d = 0; d < dimensions; ++d) {
-    v[d] = direction_numbers(d);
-    if (seed != 0) shift[d] = static_cast<std::uint32_t>(rng() >> 32);
+    const auto v = direction_numbers(d);
+    directions_.emplace_back(v.begin(), v.end());
+    if (seed != 0) shift_[d] = static_cast<std::uint32_t>(rng() >> 32);
   }
+}
+
+void SobolSequence::point(std::uint64_t index, std::span<double> out) const {
+  const std::uint64_t gray = index ^ (index >> 1);
+  for (std::size_t d = 0; d < directions_.size(); ++d) {
+    std::uint32_t x = 0;
+    for (unsigned bit = 0; bit < kBits; ++bit) {
+      if ((gray >> bit) & 1U) x ^= directions_[d][bit];
+    }
+    out[d] = static_cast<double>(x ^ shift_[d]) * 0x1.0p-32;
+  }
+}
+
+Points sobol(std::size_t count, std::size_t dimensions, std::uint64_t seed) {
+  const SobolSequence sequence(dimensions, seed);
   Points points(count, std::vector<double>(dimensions));
-  std::vector<std::uint32_t> x(dimensions, 0);
-  for (std::size_t i = 0; i < count; ++i) {
-    if (i > 0) {
-      // Gray-code update: flip the direction number of the lowest zero bit of i - 1.
-      unsigned c = 0;
-      for (std::size_t n = i - 1; n & 1U; n >>= 1) ++c;
-      for (std::size_t d = 0; d < dimensions; ++d) x[d] ^= v[d][c];
-    }
-    for (std::size_t d = 0; d < dimensions; ++d) {
-      points[i][d] = static_cast<double>(x[d] ^ shift[d]) * 0x1.0p-32;
-    }
-  }
+  for (std::size_t i = 0; i < count; ++i) sequence.point(i, points[i]);
   return points;
 }
 

@@ -1,5 +1,7 @@
 #include "optimizers/sweep/study.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <set>
@@ -13,7 +15,7 @@ namespace tandem::sweep {
 
 namespace {
 
-constexpr long kMaxCases = 100'000'000;
+constexpr long kMaxLongCases = static_cast<long>(kMaxCases);
 
 // The study without free text, for the hash: editing a note or the description does not make
 // the recorded cases stale.
@@ -118,7 +120,7 @@ std::vector<double> grid_levels(const ConfigNode& input) {
   const ConfigNode range = input.object("linspace");
   const double from = range.number("from", "", any_value());
   const double to = range.number("to", "", any_value());
-  const long count = range.integer("count", 1, kMaxCases);
+  const long count = range.integer("count", 1, kMaxLongCases);
   if (count > 1 && !(from != to)) {
     throw InputError(range.pointer(), "empty range: from = to = " + format_number(from) +
                                           " with count " + std::to_string(count));
@@ -261,7 +263,143 @@ void leave_out_sections(const ConfigNode& root, const Registry& registry, nlohma
   }
 }
 
+// Sets one value of input i in a scratch vector; an out-of-range value names the input.
+void check_value(const Study& study, std::size_t i, double value, std::vector<double>& scratch) {
+  for (const auto& name : study.inputs[i].names) {
+    try {
+      set_parameter(*study.problem, scratch, name, value);
+    } catch (const InputError& error) {
+      throw InputError(study.inputs[i].pointer, error.what());
+    }
+  }
+}
+
+[[noreturn]] void throw_repeated(const std::string& pointer) {
+  throw InputError(pointer, "the design lists a case twice (repeated values)");
+}
+
+std::uint64_t bits_of(double value) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &value, sizeof bits);
+  return bits;
+}
+
+// A grid: counted with overflow checks before anything is generated; every level checked once
+// (a case is valid when each of its values is); a case repeats exactly when a level does.
+void check_grid(Study& study, const std::vector<std::vector<double>>& levels,
+                const std::string& pointer) {
+  std::string product;
+  for (const auto& level : levels) {
+    product += (product.empty() ? "" : " x ") + std::to_string(level.size());
+  }
+  auto grid = std::make_shared<const FullFactorial>(levels);
+  if (grid->overflows() || grid->count() > kMaxCases) {
+    throw InputError(pointer, "the grid has " +
+                                  (grid->overflows() ? "more than " + std::to_string(grid->count())
+                                                     : std::to_string(grid->count())) +
+                                  " cases (" + product + " levels); at most " +
+                                  std::to_string(kMaxCases) + " are supported");
+  }
+  std::vector<double> scratch = study.start;
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    std::set<std::uint64_t> seen;
+    for (const double value : levels[i]) {
+      check_value(study, i, value, scratch);
+      if (!seen.insert(bits_of(value)).second) throw_repeated(pointer);
+    }
+  }
+  study.case_count = grid->count();
+  study.grid = std::move(grid);
+}
+
+// A sampled design: one pass over the cases (none kept) checks each input's smallest and largest
+// value against its range, which covers every value in between. Cases can repeat only where the
+// scaling rounds two distinct unit-cube points to one double. Along the first input, scaled values
+// are non-decreasing in the unit coordinate, so it is enough that no two neighbours in that
+// order are equal: Sobol's first n points are 2^-ceil(log2 n) apart there (checked by the width
+// of the range against the rounding), a Latin hypercube's lie one per stratum (checked by
+// comparing neighbouring strata). Only if that fails are all case hashes compared.
+void check_samples(const Study& study, const std::string& pointer) {
+  const std::size_t dimensions = study.inputs.size();
+  std::vector<double> lowest(dimensions, std::numeric_limits<double>::infinity());
+  std::vector<double> highest(dimensions, -std::numeric_limits<double>::infinity());
+  bool maybe_repeated = false;
+  std::vector<double> by_stratum;  // the first input's value in each stratum (Latin hypercube)
+  if (study.design == Design::sobol) {
+    unsigned m = 0;
+    while (m < 64 && (std::uint64_t{1} << m) < study.case_count) ++m;
+    const double width = study.upper[0] - study.lower[0];
+    const double magnitude =
+        std::max({std::abs(study.lower[0]), std::abs(study.upper[0]), std::abs(width)});
+    maybe_repeated = !(std::ldexp(width, -static_cast<int>(m)) >
+                       4.0 * magnitude * std::numeric_limits<double>::epsilon());
+  } else {
+    by_stratum.resize(study.case_count);
+  }
+  CaseCursor cursor(study);
+  std::uint64_t index = 0;
+  std::vector<double> values;
+  while (cursor.next(index, values)) {
+    for (std::size_t d = 0; d < dimensions; ++d) {
+      lowest[d] = std::min(lowest[d], values[d]);
+      highest[d] = std::max(highest[d], values[d]);
+    }
+    if (!by_stratum.empty()) by_stratum[study.latin_start->stratum(0, index)] = values[0];
+  }
+  for (std::size_t k = 1; k < by_stratum.size(); ++k) {
+    if (by_stratum[k] == by_stratum[k - 1]) maybe_repeated = true;
+  }
+  by_stratum = {};
+  std::vector<double> scratch = study.start;
+  for (std::size_t d = 0; d < dimensions; ++d) {
+    check_value(study, d, lowest[d], scratch);
+    check_value(study, d, highest[d], scratch);
+  }
+  if (!maybe_repeated) return;
+  std::set<std::string> hashes;
+  CaseCursor again(study);
+  while (again.next(index, values)) {
+    if (!hashes.insert(case_hash(study, values)).second) throw_repeated(pointer);
+  }
+}
+
 }  // namespace
+
+CaseCursor::CaseCursor(const Study& study) : study_(&study), unit_(study.inputs.size()) {
+  if (study.latin_start) latin_.emplace(*study.latin_start);
+}
+
+bool CaseCursor::next(std::uint64_t& index, std::vector<double>& values) {
+  const Study& study = *study_;
+  if (index_ >= study.case_count) return false;
+  values.resize(study.inputs.size());
+  if (study.grid) {
+    study.grid->point(index_, values);
+  } else {
+    if (latin_) {
+      latin_->next(unit_);
+    } else {
+      study.sobol->point(index_, unit_);
+    }
+    // As scale() does it.
+    for (std::size_t d = 0; d < values.size(); ++d) {
+      values[d] = study.lower[d] + (study.upper[d] - study.lower[d]) * unit_[d];
+    }
+  }
+  index = index_++;
+  return true;
+}
+
+std::vector<std::vector<double>> all_cases(const Study& study) {
+  std::vector<std::vector<double>> cases;
+  CaseCursor cursor(study);
+  std::uint64_t index = 0;
+  std::vector<double> values;
+  while (cursor.next(index, values)) cases.push_back(values);
+  return cases;
+}
+
+namespace {}  // namespace
 
 Study read_study(const Registry& registry, const std::filesystem::path& path) {
   return make_study(registry, read_json_file(path, "study file"), path);
@@ -313,9 +451,28 @@ Study make_study(const Registry& registry, const nlohmann::json& json,
     }
     study.base_json = section;
     layout = SectionLayout::root;
-    study.problem = std::make_shared<const Problem>(assemble_single(
-        *entry,
-        ConfigDocument::from_json(section, study.base_path.string() + "#/" + study.discipline)));
+    try {
+      study.problem = std::make_shared<const Problem>(assemble_single(
+          *entry,
+          ConfigDocument::from_json(section, study.base_path.string() + "#/" + study.discipline)));
+    } catch (const InputError& error) {
+      // A coupled value the study gave in run.coupled is reported where the study gave it.
+      const std::string& at = error.path();
+      const auto coupled = run.optional_object("coupled");
+      const std::size_t end = at.find('/', std::string("/coupled/").size());
+      const std::string key = at.starts_with("/coupled/")
+                                  ? at.substr(9, end == std::string::npos ? end : end - 9)
+                                  : std::string();
+      bool given = false;
+      if (coupled) {
+        for (const auto& [name, value] : coupled->json().items())
+          given |= pointer_token(name) == key;
+      }
+      if (!given) throw;
+      const std::string text = error.what();
+      throw InputError(run.pointer_of("coupled") + at.substr(std::string("/coupled").size()),
+                       text.substr(std::min(text.size(), at.size() + 2)));
+    }
   } else {
     (void)root.choice("run", {"converge"}, "converge");  // the only string form of "run"
     if (root.has("without")) leave_out_sections(root, registry, base);
@@ -353,7 +510,7 @@ Study make_study(const Registry& registry, const nlohmann::json& json,
   std::size_t samples = 0;
   std::uint64_t seed = 0;
   if (study.design != Design::grid) {
-    samples = static_cast<std::size_t>(design.integer("samples", 1, kMaxCases));
+    samples = static_cast<std::size_t>(design.integer("samples", 1, kMaxLongCases));
     seed =
         static_cast<std::uint64_t>(design.integer("seed", 0, std::numeric_limits<long>::max(), 0));
   }
@@ -390,33 +547,19 @@ Study make_study(const Registry& registry, const nlohmann::json& json,
     }
     study.inputs.push_back(std::move(item));
   }
-  study.cases = study.design == Design::grid ? full_factorial(levels)
-                : study.design == Design::latin_hypercube
-                    ? scale(latin_hypercube(samples, inputs.size(), seed), lower, upper)
-                    : scale(sobol(samples, inputs.size(), seed), lower, upper);
-  if (study.cases.size() > static_cast<std::size_t>(kMaxCases)) {
-    throw InputError(root.pointer_of("inputs"),
-                     "the grid has " + std::to_string(study.cases.size()) + " cases; at most " +
-                         std::to_string(kMaxCases) + " are supported");
-  }
-
-  // Every case must be a valid input point, and no case may appear twice.
-  std::vector<double> scratch = study.start;
-  std::set<std::string> hashes;
-  for (const auto& values : study.cases) {
-    for (std::size_t i = 0; i < study.inputs.size(); ++i) {
-      for (const auto& name : study.inputs[i].names) {
-        try {
-          set_parameter(problem, scratch, name, values[i]);
-        } catch (const InputError& error) {
-          throw InputError(study.inputs[i].pointer, error.what());
-        }
-      }
+  if (study.design == Design::grid) {
+    check_grid(study, levels, root.pointer_of("inputs"));
+  } else {
+    study.case_count = samples;
+    study.lower = lower;
+    study.upper = upper;
+    if (study.design == Design::latin_hypercube) {
+      study.latin_start =
+          std::make_shared<const LatinHypercubeCursor>(samples, inputs.size(), seed);
+    } else {
+      study.sobol = std::make_shared<const SobolSequence>(inputs.size(), seed);
     }
-    if (!hashes.insert(case_hash(study, values)).second) {
-      throw InputError(root.pointer_of("inputs"),
-                       "the design lists a case twice (repeated values)");
-    }
+    check_samples(study, root.pointer_of("inputs"));
   }
 
   study.outputs = resolve_outputs(root, *problem.model, columns);

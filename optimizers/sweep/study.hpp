@@ -14,6 +14,7 @@
 
 #include "core/problem.hpp"
 #include "core/registry.hpp"
+#include "optimizers/sweep/sampling.hpp"
 
 namespace tandem::sweep {
 
@@ -48,7 +49,13 @@ struct Study {
   std::vector<StudyInput> inputs;
   std::vector<StudyOutput> outputs;
   std::vector<std::string> constraints;
-  std::vector<std::vector<double>> cases;  // one value per input, in study order
+  // The cases, generated on demand by a CaseCursor (never held as a list): `case_count` of them,
+  // each one value per input, in study order.
+  std::uint64_t case_count = 0;
+  std::shared_ptr<const FullFactorial> grid;                // Design::grid
+  std::shared_ptr<const LatinHypercubeCursor> latin_start;  // Design::latin_hypercube, at case 0
+  std::shared_ptr<const SobolSequence> sobol;               // Design::sobol
+  std::vector<double> lower, upper;                         // of the sampled designs
   // The values every case starts from: the assembled base config with the study's "fixed"
   // values applied.
   std::vector<double> start;
@@ -62,6 +69,26 @@ struct Study {
 [[nodiscard]] Study read_study(const Registry& registry, const std::filesystem::path& path);
 [[nodiscard]] Study make_study(const Registry& registry, const nlohmann::json& study,
                                const std::filesystem::path& path);
+
+// The largest study that may run (docs/config.md).
+inline constexpr std::uint64_t kMaxCases = 100'000'000;
+
+// Walks a study's cases in order, generating each when it is asked for; copies are independent.
+class CaseCursor {
+ public:
+  explicit CaseCursor(const Study& study);
+  // Writes the next case's index and values (one per input); false after the last case.
+  bool next(std::uint64_t& index, std::vector<double>& values);
+
+ private:
+  const Study* study_;
+  std::optional<LatinHypercubeCursor> latin_;
+  std::vector<double> unit_;
+  std::uint64_t index_ = 0;
+};
+
+// Every case as a list: for tests and small studies only (the runner never builds it).
+[[nodiscard]] std::vector<std::vector<double>> all_cases(const Study& study);
 
 // FNV-1a 64-bit of a byte string, as 16 hex digits.
 [[nodiscard]] std::string hash_text(std::string_view text);

@@ -98,11 +98,12 @@ BENCHMARK(BM_HoverAcaiStudy)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Use
 void BM_SingleWingPlacementCase(benchmark::State& state) {
   static const Study study = read_study(
       registry(), std::string(TANDEM_SOURCE_DIR) + "/configs/studies/fig06_cm_alpha_map.json");
+  static const auto cases = all_cases(study);
   std::vector<double> values;
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(run_case(study, i, values));
-    i = (i + 1) % study.cases.size();
+    benchmark::DoNotOptimize(run_case(study, i, cases[i], values));
+    i = (i + 1) % cases.size();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -274,7 +275,8 @@ TEST_CASE("a one-discipline grid gives the values of the same points run one by 
       {{{"name", "wing.area_ratio"}, {"values", {0.8, 1.0, 1.3}}},
        {{"name", "/front_aspect_ratio"}, {"linspace", {{"from", 5}, {"to", 8}, {"count", 4}}}}});
   const Study study = read_study(registry(), write_study(dir, "grid.json", study_json));
-  REQUIRE(study.cases.size() == 12);
+  REQUIRE(study.case_count == 12);
+  const auto cases = all_cases(study);
   // The JSON pointer was resolved to the input's name.
   CHECK(study.inputs[1].names == std::vector<std::string>{"wing.front_aspect_ratio"});
   const auto results = run_all(study, 2);
@@ -285,8 +287,8 @@ TEST_CASE("a one-discipline grid gives the values of the same points run one by 
                       ConfigDocument::load(source("configs/eval/wing_placement.json")));
   for (const auto& r : results) {
     std::vector<double> values = single.start;
-    set_parameter(single, values, "wing.area_ratio", study.cases[r.index][0]);
-    set_parameter(single, values, "wing.front_aspect_ratio", study.cases[r.index][1]);
+    set_parameter(single, values, "wing.area_ratio", cases[r.index][0]);
+    set_parameter(single, values, "wing.front_aspect_ratio", cases[r.index][1]);
     single.model->run(values);
     CHECK(r.status == "evaluated");
     CHECK(r.outputs[0] == values[single.model->variable("wing.cm_alpha_aft_cg_per_rad").start]);
@@ -306,11 +308,12 @@ TEST_CASE("a converge grid gives the values of the same designs converged one by
   const Study study = read_study(registry(), write_study(dir, "converge.json", study_json));
   const auto results = run_all(study, 1);
   REQUIRE(results.size() == 2);
+  const auto cases = all_cases(study);
 
   const Problem problem = assemble_problem(registry(), ConfigDocument::load(wigeon_base()));
   for (const auto& r : results) {
     std::vector<double> values = problem.start;
-    set_parameter(problem, values, "wing.area_ratio", study.cases[r.index][0]);
+    set_parameter(problem, values, "wing.area_ratio", cases[r.index][0]);
     const RunResult run = converge(problem, values);
     CHECK(r.status == "converged");
     CHECK(r.iterations == run.solve.iterations);
@@ -402,7 +405,8 @@ TEST_CASE("tied inputs take one value, and fixed values apply to every case", "[
           std::vector<std::string>{"cg.hover_x_fwd_m", "cg.hover_x_aft_m"});
   REQUIRE(study.outputs[0].column == "hover.acai_nominal");
   const auto results = run_all(study, 2);
-  const auto x = [&](std::size_t i) { return study.cases[i][0]; };
+  const auto cases = all_cases(study);
+  const auto x = [&](std::size_t i) { return cases[i][0]; };
   // Both tied inputs are recorded with the swept value.
   CHECK(results[3].inputs == std::vector<double>{x(3), x(3)});
   // The ACAI is symmetric about the middle of the rotor lines (0.5 and 6.1 m, paper IV): the
@@ -424,13 +428,14 @@ TEST_CASE("the Wigeon ACAI at x_cg = 2.604 m and k_mu = 0.1 from the Fig 27 stud
           "[sweep][study]") {
   const Study study = read_study(registry(), source("configs/studies/fig27_acai_k_mu.json"));
   const auto results = run_all(study, 2);
+  const auto cases = all_cases(study);
   for (const auto& r : results) {
-    if (std::abs(study.cases[r.index][0] - 0.1) < 1e-12) {
+    if (std::abs(cases[r.index][0] - 0.1) < 1e-12) {
       // wigeon.md section 2: ACAI about 714 at x_cg = 2.604 m (the paper's 350.0 does not
       // reproduce). 0.1 %: the reference gives the value to three digits.
       CHECK(r.outputs[0] == Approx(714.0).epsilon(1e-3));
     }
-    if (study.cases[r.index][0] == 0.0) {
+    if (cases[r.index][0] == 0.0) {
       CHECK(r.outputs[0] <= 0.0);  // paper IV: uncontrollable at k_mu = 0
     }
   }
@@ -1060,4 +1065,119 @@ TEST_CASE("the stability and dynamics plot scripts draw their figures", "[sweep]
   plot("plot_fig17_19_responses.py", result, dir / "fig");
   for (const char* number : {"17", "18", "19"})
     check_png(dir / ("fig" + std::string(number) + ".png"));
+}
+
+TEST_CASE("class 4: grid sizes are counted with overflow checks and refused over 10^8",
+          "[sweep][class4]") {
+  // Issue 21: 2^64 cases became "0 cases", exit 0; 10^10 cases was bad_alloc.
+  const auto dir = temp_dir();
+  const auto grid = [](long count, int inputs) {
+    const std::vector<std::string> names = {"wing.area_ratio", "wing.front_aspect_ratio",
+                                            "wing.rear_aspect_ratio", "wing.front_taper"};
+    json list = json::array();
+    for (int i = 0; i < inputs; ++i) {
+      list.push_back(
+          {{"name", names[i]}, {"linspace", {{"from", 0.5}, {"to", 0.9}, {"count", count}}}});
+    }
+    return wing_study(list);
+  };
+  struct Size {
+    json study;
+    std::string count;
+  };
+  for (const auto& [study, count] :
+       {Size{grid(65536, 4),
+             "more than 18446744073709551615 cases (65536 x 65536 x 65536 x "
+             "65536 levels)"},
+        Size{grid(100000, 2), "10000000000 cases (100000 x 100000 levels)"},
+        Size{grid(10001, 2), "100020001 cases"}}) {
+    const auto path = write_study(dir, "huge.json", study);
+    const auto db = dir / "huge.sqlite";
+    const auto result = run_sweep_captured(path.string() + " --db " + db.string());
+    INFO(result.err);
+    CHECK(result.exit_code == 2);
+    CHECK_THAT(result.err, Catch::Contains("/inputs: the grid has " + count) &&
+                               Catch::Contains("at most 100000000"));
+    CHECK_FALSE(fs::exists(db));
+  }
+  // The documented maximum itself is accepted, and reading it builds no case list: 10^8 cases
+  // would be about 60 GB as a list of vectors.
+  const Study largest = make_study(registry(), grid(10000, 2), dir / "largest.json");
+  CHECK(largest.case_count == 100'000'000);
+  CaseCursor cursor(largest);
+  std::uint64_t index = 1;
+  std::vector<double> values;
+  REQUIRE(cursor.next(index, values));
+  CHECK(index == 0);
+  CHECK(values == std::vector<double>{0.5, 0.5});
+  REQUIRE(cursor.next(index, values));
+  CHECK(index == 1);
+  CHECK(values[0] == 0.5);  // the first input varies slowest
+  CHECK(values[1] > 0.5);
+}
+
+TEST_CASE("class 4: the lazy generators give the eager designs bit for bit", "[sweep][class4]") {
+  // FNV-1a over every coordinate's bits, from the list-building generators as they were before
+  // the lazy ones (main at feb0918, compiled on its own): the case order, and so the case hashes
+  // and the database rows, of existing studies do not change.
+  const auto fingerprint = [](const Points& points) {
+    std::uint64_t h = 1469598103934665603ULL;
+    for (const auto& point : points) {
+      for (const double d : point) {
+        std::uint64_t bits = 0;
+        std::memcpy(&bits, &d, sizeof bits);
+        for (int k = 0; k < 8; ++k) {
+          h ^= (bits >> (8 * k)) & 255U;
+          h *= 1099511628211ULL;
+        }
+      }
+    }
+    return h;
+  };
+  CHECK(fingerprint(latin_hypercube(1000, 3, 7)) == 0xa488f39c1ba48e9bULL);
+  CHECK(fingerprint(latin_hypercube(37, 5, 0)) == 0x80c78b23a36f0205ULL);
+  CHECK(fingerprint(latin_hypercube(1, 2, 3)) == 0x8473eec28ed32108ULL);
+  CHECK(fingerprint(sobol(1000, 12, 42)) == 0xfa1080e6e9d16914ULL);
+  CHECK(fingerprint(sobol(777, 3, 0)) == 0x49576acb0f0c3938ULL);
+  CHECK(fingerprint(full_factorial({{1, 2, 3}, {4, 5}, {6, 7, 8, 9}})) == 0xd0d9906648404723ULL);
+  // A study's cursor gives the scaled points of the same designs.
+  const auto dir = temp_dir();
+  for (const char* type : {"latin_hypercube", "sobol"}) {
+    INFO(type);
+    const Study study = make_study(
+        registry(),
+        wing_study({{{"name", "wing.area_ratio"}, {"lower", 0.8}, {"upper", 1.2}},
+                    {{"name", "wing.front_aspect_ratio"}, {"lower", 5.0}, {"upper", 8.0}}},
+                   {{"type", type}, {"samples", 300}, {"seed", 11}}),
+        dir / "sampled.json");
+    const Points unit =
+        std::string(type) == "sobol" ? sobol(300, 2, 11) : latin_hypercube(300, 2, 11);
+    CHECK(all_cases(study) == scale(unit, {0.8, 5.0}, {1.2, 8.0}));
+  }
+}
+
+TEST_CASE("class 8: -j outside [1, 1024] exits 2 with the range, nothing recorded",
+          "[sweep][class8]") {
+  const auto dir = temp_dir();
+  const auto study = write_study(
+      dir, "j.json", wing_study({{{"name", "wing.area_ratio"}, {"values", {0.9, 1.1}}}}));
+  const auto db = dir / "j.sqlite";
+  for (const char* jobs : {"-1", "0", "1025", "18446744073709551615"}) {
+    INFO(jobs);
+    const auto result = run_sweep_captured(study.string() + " --db " + db.string() + " -j " + jobs);
+    CHECK(result.exit_code == 2);
+    CHECK_THAT(result.err, Catch::Contains("-j") && Catch::Contains("[1, 1024]"));
+    CHECK_FALSE(fs::exists(db));
+  }
+  REQUIRE(run_sweep(study.string() + " --db " + db.string() + " -j 1024") == 0);
+}
+
+TEST_CASE("class 8: an error in a study's run.coupled points at /run/coupled", "[sweep][class8]") {
+  const auto dir = temp_dir();
+  json study = wing_study({{{"name", "wing.area_ratio"}, {"values", {0.9, 1.1}}}});
+  study["run"]["coupled"] = {{"mass.mtom_kg", -5.0}};
+  const auto path = write_study(dir, "coupled.json", study);
+  const auto result = run_sweep_captured(path.string() + " --db " + (dir / "c.sqlite").string());
+  CHECK(result.exit_code == 2);
+  CHECK_THAT(result.err, Catch::Contains("/run/coupled/mass.mtom_kg"));
 }
