@@ -134,8 +134,8 @@ OptimizationConfig read_optimization_config(const ConfigNode& section, const Pro
       section.number("optimality_tolerance", "-", positive(), defaults.optimality_tolerance);
   options.constraint_tolerance =
       section.number("constraint_tolerance", "-", positive(), defaults.constraint_tolerance);
-  options.finite_difference_step = section.number("finite_difference_step", "-", open(0.0, 1.0),
-                                                  defaults.finite_difference_step);
+  options.finite_difference_step = section.number(
+      "finite_difference_step", "-", kFiniteDifferenceStepRange, defaults.finite_difference_step);
   options.finite_difference =
       section.choice("finite_difference", {"forward", "central"},
                      std::string(to_string(defaults.finite_difference))) == "forward"

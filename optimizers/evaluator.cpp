@@ -41,7 +41,8 @@ Evaluator::Evaluator(const Problem& problem, const OptimizationSpec& spec)
     : problem_(problem),
       sense_(spec.sense),
       discipline_constraints_(spec.discipline_constraints),
-      constraint_tolerance_(spec.options.constraint_tolerance) {
+      constraint_tolerance_(spec.options.constraint_tolerance),
+      max_evaluations_(spec.options.max_evaluations) {
   const Model& model = *problem.model;
   require(check_backend_options(spec.options));
   if (spec.design_variables.empty()) {
@@ -118,6 +119,11 @@ Evaluator::Point Evaluator::converge_at(std::span<const double> design,
                                         const std::vector<double>& warm, EvaluationKind kind,
                                         RunResult* run_out,
                                         std::vector<ConstraintResult>* constraints_out) {
+  if (budget_spent()) {
+    if (run_out != nullptr) *run_out = RunResult{};
+    if (constraints_out != nullptr) constraints_out->clear();
+    return Point{};
+  }
   std::vector<double> values = warm;
   for (std::size_t i = 0; i < design_slots_.size(); ++i) values[design_slots_[i]] = design[i];
   RunResult run = converge(problem_, std::move(values));
@@ -162,6 +168,10 @@ Evaluator::Point Evaluator::converge_at(std::span<const double> design,
   if (run_out != nullptr) *run_out = std::move(run);
   if (constraints_out != nullptr) *constraints_out = std::move(constraints);
   return point;
+}
+
+bool Evaluator::is_last(std::span<const double> x) const {
+  return has_last_ && same(clamped(x), last_x_);
 }
 
 const Evaluator::Point& Evaluator::evaluate(std::span<const double> x) {

@@ -53,6 +53,12 @@ class Evaluator {
                 std::span<double> objective_gradient, std::span<double> jacobian);
 
   [[nodiscard]] std::size_t evaluation_count() const { return log_.size(); }
+  // max_evaluations is a hard limit: once that many convergences have run, a new point is
+  // rejected without running (and without a log entry), so no backend can overshoot it.
+  [[nodiscard]] bool budget_spent() const { return log_.size() >= max_evaluations_; }
+  // The design of the last point given to evaluate() (its result is kept: no new convergence).
+  [[nodiscard]] const std::vector<double>& last_design() const { return last_x_; }
+  [[nodiscard]] bool is_last(std::span<const double> x) const;
   [[nodiscard]] const std::vector<Evaluation>& log() const { return log_; }
   [[nodiscard]] std::vector<Evaluation> take_log() { return std::move(log_); }
   // The full result of the last point given to evaluate(), and every imposed constraint there
@@ -79,6 +85,7 @@ class Evaluator {
   Sense sense_;
   bool discipline_constraints_;
   double constraint_tolerance_;
+  std::size_t max_evaluations_;
   std::vector<std::size_t> design_slots_;
   std::vector<double> lower_, upper_, initial_;
   std::size_t objective_slot_ = 0;

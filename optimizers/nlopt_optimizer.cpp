@@ -200,8 +200,10 @@ class NloptOptimizer final : public Optimizer {
     }
     opt.set_xtol_rel(options.x_relative_tolerance);
     opt.set_ftol_rel(options.f_relative_tolerance);
-    // NLopt's first call is the starting point, already converged (cached): not a new one.
-    opt.set_maxeval(static_cast<int>(options.max_evaluations - used + 1));
+    // NLopt's first call is the starting point, already converged (cached): not a new one. One
+    // convergence is left for the final run of the design NLopt returns (its best, which need
+    // not be its last).
+    opt.set_maxeval(static_cast<int>(options.max_evaluations - used));
     // The first simplex / trust region: initial_step x the range of each variable, shrunk by
     // kPenaltyGrowth per penalty round (the penalised optimum moves by O(1 / weight) per round).
     std::vector<double> step(n);

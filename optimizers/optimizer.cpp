@@ -10,6 +10,12 @@
 
 namespace tandem {
 
+namespace {
+// Relative objective difference above which an evaluated feasible point counts as better than
+// the reported optimum (well above the fixed-point noise at the default tolerances).
+constexpr double kBetterPointTolerance = 1e-4;
+}  // namespace
+
 const char* to_string(Sense sense) { return sense == Sense::minimize ? "minimize" : "maximize"; }
 
 const char* to_string(FiniteDifference scheme) {
@@ -44,9 +50,31 @@ OptimizationResult Optimizer::optimize(const Problem& problem, const Optimizatio
     outcome.design.assign(evaluator.initial().begin(), evaluator.initial().end());
     outcome.termination = "the initial design was rejected, the backend did not run: " +
                           evaluator.log().back().message;
+  } else if (evaluator.budget_spent()) {
+    result.initial_objective = evaluator.log().back().objective;
+    outcome.design.assign(evaluator.initial().begin(), evaluator.initial().end());
+    outcome.termination = "max_evaluations (" + std::to_string(spec.options.max_evaluations) +
+                          ") reached at the initial design; the backend did not run";
   } else {
     result.initial_objective = evaluator.log().back().objective;
     outcome = run(evaluator, spec.options);
+  }
+  // A backend that met the budget inside a step (Ipopt inside a gradient) reports a failed
+  // evaluation; the reason is the budget.
+  const std::string budget_text =
+      "max_evaluations (" + std::to_string(spec.options.max_evaluations) + ") reached";
+  if (evaluator.budget_spent() && outcome.termination.find(budget_text) == std::string::npos) {
+    outcome.termination = budget_text + "; the backend said: " + outcome.termination;
+    outcome.converged = false;
+  }
+  // The budget holds for the final convergence too: with none left, the result is the last
+  // design converged rather than one more run.
+  if (evaluator.budget_spent() && !evaluator.is_last(outcome.design)) {
+    outcome.design = evaluator.last_design();
+    outcome.converged = false;
+    outcome.termination +=
+        "; the evaluation budget is spent, so the result is the last design "
+        "converged, not the backend's";
   }
 
   // The design the backend returns, converged once more (no new run when it was the last point).
@@ -74,6 +102,25 @@ OptimizationResult Optimizer::optimize(const Problem& problem, const Optimizatio
     if (!e.accepted()) ++result.rejected_evaluations;
   }
   result.success = outcome.converged && optimum.accepted && result.optimum_feasible();
+  // A backend can stop where it started (a step too small to see a slope, a penalty too steep to
+  // move): success is only claimed for a design no worse than every feasible point evaluated.
+  if (result.success) {
+    const double scale = std::max(1.0, std::abs(result.objective));
+    for (std::size_t k = 0; k < result.evaluations.size(); ++k) {
+      const Evaluation& e = result.evaluations[k];
+      if (!e.accepted() || !e.feasible) continue;
+      const double gain = spec.sense == Sense::minimize ? result.objective - e.objective
+                                                        : e.objective - result.objective;
+      if (gain > kBetterPointTolerance * scale) {
+        result.success = false;
+        result.termination += "; no success claimed: evaluation " + std::to_string(k + 1) +
+                              " was feasible with a better objective (" +
+                              format_number(e.objective) + " against " +
+                              format_number(result.objective) + ")";
+        break;
+      }
+    }
+  }
   return result;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bounds.hpp"
 #include "core/constraint.hpp"
 #include "core/problem.hpp"
 
@@ -32,6 +33,9 @@ struct OutputConstraint {
   double upper = std::numeric_limits<double>::infinity();
 };
 
+inline constexpr Bounds kFiniteDifferenceStepRange{
+    .lower = 1e-10, .upper = 1.0, .upper_open = true};
+
 enum class Sense { minimize, maximize };
 [[nodiscard]] const char* to_string(Sense sense);
 
@@ -54,7 +58,9 @@ struct BackendOptions {
   // Both: a constraint with margin >= -constraint_tolerance counts as holding (NLopt's constraint
   // tolerance, Ipopt's constr_viol_tol, and the feasibility test of every recorded point).
   double constraint_tolerance = 1e-6;
-  // Ipopt: finite-difference step relative to max(1, |x_i|), and the scheme.
+  // Ipopt: finite-difference step relative to max(1, |x_i|), and the scheme. At least
+  // kFiniteDifferenceStepRange.lower: a smaller step measures round-off and solver noise (the
+  // fixed-point tolerances are 1e-10 by default), not the slope, and stops Ipopt where it started.
   double finite_difference_step = 1e-6;
   FiniteDifference finite_difference = FiniteDifference::central;
   // Ipopt: pairs kept by the limited-memory (L-BFGS) Hessian approximation.

@@ -126,9 +126,9 @@ std::string check_backend_options(const BackendOptions& options) {
   }
   if (!(options.optimality_tolerance > 0.0)) return "optimality_tolerance must be > 0";
   if (!(options.constraint_tolerance > 0.0)) return "constraint_tolerance must be > 0";
-  if (!(options.finite_difference_step > 0.0 && options.finite_difference_step < 1.0)) {
+  if (!kFiniteDifferenceStepRange.contains(options.finite_difference_step)) {
     return "finite_difference_step = " + format_number(options.finite_difference_step) +
-           " must be in (0, 1)";
+           " must be in " + kFiniteDifferenceStepRange.describe();
   }
   if (!(options.initial_step > 0.0 && options.initial_step <= 1.0)) {
     return "initial_step = " + format_number(options.initial_step) + " must be in (0, 1]";

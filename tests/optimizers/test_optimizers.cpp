@@ -235,9 +235,9 @@ TEST_CASE("The evaluation log records every design convergence", "[optimizers][l
     CHECK_FALSE(result.success);  // stopped by the budget
     CHECK_FALSE(result.backend_converged);
     CHECK_THAT(result.termination, Catch::Contains("max_evaluations (25) reached"));
-    // The budget, plus at most one more: the returned design converged once more for its result.
-    CHECK(result.evaluations.size() >= 25);
-    CHECK(result.evaluations.size() <= 26);
+    // The budget is a hard limit, the final convergence of the returned design included.
+    CHECK(result.evaluations.size() >= 24);
+    CHECK(result.evaluations.size() <= 25);
     const Evaluation& first = result.evaluations.front();
     CHECK(first.design == std::vector<double>{5.0, 2.0, 1.0});
     CHECK(first.objective == Approx(28.588308).epsilon(1e-6));
@@ -613,6 +613,54 @@ TEST_CASE("The optimization config section", "[optimizers][config]") {
                         Catch::Contains("no parameter of the model is read from"));
     section = sellar_section();
     section["finite_difference_step"] = 0;
-    REQUIRE_THROWS_WITH(read_section(problem, section), Catch::Contains("(0, 1)"));
+    REQUIRE_THROWS_WITH(read_section(problem, section), Catch::Contains("[1e-10, 1)"));
+    // Issue 21 class 7: a step of 1e-16 measures round-off, not the slope, and Ipopt stopped at
+    // the start point claiming success; it is refused with its pointer and the range.
+    section = sellar_section();
+    section["finite_difference_step"] = 1e-16;
+    REQUIRE_THROWS_WITH(
+        read_section(problem, section),
+        Catch::Contains("/optimization/finite_difference_step") && Catch::Contains("[1e-10, 1)"));
+  }
+}
+
+TEST_CASE("class 7: max_evaluations is never overshot, by either backend", "[optimizers][budget]") {
+  // Issue 21: a budget of 1 ran 5 convergences (Ipopt's first finite-difference gradient).
+  const Problem problem = make_sellar();
+  for (const char* backend : {"nlopt", "ipopt"}) {
+    for (const std::size_t budget : {std::size_t{1}, std::size_t{2}, std::size_t{7}}) {
+      INFO(backend << " max_evaluations " << budget);
+      OptimizationSpec spec = sellar_spec();
+      spec.options.max_evaluations = budget;
+      const OptimizationResult result = make_optimizer(backend)->optimize(problem, spec);
+      CHECK(result.evaluations.size() <= budget);
+      CHECK_FALSE(result.success);
+      CHECK_THAT(result.termination,
+                 Catch::Contains("max_evaluations (" + std::to_string(budget) + ") reached"));
+      if (budget == 1) {
+        CHECK(result.evaluations.size() == 1);
+        CHECK(result.design == std::vector<double>{5.0, 2.0, 1.0});
+      }
+    }
+  }
+}
+
+TEST_CASE("class 7: no success is claimed for a design worse than a feasible point evaluated",
+          "[optimizers][honest]") {
+  // Extreme penalty weights: BOBYQA's penalised objective is so steep that it may stop early. If
+  // it reports success, the design is at least as good as every feasible point it evaluated.
+  const Problem problem = make_sellar();
+  for (const double weight : {1e-8, 1e12}) {
+    INFO("penalty_weight " << weight);
+    OptimizationSpec spec = sellar_spec();
+    spec.options.algorithm = "bobyqa";
+    spec.options.penalty_weight = weight;
+    const OptimizationResult result = make_optimizer("nlopt")->optimize(problem, spec);
+    if (!result.success) continue;
+    for (const Evaluation& e : result.evaluations) {
+      if (e.accepted() && e.feasible) {
+        CHECK(e.objective >= result.objective - 1e-4 * std::max(1.0, std::abs(result.objective)));
+      }
+    }
   }
 }
