@@ -19,9 +19,31 @@ nlohmann::json read_warm_start(const std::string& path) {
   const auto document = ConfigDocument::load(path, "warm-start file", "--warm-start");
   const auto& json = document->json();
   if (!json.contains("outputs") || !json["outputs"].is_object()) {
-    throw InputError("/outputs", path + " is not a tandem result (it has no \"outputs\" object)");
+    throw InputError("--warm-start: /outputs",
+                     path + " is not a tandem result (it has no \"outputs\" object)");
   }
-  return json["outputs"];
+  return json;
+}
+
+// A warm start from another config is allowed (it is only a starting point), but said: the
+// result records the hash of the config it came from.
+void warn_if_other_config(const nlohmann::json& warm, const std::string& path,
+                          const Problem& problem) {
+  const std::string here = config_hash(problem);
+  const auto hash = warm.find("config_hash");
+  if (hash == warm.end() || !hash->is_string()) {
+    spdlog::warn(
+        "--warm-start {} records no config_hash (an older result): it may come from "
+        "another design than this config ({})",
+        path, here);
+  } else if (hash->get<std::string>() != here) {
+    const std::string name =
+        warm.contains("name") && warm["name"].is_string() ? warm["name"].get<std::string>() : "?";
+    spdlog::warn(
+        "--warm-start {} comes from another config (config_hash {}, \"{}\") than this "
+        "one (config_hash {}, \"{}\"); its outputs are only starting values here",
+        path, hash->get<std::string>(), name, here, problem.name);
+  }
 }
 
 int exit_code(const RunResult& run) {
@@ -47,7 +69,8 @@ int converge_command(const ConvergeOptions& options) {
   if (options.warm_start_path) warm = read_warm_start(*options.warm_start_path);
   // The optimisation section is tandem optimize's; a converge run leaves it alone.
   const Problem problem =
-      assemble_problem(registry, document, warm ? &*warm : nullptr, {"optimization"});
+      assemble_problem(registry, document, warm ? &(*warm)["outputs"] : nullptr, {"optimization"});
+  if (warm) warn_if_other_config(*warm, *options.warm_start_path, problem);
   spdlog::debug("assembled {} components, {} variables, {} parameters, {} coupling variables",
                 problem.model->components().size(), problem.model->variables().size(),
                 problem.model->parameters().size(), problem.model->coupling().size());

@@ -4,12 +4,16 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "app/commands.hpp"
 #include "app/optimize_command.hpp"
 #include "app/sweep_command.hpp"
 #include "core/errors.hpp"
+#include "core/text.hpp"
 #include "core/version.hpp"
 
 int main(int argc, char** argv) {
@@ -47,6 +51,23 @@ int main(int argc, char** argv) {
   auto* list_cmd = app.add_subcommand("list", "list every discipline with its inputs and outputs");
   list_cmd->add_option("config", list_config,
                        "take the structure (items, rotors) from this config");
+
+  // The first word that is not an option must name a command; CLI11 alone would only say that
+  // a subcommand is required, without naming the word it did not know.
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.starts_with("-")) continue;
+    std::vector<std::string> names;
+    for (const auto* command : app.get_subcommands({})) names.push_back(command->get_name());
+    if (std::find(names.begin(), names.end(), word) != names.end()) break;
+    const std::string suggestion = tandem::closest_match(word, names);
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    std::cerr << "error: unknown command \"" << word << "\""
+              << (suggestion.empty() ? "" : "; did you mean \"" + suggestion + "\"?")
+              << " (the commands are " << list << "; see tandem --help)\n";
+    return tandem::app::kExitBadInput;
+  }
 
   try {
     app.parse(argc, argv);

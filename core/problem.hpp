@@ -45,6 +45,11 @@ struct RunResult {
   std::vector<ConstraintResult> constraints;
   std::vector<double> values;
 
+  // False when the run failed before its constraints were evaluated (analysis_failed): an empty
+  // list is then no evidence that they hold.
+  [[nodiscard]] bool constraints_evaluated() const {
+    return solve.status != SolveStatus::analysis_failed;
+  }
   [[nodiscard]] bool all_constraints_hold() const;
 };
 

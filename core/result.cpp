@@ -1,6 +1,7 @@
 #include "core/result.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "core/text.hpp"
@@ -19,16 +20,29 @@ std::string padded(std::string text, std::size_t width) {
   return text;
 }
 
-std::string hint(const FixedPointResult& solve) {
+// A relaxation factor below the current one, to suggest.
+std::string lower_relaxation(const FixedPointOptions& options, double example) {
+  const double suggestion = options.relaxation > example ? example : 0.5 * options.relaxation;
+  return "lower solver.relaxation (now " + format_number(options.relaxation) + "; for example " +
+         format_number(suggestion) + ")";
+}
+
+// What to change, given the settings that produced the result (never a setting already made).
+std::string hint(const FixedPointResult& solve, const FixedPointOptions& options) {
   switch (solve.status) {
     case SolveStatus::max_iterations:
-      return "raise solver.max_iterations, or set solver.aitken = true";
+      return "raise solver.max_iterations (now " + std::to_string(options.max_iterations) + ")" +
+             (options.aitken ? ", or " + lower_relaxation(options, 0.5)
+                             : ", or set solver.aitken = true");
     case SolveStatus::stalled:
-      return "lower solver.relaxation (for example 0.5) or set solver.aitken = true";
+      return lower_relaxation(options, 0.5) +
+             (options.aitken
+                  ? ", or lower solver.aitken_max (now " + format_number(options.aitken_max) + ")"
+                  : " or set solver.aitken = true");
     case SolveStatus::diverged:
     case SolveStatus::non_finite:
-      return "lower solver.relaxation (for example 0.3), and check the starting values in "
-             "solver.initial_values";
+      return lower_relaxation(options, 0.3) +
+             ", and check the starting values in solver.initial_values";
     case SolveStatus::analysis_failed:
       return "check the inputs of " + solve.failed_component;
     case SolveStatus::converged:
@@ -70,6 +84,18 @@ nlohmann::json constraints_json(const std::vector<ConstraintResult>& constraints
   return list;
 }
 
+std::string config_hash(const Problem& problem) {
+  if (!problem.document) return "";             // a problem built in code, not from a config
+  std::uint64_t hash = 1469598103934665603ULL;  // FNV-1a 64-bit
+  for (const char c : problem.document->json().dump()) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 1099511628211ULL;
+  }
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(hash));
+  return buffer;
+}
+
 nlohmann::json result_json(const Problem& problem, const RunResult& run) {
   nlohmann::json result;
   result["name"] = problem.name;
@@ -85,7 +111,10 @@ nlohmann::json result_json(const Problem& problem, const RunResult& run) {
     result["failed_component"] = run.solve.failed_component;
     result["message"] = run.solve.message;
   }
-  result["all_constraints_hold"] = run.all_constraints_hold();
+  if (const std::string hash = config_hash(problem); !hash.empty()) result["config_hash"] = hash;
+  // Unknown (null) when the constraints could not be evaluated: never "true" of an empty list.
+  result["all_constraints_hold"] =
+      run.constraints_evaluated() ? nlohmann::json(run.all_constraints_hold()) : nlohmann::json();
   result["constraints"] = constraints_json(run.constraints);
   result["outputs"] = outputs_json(*problem.model, run.values);
   return result;
@@ -106,7 +135,7 @@ std::string summary_text(const Problem& problem, const RunResult& run) {
               run.solve.worst_component + "), last change " +
               format_number(run.solve.worst_change) + "\n";
     }
-    text += "  hint: " + hint(run.solve) + "\n";
+    text += "  hint: " + hint(run.solve, problem.options) + "\n";
   }
   text += "\nKey outputs\n";
   for (const auto& info : problem.model->variables()) {

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Set-up, Release build and the whole test suite; then the same suite once more under
-# AddressSanitizer and UndefinedBehaviorSanitizer. Exits non-zero on the first failure.
+# AddressSanitizer and UndefinedBehaviorSanitizer; then the libFuzzer targets for about a minute.
+# Exits non-zero on the first failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"
@@ -23,3 +24,7 @@ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 cmake --build build-sanitize -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize --output-on-failure -j"$jobs"
+
+echo "== Fuzzing: libFuzzer targets of the input readers (clang, build-fuzz)"
+# About 20 s per target after the clang build of what they link; fuzz/README.md.
+bash fuzz/run.sh

@@ -3,10 +3,12 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "core/errors.hpp"
 #include "core/output_file.hpp"
+#include "core/result.hpp"
 #include "tests/support/run_cli.hpp"
 
 using tandem::testing::run_tandem;
@@ -221,4 +223,119 @@ TEST_CASE("OutputFile: a failed write leaves the old file and no temporary file"
                     "--out: \"-\" (standard output) cannot be used here; give a file path");
   CHECK(tandem::same_file(dir / "a" / ".." / "b", dir / "b"));  // neither exists yet
   CHECK(!tandem::same_file(out, dir / "b"));
+}
+
+namespace {
+
+// configs/wigeon.json with `edit` applied, written to a temporary file.
+std::string wigeon_with(const std::function<void(nlohmann::json&)>& edit) {
+  auto config =
+      nlohmann::json::parse(tandem::testing::read_file(source_path("configs/wigeon.json")));
+  edit(config);
+  return write_temp(config.dump(2));
+}
+
+}  // namespace
+
+TEST_CASE("class 7: bad starting values exit 2 naming the starting value", "[cli][class7]") {
+  // Issue 21: a negative mass in solver.initial_values exited 3 with a hint about another
+  // discipline; it is checked against the variable's range like any input.
+  const auto negative = run_tandem("converge " + wigeon_with([](nlohmann::json& c) {
+                                     c["solver"]["initial_values"]["mass.mtom_kg"] = -5.0;
+                                   }));
+  CHECK(negative.exit_code == 2);
+  CHECK_THAT(negative.err,
+             Catch::Contains("/solver/initial_values/mass.mtom_kg") && Catch::Contains("-5"));
+  const auto text = run_tandem("converge " + wigeon_with([](nlohmann::json& c) {
+                                 c["solver"]["initial_values"]["mass.mtom_kg"] = "heavy";
+                               }));
+  CHECK(text.exit_code == 2);
+  CHECK_THAT(text.err, Catch::Contains("/solver/initial_values/mass.mtom_kg"));
+
+  // The same through --warm-start: a negative mass, a string, a null.
+  const std::string config = source_path("configs/wigeon.json");
+  const std::string good = write_temp("", ".result.json");
+  REQUIRE(run_tandem("-q converge " + config + " -o " + good).exit_code != 2);
+  const auto result = nlohmann::json::parse(tandem::testing::read_file(good));
+  REQUIRE(result.contains("config_hash"));
+  for (const nlohmann::json& bad : {nlohmann::json(-5.0), nlohmann::json("x"), nlohmann::json()}) {
+    INFO(bad.dump());
+    nlohmann::json warm = result;
+    warm["outputs"]["mass.mtom_kg"] = bad;
+    const auto run = run_tandem("converge " + config + " --warm-start " + write_temp(warm.dump()));
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.err, Catch::Contains("--warm-start: /outputs/mass.mtom_kg"));
+  }
+}
+
+TEST_CASE("class 7: a warm start from another config is accepted with a warning by config hash",
+          "[cli][class7]") {
+  const std::string config = source_path("configs/wigeon.json");
+  const std::string from = write_temp("", ".result.json");
+  REQUIRE(run_tandem("-q converge " + config + " -o " + from).exit_code != 2);
+  const std::string hash =
+      nlohmann::json::parse(tandem::testing::read_file(from))["config_hash"].get<std::string>();
+  CHECK(hash.size() == 16);
+  // Same config: no warning.
+  const auto same = run_tandem("converge " + config + " --warm-start " + from);
+  CHECK(same.exit_code != 2);
+  CHECK_THAT(same.err, !Catch::Contains("another config"));
+  // Another design (a different area ratio): accepted, and the difference is named by hash.
+  const std::string other = wigeon_with([](nlohmann::json& c) { c["name"] = "other design"; });
+  const auto warned = run_tandem("converge " + other + " --warm-start " + from);
+  CHECK(warned.exit_code != 2);
+  CHECK_THAT(warned.err, Catch::Contains("another config") && Catch::Contains(hash));
+}
+
+TEST_CASE("class 7: hints respect the current settings", "[cli][class7]") {
+  // Issue 21: "set solver.aitken = true" appeared when Aitken was already on (the Wigeon's).
+  const auto run = run_tandem("converge " + wigeon_with([](nlohmann::json& c) {
+                                c["solver"]["aitken"] = true;
+                                c["solver"]["max_iterations"] = 2;
+                              }));
+  CHECK(run.exit_code == 3);
+  CHECK_THAT(run.out, Catch::Contains("hint: raise solver.max_iterations (now 2)"));
+  CHECK_THAT(run.out, !Catch::Contains("aitken = true"));
+  const auto off = run_tandem("converge " + wigeon_with([](nlohmann::json& c) {
+                                c["solver"]["aitken"] = false;
+                                c["solver"]["max_iterations"] = 2;
+                              }));
+  CHECK(off.exit_code == 3);
+  CHECK_THAT(off.out, Catch::Contains("set solver.aitken = true"));
+}
+
+TEST_CASE("class 8: an unknown command is named, with the closest one", "[cli][class8]") {
+  const auto unknown = run_tandem("frobnicate");
+  CHECK(unknown.exit_code == 2);
+  CHECK_THAT(unknown.err, Catch::Contains("unknown command \"frobnicate\"") &&
+                              Catch::Contains("converge, eval, optimize, sweep, list"));
+  const auto close = run_tandem("-q conver " + source_path("configs/wigeon.json"));
+  CHECK(close.exit_code == 2);
+  CHECK_THAT(close.err, Catch::Contains("did you mean \"converge\"?"));
+}
+
+TEST_CASE("class 8: a renamed section gets a did-you-mean, not only a missing input",
+          "[cli][class8]") {
+  const auto run = run_tandem("converge " + wigeon_with([](nlohmann::json& c) {
+                                c["landing_gears"] = c["landing_gear"];
+                                c.erase("landing_gear");
+                              }));
+  CHECK(run.exit_code == 2);
+  CHECK_THAT(run.err, Catch::Contains("/mass/coupled/gear.mass_kg") &&
+                          Catch::Contains("section \"landing_gears\"") &&
+                          Catch::Contains("did you mean \"landing_gear\"?"));
+}
+
+TEST_CASE("class 7: an analysis_failed result does not claim its constraints hold",
+          "[cli][class7]") {
+  // Issue 21: "all_constraints_hold": true with an empty constraint list. The disciplines are not
+  // needed: a failed run of any assembled problem has no constraints to show.
+  tandem::RunResult run;
+  run.solve.status = tandem::SolveStatus::analysis_failed;
+  run.solve.failed_component = "mass";
+  run.solve.message = "mass: cannot be evaluated here";
+  CHECK_FALSE(run.constraints_evaluated());
+  CHECK_FALSE(run.all_constraints_hold());
+  run.solve.status = tandem::SolveStatus::converged;
+  CHECK(run.all_constraints_hold());  // evaluated, none fails
 }
