@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/errors.hpp"
+#include "disciplines/mass/mass_component.hpp"
 #include "disciplines/mass/mass_items.hpp"
 #include "disciplines/mass/mass_properties.hpp"
 
@@ -388,17 +389,11 @@ std::unique_ptr<Component> make_cg_excursion_component(const ConfigNode& section
 }
 
 nlohmann::json cg_excursion_example() {
-  const auto item = [](const char* name, const char* category, double mass_kg, double x_m) {
-    return nlohmann::json{{"name", name}, {"category", category}, {"mass_kg", mass_kg},
-                          {"x_m", x_m},   {"y_m", 0.0},           {"z_m", 0.5}};
-  };
-  nlohmann::json passenger = item("passenger", "passenger", 88.0, 2.5);
-  passenger["row"] = 1;
-  return {{"items",
-           {item("structure", "empty", 1000.0, 3.0), item("battery", "battery", 500.0, 2.0),
-            item("pilot", "pilot", 88.0, 1.75), passenger, item("luggage", "luggage", 35.0, 6.5)}},
-          {"loading_order", {"luggage", "pilot", "passengers"}},
-          {"boarding_orders", {"front_to_back", "back_to_front"}}};
+  // The mass discipline's example items, standing alone, with the loading orders.
+  nlohmann::json section = example_section();
+  section["loading_order"] = {"luggage", "pilot", "passengers"};
+  section["boarding_orders"] = {"front_to_back", "back_to_front"};
+  return section;
 }
 
 }  // namespace tandem::mass
