@@ -165,9 +165,9 @@ tandem::testing::CliResult run_sweep_captured(const std::string& arguments) {
           tandem::testing::read_file(dir / "err")};
 }
 
-// Starts `tandem sweep`, waits until the database holds some cases (and not all), sends `signal`.
-int interrupt_sweep(const fs::path& study, const fs::path& db, int signal_number,
-                    std::size_t total) {
+// Starts `tandem sweep STUDY --db DB` (one thread, no output) in a child process and waits until
+// the database holds a case; returns the child's pid.
+pid_t start_sweep(const fs::path& study, const fs::path& db) {
   std::fflush(nullptr);  // else the child flushes a copy of the buffered output
   const pid_t pid = fork();
   REQUIRE(pid >= 0);
@@ -184,6 +184,13 @@ int interrupt_sweep(const fs::path& study, const fs::path& db, int signal_number
   while (row_count(db) == 0 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+  return pid;
+}
+
+// Starts `tandem sweep`, waits until the database holds some cases (and not all), sends `signal`.
+int interrupt_sweep(const fs::path& study, const fs::path& db, int signal_number,
+                    std::size_t total) {
+  const pid_t pid = start_sweep(study, db);
   ::kill(pid, signal_number);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -832,22 +839,7 @@ TEST_CASE("class 2: one writer per database, a second is refused naming the data
   SECTION("two real sweeps at once: the second is refused, the first records alone") {
     const std::size_t total = 2000;  // far more than the first runs before it is stopped
     const auto slow = write_study(dir, "slow.json", converge_study(static_cast<int>(total)));
-    std::fflush(nullptr);  // else the child flushes a copy of the buffered output
-    const pid_t pid = fork();
-    REQUIRE(pid >= 0);
-    if (pid == 0) {
-      const std::string db_arg = db.string();
-      const std::string study_arg = slow.string();
-      std::freopen("/dev/null", "w", stdout);
-      std::freopen("/dev/null", "w", stderr);
-      execl(TANDEM_EXECUTABLE, TANDEM_EXECUTABLE, "sweep", study_arg.c_str(), "-j", "1", "--db",
-            db_arg.c_str(), "--progress", "none", static_cast<char*>(nullptr));
-      _exit(127);
-    }
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (row_count(db) == 0 && std::chrono::steady_clock::now() < deadline) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
+    const pid_t pid = start_sweep(slow, db);
     const auto second = run_sweep_captured(study_path.string() + " --restart --db " + db.string());
     ::kill(pid, SIGINT);
     int status = 0;
