@@ -13,6 +13,8 @@ Limit limit(std::string variable) { return Limit(std::move(variable)); }
 ConstraintResult evaluate_constraint(const ConstraintSpec& spec, std::string unit, double value,
                                      double lower, double upper) {
   const double margin = std::min(value - lower, upper - value);
+  const bool holds = std::isfinite(value) && margin >= 0.0;
+  constexpr double kSizedTolerance = 1e-9;
   return {.name = spec.name,
           .variable = spec.variable,
           .unit = std::move(unit),
@@ -21,7 +23,8 @@ ConstraintResult evaluate_constraint(const ConstraintSpec& spec, std::string uni
           .lower = lower,
           .upper = upper,
           .margin = margin,
-          .holds = std::isfinite(value) && margin >= 0.0};
+          .holds = holds,
+          .active_by_sizing = spec.sized && holds && margin <= kSizedTolerance * std::abs(value)};
 }
 
 }  // namespace tandem

@@ -28,6 +28,10 @@ struct ConstraintSpec {
   std::string description = {};
   Limit lower = {};
   Limit upper = {};
+  // A sizing rule of the component meets this requirement exactly whenever the requirement is
+  // the one that sizes the part (the tail area, the gear height): there a margin of 0 is
+  // "active by sizing", not a design on the edge of failing.
+  bool sized = false;
 };
 
 // A constraint evaluated at a point. margin > 0 holds with room, = 0 on the boundary, < 0
@@ -42,6 +46,9 @@ struct ConstraintResult {
   double upper = std::numeric_limits<double>::infinity();
   double margin = 0.0;
   bool holds = false;
+  // A sized constraint that holds with a margin of 0 (to 1e-9 of its value): the requirement
+  // that sized the part in this run.
+  bool active_by_sizing = false;
 };
 
 [[nodiscard]] ConstraintResult evaluate_constraint(const ConstraintSpec& spec, std::string unit,

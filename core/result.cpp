@@ -79,7 +79,8 @@ nlohmann::json constraints_json(const std::vector<ConstraintResult>& constraints
                     {"lower", number_json(c.lower)},
                     {"upper", number_json(c.upper)},
                     {"margin", number_json(c.margin)},
-                    {"holds", c.holds}});
+                    {"holds", c.holds},
+                    {"active_by_sizing", c.active_by_sizing}});
   }
   return list;
 }
@@ -152,8 +153,11 @@ std::string summary_text(const Problem& problem, const RunResult& run) {
     for (const auto& c : run.constraints) {
       char line[256];
       std::snprintf(line, sizeof line, "  %-4s %-36s value %-12s margin %-12s %s\n",
-                    c.holds ? "ok" : "FAIL", c.name.c_str(), format_number(c.value).c_str(),
-                    format_number(c.margin).c_str(), c.unit.c_str());
+                    c.active_by_sizing ? "size"
+                    : c.holds          ? "ok"
+                                       : "FAIL",
+                    c.name.c_str(), format_number(c.value).c_str(), format_number(c.margin).c_str(),
+                    c.unit.c_str());
       text += line;
     }
   }

@@ -1,2 +1,2 @@
 add_library(tandem_disciplines all.cpp)
-target_link_libraries(tandem_disciplines PUBLIC tandem_core tandem_fuselage tandem_mass tandem_dynamics tandem_derivatives tandem_control tandem_hover tandem_wing tandem_tail tandem_gear)
+target_link_libraries(tandem_disciplines PUBLIC tandem_core tandem_fuselage tandem_mass tandem_dynamics tandem_derivatives tandem_control tandem_hover tandem_wing tandem_tail tandem_gear tandem_trim)

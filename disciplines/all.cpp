@@ -9,6 +9,7 @@
 #include "disciplines/mass/cg_excursion_component.hpp"
 #include "disciplines/mass/mass_component.hpp"
 #include "disciplines/tail/components.hpp"
+#include "disciplines/trim/trim_component.hpp"
 #include "disciplines/wing/flight_condition_component.hpp"
 #include "disciplines/wing/wing_placement_component.hpp"
 
@@ -61,6 +62,13 @@ Registry make_registry() {
                                "(paper III.C.2, Eq 29-31, 37)",
                 .make = tail::make_elevon_component,
                 .example = tail::elevon_example_section()});
+  // After the elevon, whose lift per radian it reads; the wing placement and the tail read its
+  // cruise state in the next pass (starting values in solver.initial_values).
+  registry.add({.name = "cruise_trim",
+                .description = "cruise trim: lift = weight, C_m = 0 (Eq 1), thrust = drag at MTOM "
+                               "and both CG extremes; alpha, elevon, thrust, power",
+                .make = trim::make_cruise_trim_component,
+                .example = trim::example_section()});
   registry.add({.name = "aileron",
                 .description = "aileron sizing inside the elevon: roll rate at V_MC "
                                "(paper III.C.3, Eq 32-38)",

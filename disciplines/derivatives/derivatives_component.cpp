@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "disciplines/derivatives/lateral_criteria.hpp"
+#include "disciplines/derivatives/stability_axes.hpp"
 #include "disciplines/derivatives/stability_derivatives.hpp"
 #include "disciplines/dynamics/derivative_keys.hpp"
 
@@ -76,9 +77,28 @@ class DerivativesComponent final : public Component {
                            .description = "moment of inertia about the MTOM CG (mass model)",
                            .bounds = bounds}));
     }
-    drag_ = config("derivatives.cruise_drag_coefficient", "-",
-                   "total cruise drag coefficient of the aircraft (C_X_u = -3 C_D, Eq 43)",
-                   positive(), "cruise_drag_coefficient", std::nullopt);
+    // The cruise state is the trim's (its C_D, its C_T per wing, and its alpha to turn the mass
+    // model's inertia into stability axes). An eval that reproduces Table 5 gives its C_D, and
+    // then C_T,i = C_D,i and the inertia is taken as given in stability axes.
+    given_state_ = section.has("cruise_drag_coefficient");
+    drag_ = owned_input({.name = given_state_ ? "derivatives.cruise_drag_coefficient" : "trim.cd",
+                         .unit = "-",
+                         .description = "total cruise drag coefficient of the aircraft (C_X_u = "
+                                        "-3 C_D, Eq 43)",
+                         .bounds = positive(),
+                         .config_key = "cruise_drag_coefficient",
+                         .owner = "trim.cd"},
+                        given_state_);
+    if (!given_state_ && !inertia_given_) {
+      trim_alpha_ =
+          coupled("trim.alpha_deg", "deg", "trimmed angle of attack at MTOM", open(-90.0, 90.0));
+    }
+    if (!given_state_) {
+      front_.thrust =
+          coupled("trim.front_thrust_coefficient", "-", "trimmed front C_T (Eq 45)", any_value());
+      rear_.thrust =
+          coupled("trim.rear_thrust_coefficient", "-", "trimmed rear C_T (Eq 45)", any_value());
+    }
     // The tail's (V_v/V)^2 is the vertical tail's, which sized it (Eq 20): one ratio for the
     // sizing and the dynamics. An eval that reproduces Table 5 may give its own.
     const bool given_tail_q = section.has("tail_dynamic_pressure_ratio");
@@ -112,6 +132,7 @@ class DerivativesComponent final : public Component {
   struct WingInputs {
     InputId area, span, mac, root_chord, taper, x_ac, z, cl_alpha, cl, cd0, oswald, airfoil_slope,
         airfoil_cd0, dihedral, elevon_tau, elevon_span_ratio, aileron_inner_y;
+    std::optional<InputId> thrust;  // the trim's C_T,i
   };
 
   void declare_wing(const std::string& side, WingInputs& w) {
@@ -232,7 +253,15 @@ class DerivativesComponent final : public Component {
             // Reference section 4 item 5: Z_wf = z - h_fus/2 (front below, rear on top).
             .wing_fuselage_height_m = in[w.z] - 0.5 * in[fuselage_height_],
             // Reference section 4 item 3.
-            .roll_damping_span_share = exposed ? 1.0 - in[fuselage_width_] / span_m : 1.0};
+            .roll_damping_span_share = exposed ? 1.0 - in[fuselage_width_] / span_m : 1.0,
+            .thrust_coefficient = w.thrust ? std::optional<double>(in[*w.thrust]) : std::nullopt};
+  }
+
+  // The inertia in stability axes: the mass model's turned by the trimmed alpha (Iyy keeps).
+  PlaneInertia inertia(const Inputs& in) const {
+    const PlaneInertia given{in[inertia_[0]], in[inertia_[2]], in[inertia_[3]]};
+    if (!trim_alpha_) return given;
+    return stability_axis_inertia(given, in[*trim_alpha_] * kDegree);
   }
 
   WingControls controls(const Inputs& in, const WingInputs& w) const {
@@ -276,13 +305,14 @@ class DerivativesComponent final : public Component {
     sym.CX0 = dynamics::cx0(weight_n, q_pa, ref.area_m2, theta0);  // Eq 75
     sym.CZ0 = dynamics::cz0(weight_n, q_pa, ref.area_m2, theta0);  // Eq 76
     const double b = ref.span_m, c = ref.mac_m;
+    const PlaneInertia stability_axes = inertia(in);
     const dynamics::ReferenceQuantities r{
         .muc = dynamics::mu_c(mass_kg, in[density_], ref.area_m2, c),  // Eq 77
         .mub = dynamics::mu_b(mass_kg, in[density_], ref.area_m2, b),  // Eq 78
-        .KX2 = in[inertia_[0]] / (mass_kg * b * b),
+        .KX2 = stability_axes.ixx_kg_m2 / (mass_kg * b * b),
         .KY2 = in[inertia_[1]] / (mass_kg * c * c),
-        .KZ2 = in[inertia_[2]] / (mass_kg * b * b),
-        .KXZ = in[inertia_[3]] / (mass_kg * b * b),
+        .KZ2 = stability_axes.izz_kg_m2 / (mass_kg * b * b),
+        .KXZ = stability_axes.ixz_kg_m2 / (mass_kg * b * b),
         .CL = aircraft_lift_coefficient(a),
         .V0_m_s = in[speed_],
         .chord_m = c,
@@ -319,6 +349,8 @@ class DerivativesComponent final : public Component {
 
   std::string cg_;
   bool inertia_given_ = false;
+  bool given_state_ = false;
+  std::optional<InputId> trim_alpha_;
   bool front_exposed_ = true;
   WingInputs front_{}, rear_{};
   InputId downwash_, rear_velocity_ratio_, mach_, density_, speed_, gravity_, fuselage_length_,

@@ -108,9 +108,10 @@ dynamics::SymmetricDerivatives symmetric_derivatives(const Aircraft& a) {
           3.0 * cl * std::tan(a.state.flight_path_rad);
   // Eq 44 with C_D_M = 0.
   d.CZu = -m_factor * cl;
-  // Eq 45: C_T_u,i = -3 C_D,i at constant power (section 4 item 9).
-  const double ct_u_f = -3.0 * wing_drag(a.front);
-  const double ct_u_r = -3.0 * wing_drag(a.rear);
+  // Eq 45: C_T_u,i = -3 C_T,i at constant power (T V constant, so C_T ~ V^-3), with the trim's
+  // C_T,i, or C_D,i where none is given (section 4 item 9).
+  const double ct_u_f = -3.0 * a.front.thrust_coefficient.value_or(wing_drag(a.front));
+  const double ct_u_r = -3.0 * a.rear.thrust_coefficient.value_or(wing_drag(a.rear));
   d.Cmu = m_factor * (a.front.lift_coefficient * arm_f * s_f / c -
                       a.rear.lift_coefficient * arm_r * s_r / c * k) +
           ct_u_f * z_f * s_f / c - ct_u_r * z_r * s_r / c * k;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include "disciplines/dynamics/state_space.hpp"
 
 // Stability and control derivatives of a tandem-wing aircraft in cruise (paper III.D, Eq 39-63,
@@ -29,6 +31,9 @@ struct Wing {
   // Reference section 4 item 3: share of the span that damps roll (1 - w_fus/b for a wing that
   // passes through the fuselage, 1 for one on top of it).
   double roll_damping_span_share = 1;
+  // Cruise C_T,i of its engines (on q S_i; the rear on (V_r/V)^2 q S_r as Eq 1 writes it), from
+  // the trim. Unset: C_T,i = C_D,i, the design code's assumption (reference section 4 item 9).
+  std::optional<double> thrust_coefficient = std::nullopt;
   [[nodiscard]] double aspect_ratio() const { return span_m * span_m / area_m2; }
 };
 

@@ -167,11 +167,14 @@ class AileronComponent final : public Component {
     add_constraint({.name = "aileron.roll_rate",
                     .variable = "aileron.roll_rate_rad_s",
                     .description = "rolls through the bank angle in the time at V_MC (Eq 33)",
-                    .lower = limit("aileron.required_roll_rate_rad_s")});
+                    .lower = limit("aileron.required_roll_rate_rad_s"),
+                    .sized = !given_area_});
+    // The intersection puts the aileron on the Eq 38 curve, the largest S_a/S_i of its b1.
     add_constraint({.name = "aileron.inside_elevon",
                     .variable = "aileron.area_ratio",
                     .description = "the aileron fits inside the elevon (Eq 38)",
-                    .upper = limit("aileron.max_area_ratio_in_elevon")});
+                    .upper = limit("aileron.max_area_ratio_in_elevon"),
+                    .sized = !given_area_});
   }
 
   RollWing roll_wing(const Inputs& in, const AileronWing& w) const {

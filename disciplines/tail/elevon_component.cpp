@@ -75,11 +75,17 @@ class ElevonComponent final : public Component {
                             .key = true});
     declare_outputs(front_, "front");
     declare_outputs(rear_, "rear");
-    add_constraint({.name = "elevon.pitch_up_at_stall",
-                    .variable = "elevon.stall_cm",
-                    .description = "the elevons trim and still pitch up at stall at the forward "
-                                   "CG (C_m > 0, Eq 1), within the wing-box chord limit",
-                    .lower = limit("elevon.required_stall_cm")});
+    // With C_m >= 0 this is the wing placement's Eq 4 condition (wing.pitch_controllability),
+    // so it is a constraint of its own only when the section asks for it: a C_m margin, or an
+    // elevon evaluated without the wing placement.
+    if (section.has("required_stall_cm")) {
+      add_constraint({.name = "elevon.pitch_up_at_stall",
+                      .variable = "elevon.stall_cm",
+                      .description = "the elevons still pitch up at stall at the forward CG with "
+                                     "the required C_m (Eq 1), within the wing-box chord limit",
+                      .lower = limit("elevon.required_stall_cm"),
+                      .sized = !fixed_});
+    }
   }
 
  private:

@@ -27,6 +27,7 @@ class VerticalTailComponent final : public Component {
     // arms is for one-discipline evals that reproduce a published case (Fig 9).
     given_engines_ = section.has("failed_engine_y_m");
     given_fuselage_height_ = section.has("fuselage_height_m");
+    given_thrust_ = section.has("failed_engine_thrust_n");
     if (given_engines_) {
       engine_wings_ = static_cast<double>(section.integer("failed_engine_wings", 1, 2, 2));
       engine_count_ = section.array("failed_engine_y_m", 1).size();
@@ -117,9 +118,15 @@ class VerticalTailComponent final : public Component {
                              .size = kSizeOfProducer,
                              .bounds = any_value()});
     }
-    engine_thrust_ =
-        config("failed_engine_thrust_n", "N", "thrust T of each engine of the working side (Eq 23)",
-               positive(), std::nullopt);
+    // Eq 23's T / n_E: the cruise trim's thrust per engine; an eval of the tail alone gives it.
+    engine_thrust_ = owned_input(
+        {.name = given_thrust_ ? "tail.failed_engine_thrust_n" : "trim.thrust_per_engine_n",
+         .unit = "N",
+         .description = "cruise thrust T / n_E of each engine (Eq 23)",
+         .bounds = positive(),
+         .config_key = "failed_engine_thrust_n",
+         .owner = "trim.thrust_per_engine_n"},
+        given_thrust_);
     drag_factor_ = config("engine_drag_moment_factor", "-",
                           "N_D / N_E of the failed engines (Eq 24)", non_negative(), 0.25);
   }
@@ -204,12 +211,14 @@ class VerticalTailComponent final : public Component {
     add_constraint({.name = "tail.cn_beta_target",
                     .variable = "tail.cn_beta_per_rad",
                     .description = "directional stability reaches the C_n_beta target (Eq 21)",
-                    .lower = limit("tail.cn_beta_target_per_rad")});
+                    .lower = limit("tail.cn_beta_target_per_rad"),
+                    .sized = true});
     add_constraint({.name = "tail.oei_yaw_trim",
                     .variable = "tail.rudder_yaw_moment_n_m",
                     .description = "the rudder trims the yaw of one side's engines out at V_MC "
                                    "(Eq 28)",
-                    .lower = limit("tail.oei_yaw_moment_n_m")});
+                    .lower = limit("tail.oei_yaw_moment_n_m"),
+                    .sized = true});
   }
 
   void do_compute(const Inputs& in, Outputs& out) const override {
@@ -323,6 +332,7 @@ class VerticalTailComponent final : public Component {
   bool class_one_arm_ = false;
   bool given_engines_ = false;
   bool given_fuselage_height_ = false;
+  bool given_thrust_ = false;
   bool areal_mass_ = false;
   ArmChord arm_chord_ = ArmChord::mac;
   double engine_wings_ = 2.0;

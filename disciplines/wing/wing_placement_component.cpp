@@ -18,7 +18,11 @@ namespace {
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
-const std::vector<std::string> kCruiseLiftSources = {"per_wing_coefficients", "from_weight"};
+// Where each wing's cruise C_L (and the thrust terms of Eq 1 and the shaft power of Eq 7) come
+// from: given, equal on both wings at W/(q S), or the cruise trim.
+enum class CruiseLift { per_wing_coefficients, from_weight, trim };
+const std::vector<std::string> kCruiseLiftSources = {"per_wing_coefficients", "from_weight",
+                                                     "trim"};
 
 // How each wing's mass follows the design (shared/reference/wigeon.md section 5.1).
 enum class WingMassLaw { areal, given, roskam_cessna, raymer_general_aviation, afdd };
@@ -48,11 +52,14 @@ class WingPlacementComponent final : public Component {
                   "wing placement and sizing: neutral point, static margin, pitch-control CG "
                   "limit (paper III.A-B, Eq 1-10)",
                   "wing_placement") {
-    from_weight_ =
-        section.choice("cruise_lift", kCruiseLiftSources, "per_wing_coefficients") == "from_weight";
+    const std::string lift =
+        section.choice("cruise_lift", kCruiseLiftSources, "per_wing_coefficients");
+    cruise_lift_ = static_cast<CruiseLift>(
+        std::find(kCruiseLiftSources.begin(), kCruiseLiftSources.end(), lift) -
+        kCruiseLiftSources.begin());
     require_increasing(section, "front_x_ac_m", "rear_x_ac_m", "m",
                        "the front wing's aerodynamic centre must lie ahead of the rear wing's");
-    if (!from_weight_) {
+    if (cruise_lift_ == CruiseLift::per_wing_coefficients) {
       for (const char* side : {"front", "rear"}) {
         const std::string s = side;
         require_increasing(section, s + "_cruise_cl", s + "_cl_max", "-",
@@ -119,9 +126,13 @@ class WingPlacementComponent final : public Component {
     velocity_ratio_ =
         config("wing.rear_velocity_ratio", "-", "V_r / V at the rear wing (1 in the paper)",
                positive(), "rear_velocity_ratio", 1.0);
-    shaft_power_ = config("propulsion.cruise_shaft_power_per_engine_w", "W",
-                          "cruise shaft power per engine, P_br of Eq 7", non_negative(),
-                          "cruise_shaft_power_per_engine_w");
+    shaft_power_ =
+        cruise_lift_ == CruiseLift::trim
+            ? coupled("trim.shaft_power_per_engine_w", "W",
+                      "cruise shaft power per engine of the trim, P_br of Eq 7", non_negative())
+            : config("propulsion.cruise_shaft_power_per_engine_w", "W",
+                     "cruise shaft power per engine, P_br of Eq 7", non_negative(),
+                     "cruise_shaft_power_per_engine_w");
     // Read only by the static-stability constraint.
     config("wing.required_static_margin", "-", "least static margin (x_np - x_cg,aft) / c-bar",
            closed(-1.0, 1.0), "required_static_margin", 0.0);
@@ -227,10 +238,18 @@ class WingPlacementComponent final : public Component {
         config("elevon." + side + "_delta_cl", "-",
                "lift change of the " + side + " elevon at full deflection (Eq 30), magnitude",
                non_negative(), "elevon_" + side + "_delta_cl");
+    if (cruise_lift_ == CruiseLift::trim) {
+      w.thrust_coefficient =
+          coupled("trim." + k + "thrust_coefficient", "-",
+                  "trimmed cruise thrust coefficient" + of + " (Eq 1)", any_value());
+      w.cruise_cl =
+          coupled("trim." + k + "cl", "-", "trimmed cruise lift coefficient" + of, any_value());
+      return w;
+    }
     w.thrust_coefficient = config(p + "cruise_thrust_coefficient", "-",
                                   "cruise thrust / (q S_i)" + of + ", thrust terms of Eq 1",
                                   any_value(), k + "cruise_thrust_coefficient", 0.0);
-    if (!from_weight_) {
+    if (cruise_lift_ == CruiseLift::per_wing_coefficients) {
       w.cruise_cl =
           config(p + "cruise_cl", "-", "cruise lift coefficient" + of, positive(), k + "cruise_cl");
     }
@@ -248,7 +267,8 @@ class WingPlacementComponent final : public Component {
                     {.lower = 0.0, .upper = 1.0, .upper_open = true});
     gravity_ = coupled("flight.gravity_m_s2", "m/s2", "gravitational acceleration", positive(),
                        aero::kIsaGravityM_S2);
-    if (from_weight_ || mass_law_ == WingMassLaw::raymer_general_aviation) {
+    if (cruise_lift_ == CruiseLift::from_weight ||
+        mass_law_ == WingMassLaw::raymer_general_aviation) {
       dynamic_pressure_ =
           coupled("flight.cruise_dynamic_pressure_pa", "Pa", "cruise dynamic pressure", positive());
     }
@@ -267,8 +287,12 @@ class WingPlacementComponent final : public Component {
     w.stall_cl = output(p + "stall_cl", "-", "lift coefficient at stall with full elevon" + of);
     w.mass = output(p + "mass_kg", "kg", "mass" + of + " (by the wing mass law)");
     w.dihedral_rad = output(p + "dihedral_rad", "rad", "dihedral" + of);
-    if (from_weight_) {
+    if (cruise_lift_ == CruiseLift::from_weight) {
       w.cruise_cl_out = output(p + "cruise_cl", "-", "cruise lift coefficient" + of + " (W/(q S))");
+    } else if (cruise_lift_ == CruiseLift::trim) {
+      // The wing's flown C_L under the name the tail (Eq 17) and the derivatives read.
+      w.cruise_cl_out =
+          output(p + "cruise_cl", "-", "cruise lift coefficient" + of + " (the trim's)");
     }
   }
 
@@ -388,7 +412,7 @@ class WingPlacementComponent final : public Component {
     out[drag_] = r.cruise_drag_coefficient;
   }
 
-  bool from_weight_ = false;
+  CruiseLift cruise_lift_ = CruiseLift::per_wing_coefficients;
   WingIds front_{}, rear_{};
   InputId total_area_, area_ratio_, efficiency_, downwash_factor_, velocity_ratio_, shaft_power_;
   struct FuselageTop {

@@ -7,6 +7,7 @@
 #include "core/problem.hpp"
 #include "disciplines/derivatives/derivatives_component.hpp"
 #include "disciplines/derivatives/lateral_criteria.hpp"
+#include "disciplines/derivatives/stability_axes.hpp"
 #include "disciplines/derivatives/stability_derivatives.hpp"
 #include "disciplines/dynamics/derivative_keys.hpp"
 #include "tests/support/run_cli.hpp"
@@ -350,4 +351,26 @@ TEST_CASE("Fig 15 Dutch-roll boundary: Eq 65 on the full matrices changes sign t
   };
   const double step = 1e-9;
   CHECK((routh(b.dutch_roll_cnb - step) > 0.0) != (routh(b.dutch_roll_cnb + step) > 0.0));
+}
+
+namespace {
+constexpr double kInertiaDeg = std::numbers::pi / 180.0;
+}  // namespace
+
+TEST_CASE("Inertia in stability axes: the rotation by the trim alpha", "[trim][derivatives]") {
+  const tandem::derivatives::PlaneInertia body{
+      .ixx_kg_m2 = 5000.0, .izz_kg_m2 = 13000.0, .ixz_kg_m2 = 1200.0};
+  // A quarter turn swaps the axes and flips the product.
+  const auto quarter = tandem::derivatives::stability_axis_inertia(body, std::numbers::pi / 2.0);
+  CHECK(quarter.ixx_kg_m2 == Approx(13000.0).epsilon(1e-14));
+  CHECK(quarter.izz_kg_m2 == Approx(5000.0).epsilon(1e-14));
+  CHECK(quarter.ixz_kg_m2 == Approx(-1200.0).epsilon(1e-12));
+  // 3 deg: Ixz_s = (5000 - 13000) sin(6 deg) / 2 + 1200 cos(6 deg) = 775.313 kg m2 (by hand);
+  // the trace Ixx + Izz keeps.
+  const auto small = tandem::derivatives::stability_axis_inertia(body, 3.0 * kInertiaDeg);
+  CHECK(small.ixz_kg_m2 ==
+        Approx(-4000.0 * std::sin(6.0 * kInertiaDeg) + 1200.0 * std::cos(6.0 * kInertiaDeg))
+            .epsilon(1e-14));
+  CHECK(small.ixz_kg_m2 == Approx(775.313).epsilon(1e-6));
+  CHECK(small.ixx_kg_m2 + small.izz_kg_m2 == Approx(18000.0).epsilon(1e-15));
 }

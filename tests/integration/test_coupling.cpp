@@ -106,11 +106,27 @@ TEST_CASE("Every discipline reads the design being converged", "[integration][co
     CHECK(reads(c, "landing_gear", "hover.rotor_y_m"));
     CHECK(reads(c, "landing_gear", "hover.rotor_cruise_z_m"));
     CHECK(reads(c, "vertical_tail", "hover.rotor_y_m"));
-    // Eq 22-24: N_a = (1 + 0.25) T sum of the starboard arms, at the fixed cruise thrust
-    // 153.634 N per engine (configs/wigeon.json).
+    // Eq 22-24: N_a = (1 + 0.25) T sum of the starboard arms, at the trimmed cruise thrust per
+    // engine (the tail reads the trim of the last pass: the solver's 1e-9 ties it to the final).
+    CHECK(reads(c, "vertical_tail", "trim.thrust_per_engine_n"));
     double starboard_arms_m = 0.0;
     for (const double y : c.vector("hover.rotor_y_m")) starboard_arms_m += y > 0.0 ? y : 0.0;
-    CHECK(c["tail.oei_yaw_moment_n_m"] == Approx(1.25 * 153.634 * starboard_arms_m).epsilon(1e-12));
+    CHECK(c["tail.oei_yaw_moment_n_m"] ==
+          Approx(1.25 * c["trim.thrust_per_engine_n"] * starboard_arms_m).epsilon(1e-8));
+    // The cruise is trimmed (issue 15): lift is weight and C_m is 0 at MTOM and both CG extremes,
+    // thrust is drag, and the wings fly the trim's C_L, thrust and shaft power.
+    CHECK(c["trim.lift_residual"] <= 1e-12);
+    CHECK(c["trim.cm_residual"] <= 1e-9);
+    CHECK(c["trim.thrust_n"] == Approx(c["trim.cd"] * c["flight.cruise_dynamic_pressure_pa"] *
+                                       (c["wing.front_area_m2"] + c["wing.rear_area_m2"]))
+                                    .epsilon(1e-12));
+    CHECK(c["wing.front_cruise_cl"] == Approx(c["trim.front_cl"]).epsilon(1e-8));
+    CHECK(c["wing.rear_cruise_cl"] == Approx(c["trim.rear_cl"]).epsilon(1e-8));
+    CHECK(reads(c, "wing_placement", "trim.shaft_power_per_engine_w"));
+    CHECK(c["trim.cl"] == Approx(c["mass.mtom_kg"] * c["flight.gravity_m_s2"] /
+                                 (c["flight.cruise_dynamic_pressure_pa"] *
+                                  (c["wing.front_area_m2"] + c["wing.rear_area_m2"])))
+                              .epsilon(1e-12));
     // Wing and tail masses are their laws at this design's MTOM and sizes (the wings see the MTOM
     // of the last pass, which the solver's 1e-9 relative tolerance ties to the final one).
     const double mtom_kg = c["mass.mtom_kg"];

@@ -56,16 +56,30 @@ TEST_CASE("The Wigeon converges with every constraint holding", "[integration][w
   // absolute and relative). Every mass from its law at the MTOM of the iterate: the kilogram wing
   // law (127.5 kg per wing instead of the published 311.99 "kg", which is pounds: reference 5.1)
   // makes it 458 kg lighter than the paper's 2790.1 kg. The CG envelope is the calibrated
-  // 2.4698-2.5378 m (the paper's 6.8 cm width, at the published static margin 0.037).
-  CHECK(c["mass.mtom_kg"] == Approx(2324.742376).epsilon(1e-6));
-  CHECK(c["mass.oem_kg"] == Approx(963.552376).epsilon(1e-6));
-  CHECK(c["wing.front_mass_kg"] == Approx(127.471979).epsilon(1e-6));
-  CHECK(c["tail.mass_kg"] == Approx(11.707046).epsilon(1e-6));
-  CHECK(c["cg.x_fwd_m"] == Approx(2.469849).epsilon(1e-6));
-  CHECK(c["cg.x_aft_m"] == Approx(2.537833).epsilon(1e-6));
+  // 2.4702-2.5381 m (the paper's 6.8 cm width). The static margin is 0.0941: the trimmed cruise
+  // (issue 15) gives Eq 7 this aircraft's shaft power (10.9 kW per engine, not the design code's
+  // 13.6 kW of a 3020 kg iterate) and Eq 8 each wing's own C_L, which moves the neutral point
+  // 7.2 cm aft of the 0.037 of the untrimmed model (the paper's envelope 2.541-2.609 m would give
+  // about 0.037 again).
+  CHECK(c["mass.mtom_kg"] == Approx(2324.970444).epsilon(1e-6));
+  CHECK(c["mass.oem_kg"] == Approx(963.780444).epsilon(1e-6));
+  CHECK(c["wing.front_mass_kg"] == Approx(127.476944).epsilon(1e-6));
+  CHECK(c["tail.mass_kg"] == Approx(11.868429).epsilon(1e-6));
+  CHECK(c["cg.x_fwd_m"] == Approx(2.470168).epsilon(1e-6));
+  CHECK(c["cg.x_aft_m"] == Approx(2.538144).epsilon(1e-6));
   CHECK(c["cg.x_aft_m"] - c["cg.x_fwd_m"] == Approx(0.068).margin(1e-4));
-  CHECK(c["wing.static_margin"] == Approx(0.0369573).epsilon(1e-5));
+  CHECK(c["wing.static_margin"] == Approx(0.0941243).epsilon(1e-5));
   CHECK(c["gear.mass_kg"] == Approx(0.04 * c["mass.mtom_kg"]).epsilon(1e-9));
+  // The trimmed cruise (issue 15, ours): lift is weight, C_m is 0 at MTOM and at both CG
+  // extremes, and the tandem polar gives L/D 15.45 at this aircraft's C_L 0.397 (16.06 at the
+  // design code's 0.5158). The front wing carries more: 0.511 against 0.284.
+  CHECK(c["trim.lift_residual"] <= 1e-12);
+  CHECK(c["trim.cm_residual"] <= 1e-9);
+  CHECK(c["trim.front_cl"] == Approx(0.510618).epsilon(1e-5));
+  CHECK(c["trim.rear_cl"] == Approx(0.283682).epsilon(1e-5));
+  CHECK(c["trim.lift_to_drag"] == Approx(15.4525).epsilon(1e-5));
+  CHECK(c["trim.thrust_per_engine_n"] == Approx(122.958).epsilon(1e-5));
+  CHECK(c["trim.elevon_deg"] == Approx(0.716822).epsilon(1e-5));
   // One tail dynamic-pressure ratio (issue 15 item 3): the derivatives read the vertical tail's
   // (V_v/V)^2 = 1 (the paper's V_v = V), so the aircraft that flies has the C_n_beta the tail was
   // sized for: 0.05736 against the target 0.0571 (+0.45 %: Eq 59's wing and fuselage terms differ

@@ -60,18 +60,21 @@ TEST_CASE("NLopt and Ipopt reach the same feasible Wigeon optimum, better than t
   // of the aft CG).
   const auto& outputs = cobyla["result"]["outputs"];
   CHECK(outputs["wing.static_margin"].get<double>() == Approx(0.0).margin(1e-6));
-  // Pinned, ours, on the self-consistent Wigeon (each wing at C_L = W/(qS) with W the MTOM of the
-  // design, masses from their laws): the optimum at the AR_fwd upper bound 9 and S_rear/S_fwd =
-  // 0.8987, held there by the static margin; the Roskam wing law makes the long front wing 214 kg
-  // against 127 kg at AR 6.8, and the objective pays for that weight through C_L.
+  // Pinned, ours, on the self-consistent, trimmed Wigeon (the wings carry the MTOM of the design
+  // in the lift split of the trim, masses from their laws): the optimum at the AR_fwd upper bound
+  // 9 and S_rear/S_fwd = 0.9063, held there by the static margin; the Roskam wing law makes the
+  // long front wing 214 kg against 127 kg at AR 6.8, and the objective pays for that weight
+  // through C_L. (Before the trim, with equal C_L = W/(qS) on both wings: 0.8987.)
   CHECK(variable(cobyla, "wing.front_aspect_ratio") == Approx(9.0).epsilon(1e-6));
-  CHECK(variable(cobyla, "wing.area_ratio") == Approx(0.898746).epsilon(1e-4));
-  CHECK(outputs["mass.mtom_kg"].get<double>() == Approx(2442.31).epsilon(1e-4));
+  CHECK(variable(cobyla, "wing.area_ratio") == Approx(0.906265).epsilon(1e-4));
+  CHECK(outputs["mass.mtom_kg"].get<double>() == Approx(2442.12).epsilon(1e-4));
   CHECK(
-      outputs["wing.front_cruise_cl"].get<double>() ==
+      outputs["trim.cl"].get<double>() ==
       Approx(outputs["mass.mtom_kg"].get<double>() * outputs["flight.gravity_m_s2"].get<double>() /
              (outputs["flight.cruise_dynamic_pressure_pa"].get<double>() * 19.821342))
-          .epsilon(1e-9));
+          .epsilon(1e-12));
+  CHECK(outputs["trim.lift_residual"].get<double>() <= 1e-12);
+  CHECK(outputs["trim.cm_residual"].get<double>() <= 1e-9);
 }
 
 TEST_CASE("tandem optimize rejects an unknown objective with a suggestion", "[integration][cli]") {
