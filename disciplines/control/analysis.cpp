@@ -56,8 +56,17 @@ StepMetrics step_metrics(const Eigen::VectorXd& y, double dt_s, double reference
   return m;
 }
 
+double disturbance_residual(const Eigen::VectorXd& y, double dt_s, double rejection_time_s) {
+  const double peak = y.cwiseAbs().maxCoeff();
+  if (!(peak > 0.0)) return 0.0;
+  const auto first = static_cast<Eigen::Index>(std::ceil(rejection_time_s / dt_s - 1e-9));
+  if (first >= y.size()) return 1.0;
+  return y.tail(y.size() - first).cwiseAbs().maxCoeff() / peak;
+}
+
 LoopReport analyse_loop(const Interconnection& loop, Eigen::Index output, const StepSettings& step,
-                        const MarginGrid& grid, bool for_tuning) {
+                        const MarginGrid& grid, bool for_tuning,
+                        const DisturbanceTest* disturbance) {
   LoopReport report;
   report.closed = closed_loop(loop);
   report.poles = poles(report.closed.A);
@@ -91,6 +100,13 @@ LoopReport analyse_loop(const Interconnection& loop, Eigen::Index output, const 
   report.step_states = dynamics::simulate(report.closed.A, report.closed.B,
                                           {0, step.amplitude_rad, -1.0}, step.dt_s, steps);
   report.step = step_metrics(report.step_states.col(output), step.dt_s, step.amplitude_rad);
+  if (disturbance != nullptr) {
+    const Eigen::MatrixXd b = loop.B_actuator.col(disturbance->channel);
+    const Eigen::MatrixXd states =
+        dynamics::simulate(report.closed.A, b, {0, 1.0, -1.0}, step.dt_s, steps);
+    report.disturbance_residual =
+        disturbance_residual(states.col(output), step.dt_s, disturbance->rejection_time_s);
+  }
   return report;
 }
 

@@ -34,6 +34,20 @@ struct StepMetrics {
 // Figures of the sampled output y(k dt) (y(0) first) for a step of size `reference`.
 [[nodiscard]] StepMetrics step_metrics(const Eigen::VectorXd& y, double dt_s, double reference);
 
+// Rejection of a constant disturbance (issue 15 item 6): a unit step at the command of actuator
+// `channel` (a steady moment, as the surface deflection that makes it), the reference held at 0.
+// Only integral action brings the tracked output back: the residual is the largest |error| from
+// `rejection_time_s` on over the largest |error| of the whole simulation (1 without integral
+// action, which leaves a steady offset).
+struct DisturbanceTest {
+  Eigen::Index channel = 0;
+  double rejection_time_s = 10.0;
+};
+
+// The residual of a sampled error y(k dt) (y(0) first) from `rejection_time_s` on.
+[[nodiscard]] double disturbance_residual(const Eigen::VectorXd& y, double dt_s,
+                                          double rejection_time_s);
+
 struct LoopReport {
   LinearSystem closed;  // input the reference, outputs every state
   std::vector<std::complex<double>> poles;
@@ -55,12 +69,14 @@ struct LoopReport {
   Margins closed_transfer_margins;
   Eigen::MatrixXd step_states;  // one row per time step, every state
   StepMetrics step;
+  double disturbance_residual = 0;  // of DisturbanceTest; 0 when none was asked
 };
 
 // Analyses the loop whose tracked output is state `output`. `for_tuning` skips what the tuner does
 // not use: an unstable loop returns after its poles, and the closed-transfer margins are left out.
 [[nodiscard]] LoopReport analyse_loop(const Interconnection& loop, Eigen::Index output,
                                       const StepSettings& step, const MarginGrid& grid = {},
-                                      bool for_tuning = false);
+                                      bool for_tuning = false,
+                                      const DisturbanceTest* disturbance = nullptr);
 
 }  // namespace tandem::control

@@ -27,10 +27,11 @@ using dynamics::SymmetricDerivatives;
 // Every numeric controller setting (a model input "control.<loop>_<key>", config "<loop>/<key>").
 struct Settings {
   double pitch_kp, pitch_ki_per_s, pitch_tau_s, pitch_gm_db, pitch_pm_deg, pitch_os_percent,
-      pitch_damping;
+      pitch_damping, pitch_rejection_time_s, pitch_max_residual;
   double k_heading, kp_bank_per_s, ki_bank_per_s2, k_roll_rate_s, k_yaw_damper_s;
   double aileron_tau_s, rudder_bandwidth_rad_s, washout_tau_s;
-  double heading_gm_db, heading_pm_deg, heading_os_percent, heading_damping;
+  double heading_gm_db, heading_pm_deg, heading_os_percent, heading_damping,
+      heading_rejection_time_s, heading_max_residual;
 };
 
 struct SettingKey {
@@ -59,6 +60,13 @@ const SettingKey kSettings[] = {
      5.0, &Settings::pitch_os_percent},
     {"pitch", "min_damping", "-", "smallest acceptable damping ratio of the closed-loop modes",
      closed(-1.0, 1.0), 0.3, &Settings::pitch_damping},
+    {"pitch", "disturbance_rejection_time_s", "s",
+     "time by which the integral action trims out a constant pitching moment (a step at the "
+     "elevon command)",
+     positive(), 15.0, &Settings::pitch_rejection_time_s},
+    {"pitch", "max_disturbance_residual", "-",
+     "largest |theta error| from disturbance_rejection_time_s on, over its peak (1: unchecked)",
+     closed(0.0, 1.0), 1.0, &Settings::pitch_max_residual},
     {"heading", "k_heading", "rad/rad", "bank command per heading error (magnitude)",
      non_negative(), 0.5, &Settings::k_heading},
     {"heading", "kp_bank_per_s", "1/s",
@@ -86,7 +94,14 @@ const SettingKey kSettings[] = {
      non_negative(), 10.0, &Settings::heading_os_percent},
     {"heading", "min_damping", "-",
      "smallest acceptable damping ratio of the closed-loop modes (the Dutch roll among them)",
-     closed(-1.0, 1.0), 0.3, &Settings::heading_damping}};
+     closed(-1.0, 1.0), 0.3, &Settings::heading_damping},
+    {"heading", "disturbance_rejection_time_s", "s",
+     "time by which the bank PI trims out a constant rolling moment (a step at the aileron "
+     "command)",
+     positive(), 30.0, &Settings::heading_rejection_time_s},
+    {"heading", "max_disturbance_residual", "-",
+     "largest |heading error| from disturbance_rejection_time_s on, over its peak (1: unchecked)",
+     closed(0.0, 1.0), 1.0, &Settings::heading_max_residual}};
 
 // Structure read once: whether to tune, the tuner's box and budget, the step simulations.
 struct LoopStructure {
@@ -171,17 +186,22 @@ struct Design {
 Design design_controllers(const Plants& p, const Settings& s, const Structure& structure,
                           const MarginGrid& grid) {
   Design d;
+  // A constant moment at the primary surface: the elevon, and the aileron (channel 0 of each).
+  const DisturbanceTest pitch_disturbance{0, s.pitch_rejection_time_s};
+  const DisturbanceTest heading_disturbance{0, s.heading_rejection_time_s};
   const auto analyse_pitch = [&](const std::vector<double>& g, bool for_tuning) {
     return analyse_loop(pitch_loop(p.symmetric, pitch_gains(p, g[0], g[1]), s.pitch_tau_s),
-                        kPitchTheta, structure.pitch.step, grid, for_tuning);
+                        kPitchTheta, structure.pitch.step, grid, for_tuning, &pitch_disturbance);
   };
   const auto analyse_heading = [&](const std::vector<double>& g, bool for_tuning) {
     return analyse_loop(heading_loop(p.asymmetric, heading_gains(p, g), actuators_of(s)),
-                        kHeadingPsi, structure.heading.step, grid, for_tuning);
+                        kHeadingPsi, structure.heading.step, grid, for_tuning,
+                        &heading_disturbance);
   };
-  const Requirements pitch_req{s.pitch_gm_db, s.pitch_pm_deg, s.pitch_os_percent, s.pitch_damping};
+  const Requirements pitch_req{s.pitch_gm_db, s.pitch_pm_deg, s.pitch_os_percent, s.pitch_damping,
+                               s.pitch_max_residual};
   const Requirements heading_req{s.heading_gm_db, s.heading_pm_deg, s.heading_os_percent,
-                                 s.heading_damping};
+                                 s.heading_damping, s.heading_max_residual};
   d.pitch_magnitudes = {s.pitch_kp, s.pitch_ki_per_s};
   d.heading_magnitudes = {s.k_heading, s.kp_bank_per_s, s.ki_bank_per_s2, s.k_roll_rate_s,
                           s.k_yaw_damper_s};
@@ -284,12 +304,17 @@ class ControlComponent final : public Component {
                       .variable = p + "_overshoot_percent",
                       .description = "step overshoot at most the maximum",
                       .upper = limit(p + "_max_overshoot_percent")});
+      add_constraint({.name = p + "_disturbance_rejection",
+                      .variable = p + "_disturbance_residual",
+                      .description = "the integral action trims out a constant disturbance "
+                                     "moment within the rejection time",
+                      .upper = limit(p + "_max_disturbance_residual")});
     }
   }
 
   struct LoopOutputs {
     OutputId gm_db, gm_abs_db, gm_w, pm_deg, pm_abs_deg, pm_w, closed_gm_db, closed_pm_deg,
-        max_real, rise, settling, overshoot, itae, damping, unmet;
+        max_real, rise, settling, overshoot, itae, damping, residual, unmet;
   };
 
   LoopOutputs loop_outputs(const std::string& loop, const std::string& surface) {
@@ -312,6 +337,10 @@ class ControlComponent final : public Component {
             out(p + "_itae_s2", "s2", "ITAE of the unit step"),
             out(p + "_closed_loop_damping", "-",
                 "smallest damping ratio of the oscillatory closed-loop modes", true),
+            out(p + "_disturbance_residual", "-",
+                "error left at the rejection time after a constant disturbance moment, over its "
+                "peak",
+                true),
             out(p + "_unmet_requirements", "-", "requirements the design misses (count)", true)};
   }
 
@@ -331,6 +360,7 @@ class ControlComponent final : public Component {
     o[ids.overshoot] = r.step.overshoot_percent;
     o[ids.itae] = r.step.itae_s2;
     o[ids.damping] = r.min_damping;
+    o[ids.residual] = r.disturbance_residual;
     o[ids.unmet] = static_cast<double>(unmet);
   }
 
@@ -353,6 +383,13 @@ class ControlComponent final : public Component {
         physical_symmetric(dynamics::symmetric_state_space(sd, rq), rq.V0_m_s, rq.chord_m),
         physical_asymmetric(dynamics::asymmetric_state_space(ad, rq), rq.V0_m_s, rq.span_m));
     if (const auto missing = missing_effectiveness(p); !missing.empty()) fail(missing);
+    if (!(s.pitch_rejection_time_s < structure_.pitch.step.duration_s) ||
+        !(s.heading_rejection_time_s < structure_.heading.step.duration_s)) {
+      fail(
+          "each loop's disturbance_rejection_time_s must lie inside its simulated duration_s "
+          "(control.pitch_disturbance_rejection_time_s, "
+          "control.heading_disturbance_rejection_time_s)");
+    }
     const Design d = design_controllers(p, s, structure_, MarginGrid{});
     const PitchGains pg = pitch_gains(p, d.pitch_magnitudes[0], d.pitch_magnitudes[1]);
     o[pitch_kp_] = pg.kp;

@@ -74,6 +74,11 @@ std::vector<std::string> unmet_requirements(const LoopReport& report,
     unmet.push_back("overshoot " + format(report.step.overshoot_percent) +
                     " % is above the maximum " + format(requirements.max_overshoot_percent) + " %");
   }
+  if (report.disturbance_residual > requirements.max_disturbance_residual) {
+    unmet.push_back("disturbance residual " + format(report.disturbance_residual) +
+                    " is above the maximum " + format(requirements.max_disturbance_residual) +
+                    " (too little integral action)");
+  }
   if (report.min_damping < requirements.min_damping) {
     unmet.push_back("closed-loop damping ratio " + format(report.min_damping) +
                     " is below the minimum " + format(requirements.min_damping));
@@ -90,7 +95,8 @@ double tuning_cost(const LoopReport& report, const Requirements& requirements) {
                 requirements.min_phase_margin_deg) +
       violation(report.step.overshoot_percent - requirements.max_overshoot_percent,
                 requirements.max_overshoot_percent) +
-      violation(requirements.min_damping - report.min_damping, 1.0);
+      violation(requirements.min_damping - report.min_damping, 1.0) +
+      violation(report.disturbance_residual - requirements.max_disturbance_residual, 1.0);
   return report.step.itae_s2 + kViolationWeight * penalty;
 }
 

@@ -18,6 +18,9 @@ struct Requirements {
   double min_phase_margin_deg = 45.0;
   double max_overshoot_percent = 10.0;
   double min_damping = 0.0;  // smallest damping ratio of the complex closed-loop poles
+  // Largest disturbance residual (DisturbanceTest): integral action that trims out a constant
+  // moment. 1 or more leaves it unchecked.
+  double max_disturbance_residual = 1.0;
 };
 
 struct TuningSettings {

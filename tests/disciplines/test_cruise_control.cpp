@@ -295,6 +295,50 @@ TEST_CASE("Step-response figures of known responses", "[control][step]") {
   CHECK(slow.settling_time_s == Approx(1.0));
 }
 
+TEST_CASE("Disturbance residual of known error histories", "[control][disturbance]") {
+  // e^-t sampled every 0.01 s for 5 s: the largest |error| from 1 s on is e^-1 of the peak 1.
+  Eigen::VectorXd decay(501);
+  for (Eigen::Index k = 0; k < decay.size(); ++k)
+    decay(k) = std::exp(-0.01 * static_cast<double>(k));
+  CHECK(disturbance_residual(decay, 0.01, 1.0) == Approx(std::exp(-1.0)).epsilon(1e-12));
+  // A steady offset (proportional action only) keeps all of it; no error, none; a rejection time
+  // past the record cannot be shown met.
+  CHECK(disturbance_residual(Eigen::VectorXd::Constant(11, -0.2), 0.1, 0.5) == 1.0);
+  CHECK(disturbance_residual(Eigen::VectorXd::Zero(11), 0.1, 0.5) == 0.0);
+  CHECK(disturbance_residual(decay, 0.01, 6.0) == 1.0);
+}
+
+TEST_CASE("Integral action trims out a constant moment; proportional action cannot",
+          "[control][disturbance]") {
+  // theta/elevon = 2/s^2 with the 0.15 s actuator: a unit step at the elevon command. With kp
+  // alone theta settles at -1/kp (a steady offset), so the residual after 15 s is about 1; with
+  // ki the integrator cancels the moment and the error decays.
+  const StepSettings step{.amplitude_rad = 0.1, .dt_s = 0.01, .duration_s = 20.0};
+  const DisturbanceTest test{.channel = 0, .rejection_time_s = 15.0};
+  const auto residual = [&](double kp, double ki) {
+    return analyse_loop(pitch_loop(double_integrator(2.0), {kp, ki}, 0.15), kPitchTheta, step, {},
+                        true, &test)
+        .disturbance_residual;
+  };
+  CHECK(residual(0.8, 0.0) > 0.95);
+  CHECK(residual(0.8, 0.3) < 0.05);
+  CHECK(residual(0.8, 0.3) < residual(0.8, 0.05));
+  // The requirement enters the tuning cost and the unmet list.
+  LoopReport report = analyse_loop(pitch_loop(double_integrator(2.0), {0.8, 0.0}, 0.15),
+                                   kPitchTheta, step, {}, false, &test);
+  Requirements requirements{.min_gain_margin_db = 0.0,
+                            .min_phase_margin_deg = 0.0,
+                            .max_overshoot_percent = 100.0,
+                            .min_damping = -1.0,
+                            .max_disturbance_residual = 0.3};
+  const auto unmet = unmet_requirements(report, requirements);
+  REQUIRE(unmet.size() == 1);
+  CHECK_THAT(unmet[0], Catch::Contains("disturbance residual") &&
+                           Catch::Contains("too little integral action"));
+  CHECK(tuning_cost(report, requirements) >
+        report.step.itae_s2 + 1e3 * (report.disturbance_residual - 0.3) * 0.999);
+}
+
 TEST_CASE("The tuned Wigeon pitch loop is stable and settles (Fig 22)", "[control][wigeon]") {
   const auto& pitch = tuned_wigeon()["pitch"];
   CHECK(pitch["tuned"].get<bool>());
@@ -518,7 +562,7 @@ TEST_CASE("The cruise_control component consumes cruise_dynamics' names", "[cont
   for (const auto& c : constraints) {
     if (c.name.rfind("control.", 0) == 0 && c.variable.rfind("control.", 0) == 0) ++ours;
   }
-  CHECK(ours == 10);
+  CHECK(ours == 12);
 }
 
 TEST_CASE("tandem eval cruise_control prints the analysis", "[control][cli]") {

@@ -1,10 +1,13 @@
 // One aircraft away from the design point (issue 14): the Wigeon converged at other wing pairs and
 // total areas, where every discipline must read the layout, the masses and the geometry of the
 // design being converged, not the Wigeon's.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "core/problem.hpp"
@@ -260,4 +263,48 @@ TEST_CASE("The rear wing on the fuselage top follows the fuselage height",
   CHECK(value("hover.rotor.rear_starboard_1.cruise_z_m") ==
         Approx(1.8 + 1.0 * std::tan(-4.0 * 3.14159265358979323846 / 180.0)).epsilon(1e-12));
   CHECK(value("tail.z_mac_m") > 1.8);
+}
+
+TEST_CASE("The cruise is trimmed in every design of the 200-design Latin hypercube",
+          "[integration][trim]") {
+  // configs/studies/wigeon_lhs.json (S_rear/S_fwd 0.7-1.3, AR_fwd 5-9, S 17-23 m2), run as a user
+  // would, its cases read back from --csv - (issue 15: lift against weight to 1e-9 relative and
+  // |C_m| at most 1e-9 in every case; the trim itself stops at |C_m| <= 1e-13).
+  const std::string db = tandem::testing::write_temp("", ".sqlite");
+  std::filesystem::remove(db);
+  const auto run = tandem::testing::run_tandem(
+      "-q sweep " + tandem::testing::source_path("configs/studies/wigeon_lhs.json") + " --db " +
+      db + " --csv -");
+  std::filesystem::remove(db);
+  REQUIRE(run.exit_code == 0);
+  std::istringstream csv(run.out);
+  std::string line;
+  REQUIRE(std::getline(csv, line));
+  const auto cells = [](const std::string& row) {
+    std::vector<std::string> out;
+    std::stringstream stream(row);
+    for (std::string cell; std::getline(stream, cell, ',');) out.push_back(cell);
+    return out;
+  };
+  const auto header = cells(line);
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    REQUIRE(it != header.end());
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t status = column("status");
+  const std::size_t lift = column("trim.lift_residual");
+  const std::size_t moment = column("trim.cm_residual");
+  const std::size_t travel = column("holds:trim.elevon_travel");
+  int cases = 0;
+  while (std::getline(csv, line)) {
+    const auto row = cells(line);
+    INFO("case " << cases);
+    CHECK(row[status] == "converged");
+    CHECK(std::stod(row[lift]) <= 1e-9);
+    CHECK(std::stod(row[moment]) <= 1e-9);
+    CHECK(std::stod(row[travel]) == 1.0);
+    ++cases;
+  }
+  CHECK(cases == 200);
 }

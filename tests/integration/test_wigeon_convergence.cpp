@@ -80,6 +80,14 @@ TEST_CASE("The Wigeon converges with every constraint holding", "[integration][w
   CHECK(c["trim.lift_to_drag"] == Approx(15.4525).epsilon(1e-5));
   CHECK(c["trim.thrust_per_engine_n"] == Approx(122.958).epsilon(1e-5));
   CHECK(c["trim.elevon_deg"] == Approx(0.716822).epsilon(1e-5));
+  // Genuine PI loops (issue 15 item 6): a constant disturbance moment must be trimmed out
+  // (configs/wigeon.json: theta error at 15 s at most 30 % of its peak, heading error at 30 s at
+  // most 10 %), so the tuned integral gains leave the tuner's 0.001 floor by a factor of 20 and
+  // more (before: 0.00134 and 0.001, each with a closed-loop pole on the PI zero).
+  CHECK(std::abs(c["control.pitch_ki_applied_per_s"]) > 0.015);
+  CHECK(std::abs(c["control.heading_ki_bank_applied_per_s2"]) > 0.1);
+  CHECK(c["control.pitch_disturbance_residual"] <= 0.3);
+  CHECK(c["control.heading_disturbance_residual"] <= 0.1);
   // One tail dynamic-pressure ratio (issue 15 item 3): the derivatives read the vertical tail's
   // (V_v/V)^2 = 1 (the paper's V_v = V), so the aircraft that flies has the C_n_beta the tail was
   // sized for: 0.05736 against the target 0.0571 (+0.45 %: Eq 59's wing and fuselage terms differ
