@@ -14,6 +14,7 @@
 #include "disciplines/all.hpp"
 #include "optimizers/sweep/recorder.hpp"
 #include "optimizers/sweep/runner.hpp"
+#include "optimizers/sweep/statistics.hpp"
 #include "optimizers/sweep/study.hpp"
 
 namespace tandem::app {
@@ -124,6 +125,8 @@ int sweep_command(const SweepCommandOptions& options) {
   recorder.set_metadata("last_run_started_at", sweep::utc_now());
   recorder.set_metadata("last_run_threads", std::to_string(threads));
   recorder.set_metadata("state", "running");
+  // An uncertainty study's statistics describe every case; they are made again at the end.
+  if (study.uncertainty) sweep::drop_report(recorder);
 
   const bool terminal = ::isatty(STDERR_FILENO) == 1;
   const bool bar = options.progress == ProgressStyle::bar ||
@@ -162,8 +165,15 @@ int sweep_command(const SweepCommandOptions& options) {
   if (csv) report << "csv: " << csv->describe() << "\n";
   if (summary.interrupted) {
     report << "interrupted: " << study.case_count - summary.skipped - summary.run
-           << " cases left; run the same command again to complete the study\n";
+           << " cases left; run the same command again to complete the study"
+           << (study.uncertainty ? " and compute its statistics" : "") << "\n";
     return kExitInterrupted;
+  }
+  if (study.uncertainty) {
+    const std::vector<sweep::CaseResult> cases = recorder.read_cases();
+    const sweep::UncertaintyReport statistics = sweep::analyse(study, cases);
+    sweep::write_report(recorder, statistics);
+    report << sweep::summary_text(statistics);
   }
   return 0;
 }

@@ -1,7 +1,8 @@
 # Design-space sweeps (issue 10): study reading, grid / Latin hypercube / Sobol samples, the
 # parallel runner and its SQLite recorder.
 find_package(SQLite3 REQUIRED)
-add_library(tandem_sweep study.cpp sampling.cpp recorder.cpp runner.cpp)
+add_library(tandem_sweep study.cpp sampling.cpp distributions.cpp statistics.cpp recorder.cpp
+                         runner.cpp)
 target_link_libraries(tandem_sweep PUBLIC tandem_core PRIVATE SQLite::SQLite3 Threads::Threads)
 
 # The tests run the real `tandem sweep` (app/), including the interruption tests.
@@ -13,3 +14,12 @@ if(TARGET test_sweep)
 endif()
 tandem_add_benchmark(sweep SOURCES ${PROJECT_SOURCE_DIR}/tests/benchmarks/bench_sweep.cpp
                      LIBS tandem_sweep tandem_disciplines)
+
+# Uncertainty studies (issue 24): distributions, statistics, Sobol indices; the bad-input and
+# Wigeon checks run the real `tandem sweep`.
+tandem_add_test(uncertainty SOURCES ${PROJECT_SOURCE_DIR}/tests/optimizers/test_uncertainty.cpp
+                LIBS tandem_sweep tandem_disciplines SQLite::SQLite3)
+if(TARGET test_uncertainty)
+  add_dependencies(test_uncertainty tandem)
+  target_compile_definitions(test_uncertainty PRIVATE TANDEM_EXECUTABLE="$<TARGET_FILE:tandem>")
+endif()

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <ctime>
+#include <limits>
 
 #include "core/errors.hpp"
 #include "core/output_file.hpp"
@@ -271,6 +272,8 @@ void Recorder::create(const Study& study) {
       ++input_columns_;
     }
   }
+  output_columns_ = study.outputs.size();
+  constraint_count_ = study.constraints.size();
   for (const auto& output : study.outputs) add(output.column);
   for (const auto& constraint : study.constraints) add("margin:" + constraint);
   for (const auto& constraint : study.constraints) add("holds:" + constraint);
@@ -388,6 +391,81 @@ void Recorder::export_csv(std::ostream& out) const {
       }
     }
     out << "\n";
+  }
+}
+
+std::vector<CaseResult> Recorder::read_cases() const {
+  Statement statement(db_, "SELECT * FROM cases ORDER BY case_index");
+  sqlite3_stmt* s = statement.get();
+  auto number = [s](int column) {
+    return sqlite3_column_type(s, column) == SQLITE_NULL ? std::numeric_limits<double>::quiet_NaN()
+                                                         : sqlite3_column_double(s, column);
+  };
+  auto text = [s](int column) {
+    const auto* value = sqlite3_column_text(s, column);
+    return value != nullptr ? std::string(reinterpret_cast<const char*>(value)) : std::string();
+  };
+  std::vector<CaseResult> cases;
+  while (sqlite3_step(s) == SQLITE_ROW) {
+    CaseResult c;
+    c.index = static_cast<std::size_t>(sqlite3_column_int64(s, 0));
+    c.hash = text(1);
+    c.status = text(2);
+    c.iterations = static_cast<std::size_t>(sqlite3_column_int64(s, 3));
+    c.message = text(4);
+    c.seconds = sqlite3_column_double(s, 5);
+    int column = 7;  // after recorded_at, as create() lays the columns out
+    for (std::size_t i = 0; i < input_columns_; ++i) c.inputs.push_back(number(column++));
+    for (std::size_t i = 0; i < output_columns_; ++i) c.outputs.push_back(number(column++));
+    for (std::size_t i = 0; i < constraint_count_; ++i) c.margins.push_back(number(column++));
+    for (std::size_t i = 0; i < constraint_count_; ++i) {
+      c.holds.push_back(sqlite3_column_int(s, column++));
+    }
+    cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
+void Recorder::drop_table(const std::string& table) {
+  exec("DROP TABLE IF EXISTS " + quote_identifier(table));
+}
+
+void Recorder::write_table(const std::string& table, const std::vector<std::string>& columns,
+                           const std::vector<std::vector<Cell>>& rows) {
+  std::string definition;
+  std::string insert = "INSERT INTO " + quote_identifier(table) + " VALUES (";
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    definition += (i > 0 ? ", " : "") + quote_identifier(columns[i]);
+    insert += i > 0 ? ", ?" : "?";
+  }
+  insert += ")";
+  exec("BEGIN IMMEDIATE");
+  try {
+    exec("DROP TABLE IF EXISTS " + quote_identifier(table));
+    exec("CREATE TABLE " + quote_identifier(table) + " (" + definition + ")");
+    Statement statement(db_, insert);
+    sqlite3_stmt* s = statement.get();
+    for (const auto& row : rows) {
+      sqlite3_reset(s);
+      sqlite3_clear_bindings(s);
+      for (std::size_t i = 0; i < row.size(); ++i) {
+        const int column = static_cast<int>(i) + 1;
+        if (const auto* v = std::get_if<double>(&row[i])) {
+          bind_number(s, column, *v);
+        } else if (const auto* n = std::get_if<std::int64_t>(&row[i])) {
+          sqlite3_bind_int64(s, column, static_cast<sqlite3_int64>(*n));
+        } else {
+          bind_text(s, column, std::get<std::string>(row[i]));
+        }
+      }
+      if (sqlite3_step(s) != SQLITE_DONE) {
+        throw InputError("", "SQLite on " + path_.string() + ": " + sqlite3_errmsg(db_));
+      }
+    }
+    exec("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
   }
 }
 

@@ -19,6 +19,7 @@
 #include <span>
 #include <string>
 #include <unordered_set>
+#include <variant>
 #include <vector>
 
 #include "optimizers/sweep/study.hpp"
@@ -61,6 +62,15 @@ class Recorder {
   [[nodiscard]] std::string metadata(const std::string& key) const;
   // Every case, ordered by case index, as CSV (header row of column names).
   void export_csv(std::ostream& out) const;
+  // Every recorded case, ordered by case index, read back (a NULL value as NaN).
+  [[nodiscard]] std::vector<CaseResult> read_cases() const;
+
+  // A derived table (the statistics of an uncertainty study): dropped and written anew in one
+  // transaction. A number that is not finite is stored as NULL.
+  using Cell = std::variant<double, std::int64_t, std::string>;
+  void write_table(const std::string& table, const std::vector<std::string>& columns,
+                   const std::vector<std::vector<Cell>>& rows);
+  void drop_table(const std::string& table);
 
   // The lock file of the database at `path`: "PATH.lock".
   [[nodiscard]] static std::filesystem::path lock_path(const std::filesystem::path& path);
@@ -77,6 +87,8 @@ class Recorder {
   std::filesystem::path path_;
   std::string insert_sql_;
   std::size_t input_columns_ = 0;
+  std::size_t output_columns_ = 0;
+  std::size_t constraint_count_ = 0;
 };
 
 // Now as ISO 8601 UTC ("2026-12-13T08:21:50Z").

@@ -53,10 +53,10 @@ CaseResult run_case(const Study& study, std::size_t index, const std::vector<dou
   const auto start = Clock::now();
   CaseResult result;
   result.index = index;
-  result.hash = case_hash(study, inputs);
+  result.hash = case_hash(study, index, inputs);
   for (std::size_t i = 0; i < study.inputs.size(); ++i) {
     for (std::size_t k = 0; k < study.inputs[i].names.size(); ++k)
-      result.inputs.push_back(inputs[i]);
+      result.inputs.push_back(model_value(study, i, k, inputs[i]));
   }
   result.outputs.assign(study.outputs.size(), std::numeric_limits<double>::quiet_NaN());
   result.margins.assign(study.constraints.size(), std::numeric_limits<double>::quiet_NaN());
@@ -65,7 +65,9 @@ CaseResult run_case(const Study& study, std::size_t index, const std::vector<dou
   values.assign(study.start.begin(), study.start.end());
   // The study checked every case's values against the inputs' ranges; write them directly.
   for (std::size_t i = 0; i < study.inputs.size(); ++i) {
-    for (const std::size_t slot : study.inputs[i].slots) values[slot] = inputs[i];
+    for (std::size_t k = 0; k < study.inputs[i].slots.size(); ++k) {
+      values[study.inputs[i].slots[k]] = model_value(study, i, k, inputs[i]);
+    }
   }
   if (study.mode == RunMode::converge) {
     const RunResult run = converge(problem, values);
@@ -117,7 +119,7 @@ RunSummary run_study(const Study& study, const std::unordered_set<std::string>& 
     std::uint64_t index = 0;
     std::vector<double> inputs;
     while (out.size() < kTake && !abandon.load() && cursor.next(index, inputs)) {
-      if (recorded.contains(case_hash(study, inputs))) {
+      if (recorded.contains(case_hash(study, index, inputs))) {
         ++skipped;
         continue;
       }

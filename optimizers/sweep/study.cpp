@@ -210,6 +210,8 @@ const char* to_string(Design design) {
       return "latin_hypercube";
     case Design::sobol:
       return "sobol";
+    case Design::monte_carlo:
+      return "monte_carlo";
   }
   return "grid";
 }
@@ -225,8 +227,8 @@ std::string hash_text(std::string_view text) {
   return buffer;
 }
 
-std::string case_hash(const Study& study, const std::vector<double>& values) {
-  std::string text;
+std::string case_hash(const Study& study, std::uint64_t index, const std::vector<double>& values) {
+  std::string text = study.hash_by_index ? "case=" + std::to_string(index) + ";" : "";
   for (std::size_t i = 0; i < study.inputs.size(); ++i) {
     std::uint64_t bits = 0;
     std::memcpy(&bits, &values[i], sizeof bits);
@@ -235,6 +237,24 @@ std::string case_hash(const Study& study, const std::vector<double>& values) {
     for (const auto& name : study.inputs[i].names) text += name + "=" + buffer + ";";
   }
   return hash_text(text);
+}
+
+double model_value(const Study& study, std::size_t i, std::size_t k, double sampled) {
+  const StudyInput& input = study.inputs[i];
+  return input.relative ? sampled * study.start[input.slots[k]] : sampled;
+}
+
+double monte_carlo_unit(std::uint64_t seed, std::uint64_t row, std::size_t dimension,
+                        std::size_t dimensions) {
+  // Draw n = row * dimensions + dimension of SplitMix64 (Steele, Lea and Flood 2014, the
+  // generator of java.util.SplittableRandom) started from the seed: its state after n + 1 steps
+  // is seed + (n + 1) gamma, so any draw is computed on its own.
+  constexpr std::uint64_t kGamma = 0x9E3779B97F4A7C15ULL;
+  std::uint64_t z = seed + (row * dimensions + dimension + 1) * kGamma;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-53;
 }
 
 namespace {
@@ -265,9 +285,10 @@ void leave_out_sections(const ConfigNode& root, const Registry& registry, nlohma
 
 // Sets one value of input i in a scratch vector; an out-of-range value names the input.
 void check_value(const Study& study, std::size_t i, double value, std::vector<double>& scratch) {
-  for (const auto& name : study.inputs[i].names) {
+  for (std::size_t k = 0; k < study.inputs[i].names.size(); ++k) {
     try {
-      set_parameter(*study.problem, scratch, name, value);
+      set_parameter(*study.problem, scratch, study.inputs[i].names[k],
+                    model_value(study, i, k, value));
     } catch (const InputError& error) {
       throw InputError(study.inputs[i].pointer, error.what());
     }
@@ -325,7 +346,9 @@ void check_samples(const Study& study, const std::string& pointer) {
   std::vector<double> highest(dimensions, -std::numeric_limits<double>::infinity());
   bool maybe_repeated = false;
   std::vector<double> by_stratum;  // the first input's value in each stratum (Latin hypercube)
-  if (study.design == Design::sobol) {
+  if (study.hash_by_index) {
+    // Every draw is its own case: nothing to check for repeats.
+  } else if (study.design == Design::sobol) {
     unsigned m = 0;
     while (m < 64 && (std::uint64_t{1} << m) < study.case_count) ++m;
     const double width = study.upper[0] - study.lower[0];
@@ -359,31 +382,51 @@ void check_samples(const Study& study, const std::string& pointer) {
   std::set<std::string> hashes;
   CaseCursor again(study);
   while (again.next(index, values)) {
-    if (!hashes.insert(case_hash(study, values)).second) throw_repeated(pointer);
+    if (!hashes.insert(case_hash(study, index, values)).second) throw_repeated(pointer);
   }
 }
 
 }  // namespace
 
-CaseCursor::CaseCursor(const Study& study) : study_(&study), unit_(study.inputs.size()) {
+CaseCursor::CaseCursor(const Study& study)
+    : study_(&study),
+      row_(study.inputs.size() * (study.saltelli ? 2 : 1)),
+      unit_(study.inputs.size()) {
   if (study.latin_start) latin_.emplace(*study.latin_start);
 }
 
 bool CaseCursor::next(std::uint64_t& index, std::vector<double>& values) {
   const Study& study = *study_;
   if (index_ >= study.case_count) return false;
-  values.resize(study.inputs.size());
+  const std::size_t k = study.inputs.size();
+  values.resize(k);
   if (study.grid) {
     study.grid->point(index_, values);
   } else {
-    if (latin_) {
-      latin_->next(unit_);
-    } else {
-      study.sobol->point(index_, unit_);
+    // Saltelli: row j gives cases j (k + 2) + b, b = 0 (A), 1 (B), 2 + i (A with B's input i).
+    const std::uint64_t per_row = study.saltelli ? k + 2 : 1;
+    const std::uint64_t row = index_ / per_row;
+    const std::uint64_t block = index_ % per_row;
+    if (block == 0) {
+      if (latin_) {
+        latin_->next(row_);
+      } else if (study.sobol) {
+        study.sobol->point(row, row_);
+      } else {
+        for (std::size_t d = 0; d < row_.size(); ++d) {
+          row_[d] = monte_carlo_unit(study.seed, row, d, row_.size());
+        }
+      }
     }
-    // As scale() does it.
-    for (std::size_t d = 0; d < values.size(); ++d) {
-      values[d] = study.lower[d] + (study.upper[d] - study.lower[d]) * unit_[d];
+    for (std::size_t d = 0; d < k; ++d) {
+      const bool from_b = block == 1 || (block >= 2 && d == block - 2);
+      unit_[d] = row_[from_b ? k + d : d];
+    }
+    for (std::size_t d = 0; d < k; ++d) {
+      const auto& distribution = study.inputs[d].distribution;
+      // As scale() does it, for a ranged input.
+      values[d] = distribution ? quantile(*distribution, open_unit(unit_[d]))
+                               : study.lower[d] + (study.upper[d] - study.lower[d]) * unit_[d];
     }
   }
   index = index_++;
@@ -399,7 +442,23 @@ std::vector<std::vector<double>> all_cases(const Study& study) {
   return cases;
 }
 
-namespace {}  // namespace
+namespace {
+
+void read_statistics_options(const ConfigNode& node, StatisticsOptions& options) {
+  options.confidence = node.number("confidence", "", open_unit_interval(), options.confidence);
+  if (node.has("quantiles")) {
+    options.quantiles.clear();
+    for (const auto& element : node.array("quantiles", 1)) {
+      check_number(element.pointer(), element.json(), "", open_unit_interval());
+      element.mark_read();
+      options.quantiles.push_back(element.json().get<double>());
+    }
+  }
+  options.bootstrap_samples = static_cast<std::size_t>(node.integer(
+      "bootstrap_samples", 100, 1'000'000, static_cast<long>(options.bootstrap_samples)));
+}
+
+}  // namespace
 
 Study read_study(const Registry& registry, const std::filesystem::path& path) {
   return make_study(registry, read_json_file(path, "study file"), path);
@@ -503,28 +562,48 @@ Study make_study(const Registry& registry, const nlohmann::json& json,
 
   // The design.
   const ConfigNode design = root.object("design");
-  const std::string type = design.choice("type", {"grid", "latin_hypercube", "sobol"});
+  const std::string type =
+      design.choice("type", {"grid", "latin_hypercube", "sobol", "monte_carlo"});
   study.design = type == "grid"              ? Design::grid
                  : type == "latin_hypercube" ? Design::latin_hypercube
-                                             : Design::sobol;
-  std::size_t samples = 0;
-  std::uint64_t seed = 0;
+                 : type == "sobol"           ? Design::sobol
+                                             : Design::monte_carlo;
+  study.uncertainty = root.has("uncertain");
+  study.hash_by_index = study.uncertainty || study.design == Design::monte_carlo;
+  if (study.uncertainty && (study.design == Design::grid || study.design == Design::sobol)) {
+    throw InputError(design.pointer_of("type"),
+                     "an uncertainty study samples its distributions with \"monte_carlo\" or "
+                     "\"latin_hypercube\", got \"" +
+                         type +
+                         "\" (a Sobol sequence would need randomised replicates for its "
+                         "intervals, which this engine does not make)");
+  }
+  std::uint64_t samples = 0;
   if (study.design != Design::grid) {
-    samples = static_cast<std::size_t>(design.integer("samples", 1, kMaxLongCases));
-    seed =
+    samples = static_cast<std::uint64_t>(design.integer("samples", 1, kMaxLongCases));
+    study.seed =
         static_cast<std::uint64_t>(design.integer("seed", 0, std::numeric_limits<long>::max(), 0));
+    study.saltelli = design.boolean("sobol_indices", false);
+    if (study.saltelli && !study.uncertainty) {
+      throw InputError(design.pointer_of("sobol_indices"),
+                       "the Sobol indices are computed for an uncertainty study, one with "
+                       "\"uncertain\" inputs");
+    }
   }
 
-  const auto inputs = root.array("inputs", 1);
-  if (study.design == Design::sobol && inputs.size() > kSobolMaxDimensions) {
+  const auto inputs = root.has("inputs") || !study.uncertainty ? root.array("inputs", 1)
+                                                               : std::vector<ConfigNode>{};
+  const auto uncertain = study.uncertainty ? root.array("uncertain", 1) : std::vector<ConfigNode>{};
+  const std::size_t dimensions = inputs.size() + uncertain.size();
+  if (study.design == Design::sobol && dimensions > kSobolMaxDimensions) {
     throw InputError(root.pointer_of("inputs"),
-                     std::to_string(inputs.size()) + " inputs: the Sobol table has " +
+                     std::to_string(dimensions) + " inputs: the Sobol table has " +
                          std::to_string(kSobolMaxDimensions) + " dimensions");
   }
   std::vector<std::vector<double>> levels;
   std::vector<double> lower, upper;
   std::set<std::string> columns;
-  for (const auto& input : inputs) {
+  auto resolve_names = [&](const ConfigNode& input) {
     StudyInput item{.names = input_names(input), .slots = {}, .pointer = input.pointer()};
     for (auto& name : item.names) {
       const ResolvedInput resolved = resolve_input(problem, layout, name, input.pointer_of("name"));
@@ -536,6 +615,10 @@ Study make_study(const Registry& registry, const nlohmann::json& json,
                          "\"" + name + "\" is varied twice in this study");
       }
     }
+    return item;
+  };
+  for (const auto& input : inputs) {
+    StudyInput item = resolve_names(input);
     if (study.design == Design::grid) {
       levels.push_back(grid_levels(input));
     } else {
@@ -547,19 +630,45 @@ Study make_study(const Registry& registry, const nlohmann::json& json,
     }
     study.inputs.push_back(std::move(item));
   }
+  for (const auto& entry : uncertain) {
+    StudyInput item = resolve_names(entry);
+    item.relative = entry.boolean("relative", false);
+    item.distribution = read_distribution(entry);
+    // The distribution maps the unit coordinate; the interval is unused.
+    lower.push_back(0.0);
+    upper.push_back(1.0);
+    study.inputs.push_back(std::move(item));
+  }
   if (study.design == Design::grid) {
     check_grid(study, levels, root.pointer_of("inputs"));
   } else {
-    study.case_count = samples;
+    const std::uint64_t per_row = study.saltelli ? dimensions + 2 : 1;
+    if (samples > kMaxCases / per_row) {
+      throw InputError(design.pointer_of("samples"),
+                       std::to_string(samples) + " samples in Saltelli's design make N (k + 2) = " +
+                           std::to_string(samples) + " x " + std::to_string(per_row) +
+                           " cases; at most " + std::to_string(kMaxCases) + " are supported");
+    }
+    study.samples = samples;
+    study.case_count = samples * per_row;
     study.lower = lower;
     study.upper = upper;
+    const std::size_t base_dimensions = dimensions * (study.saltelli ? 2 : 1);
     if (study.design == Design::latin_hypercube) {
       study.latin_start =
-          std::make_shared<const LatinHypercubeCursor>(samples, inputs.size(), seed);
-    } else {
-      study.sobol = std::make_shared<const SobolSequence>(inputs.size(), seed);
+          std::make_shared<const LatinHypercubeCursor>(samples, base_dimensions, study.seed);
+    } else if (study.design == Design::sobol) {
+      study.sobol = std::make_shared<const SobolSequence>(dimensions, study.seed);
     }
-    check_samples(study, root.pointer_of("inputs"));
+    check_samples(study, root.pointer_of(study.uncertainty ? "uncertain" : "inputs"));
+  }
+  if (const auto statistics = root.optional_object("statistics")) {
+    if (!study.uncertainty) {
+      throw InputError(statistics->pointer(),
+                       "statistics are computed for an uncertainty study, one with \"uncertain\" "
+                       "inputs");
+    }
+    read_statistics_options(*statistics, study.statistics);
   }
 
   study.outputs = resolve_outputs(root, *problem.model, columns);
@@ -572,6 +681,7 @@ Study make_study(const Registry& registry, const nlohmann::json& json,
 
   nlohmann::json defining = without_notes(json);
   defining.erase("database");
+  defining.erase("statistics");  // how the cases are summarised, not which cases
   study.study_hash = hash_text(
       nlohmann::json{{"study", defining}, {"base", without_notes(study.base_json)}}.dump());
   return study;

@@ -14,12 +14,13 @@
 
 #include "core/problem.hpp"
 #include "core/registry.hpp"
+#include "optimizers/sweep/distributions.hpp"
 #include "optimizers/sweep/sampling.hpp"
 
 namespace tandem::sweep {
 
 enum class RunMode { converge, discipline };
-enum class Design { grid, latin_hypercube, sobol };
+enum class Design { grid, latin_hypercube, sobol, monte_carlo };
 
 // One varied quantity. Several model inputs may be tied to one value (e.g. cg.x_fwd_m and
 // cg.x_aft_m both set to the swept x_cg); each gets its own column.
@@ -27,6 +28,20 @@ struct StudyInput {
   std::vector<std::string> names;
   std::vector<std::size_t> slots;  // value-vector index of each name
   std::string pointer;             // its place in the study file, for messages
+  // An uncertain input (the study's "uncertain" list): its value is the distribution's quantile
+  // of the unit-cube coordinate; without one, the coordinate is scaled onto [lower, upper].
+  std::optional<Distribution> distribution = {};
+  // The sampled value is a factor on each name's base-config value (a +-25 % scatter is one
+  // line), not the value itself.
+  bool relative = false;
+};
+
+// What an uncertainty study reports (docs/config.md, "statistics"); not part of the study hash,
+// since it changes no case.
+struct StatisticsOptions {
+  double confidence = 0.95;  // of every interval
+  std::vector<double> quantiles = {0.05, 0.95};
+  std::size_t bootstrap_samples = 1000;  // for the Sobol indices' intervals
 };
 
 // A recorded quantity: an output (or any model variable) by name, a vector element as name[i].
@@ -56,6 +71,19 @@ struct Study {
   std::shared_ptr<const LatinHypercubeCursor> latin_start;  // Design::latin_hypercube, at case 0
   std::shared_ptr<const SobolSequence> sobol;               // Design::sobol
   std::vector<double> lower, upper;                         // of the sampled designs
+  std::uint64_t seed = 0;                                   // of the sampled designs
+  // An uncertainty study: it has "uncertain" inputs, and its statistics are computed when every
+  // case is recorded.
+  bool uncertainty = false;
+  // Cases are keyed by index and values (uncertainty studies and Monte Carlo): repeated points
+  // are separate draws, so the study is not checked for them.
+  bool hash_by_index = false;
+  StatisticsOptions statistics;
+  // Saltelli's design for the Sobol indices (design/sobol_indices): `samples` rows of a base
+  // design in 2k dimensions, each giving k + 2 consecutive cases: A, B, then A with input i
+  // taken from B (Saltelli et al. 2010, section 4), k = inputs.size().
+  bool saltelli = false;
+  std::uint64_t samples = 0;  // rows of the base design (= case_count without Saltelli)
   // The values every case starts from: the assembled base config with the study's "fixed"
   // values applied.
   std::vector<double> start;
@@ -83,6 +111,7 @@ class CaseCursor {
  private:
   const Study* study_;
   std::optional<LatinHypercubeCursor> latin_;
+  std::vector<double> row_;  // the current row of the base design (2k wide under Saltelli)
   std::vector<double> unit_;
   std::uint64_t index_ = 0;
 };
@@ -92,8 +121,20 @@ class CaseCursor {
 
 // FNV-1a 64-bit of a byte string, as 16 hex digits.
 [[nodiscard]] std::string hash_text(std::string_view text);
-// The key of a case: the hash of its input names and values (every bit of each double).
-[[nodiscard]] std::string case_hash(const Study& study, const std::vector<double>& values);
+// The key of a case: the hash of its input names and values (every bit of each double); for an
+// uncertainty study also its index, since random samples may repeat a point (a discrete input,
+// or Saltelli's A and AB_i where B_i equals A_i) and each draw counts.
+[[nodiscard]] std::string case_hash(const Study& study, std::uint64_t index,
+                                    const std::vector<double>& values);
+
+// The value that name `k` of input `i` takes for a sampled value: the value itself, or for a
+// relative input the factor times the base-config value.
+[[nodiscard]] double model_value(const Study& study, std::size_t i, std::size_t k, double sampled);
+
+// Monte Carlo coordinate d of row j: a counter-based draw (SplitMix64 of seed, j and d), so any
+// row is reproducible on its own and on any thread.
+[[nodiscard]] double monte_carlo_unit(std::uint64_t seed, std::uint64_t row, std::size_t dimension,
+                                      std::size_t dimensions);
 
 [[nodiscard]] const char* to_string(RunMode mode);
 [[nodiscard]] const char* to_string(Design design);
