@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/problem.hpp"
+#include "core/result.hpp"
 #include "disciplines/all.hpp"
 #include "disciplines/weights/tail_mass.hpp"
 #include "disciplines/weights/wing_mass.hpp"
@@ -307,4 +308,44 @@ TEST_CASE("The cruise is trimmed in every design of the 200-design Latin hypercu
     ++cases;
   }
   CHECK(cases == 200);
+}
+
+TEST_CASE("A requirement that sized the part is reported active by sizing",
+          "[integration][sizing]") {
+  // Issue 15 item 5: the tail is sized by the larger of its two requirements, the gear height by
+  // the largest clearance and its track by the turn-over angle, the aileron on the Eq 38 / Eq 33
+  // intersection. The one that sized the part in this run holds with margin 0 and is reported
+  // active by sizing; the other keeps its margin.
+  for (const double area_ratio : {0.8, 1.0, 1.2}) {
+    INFO("area_ratio = " << area_ratio);
+    const Converged c = converge_wigeon("area_ratio", area_ratio);
+    REQUIRE(c.run.solve.converged());
+    std::map<std::string, ConstraintResult> by_name;
+    for (const auto& r : c.run.constraints) by_name[r.name] = r;
+    const bool stability_sizes = c["tail.sizing_requirement"] == 0.0;
+    CHECK(by_name.at("tail.cn_beta_target").active_by_sizing == stability_sizes);
+    CHECK(by_name.at("tail.oei_yaw_trim").active_by_sizing == !stability_sizes);
+    CHECK(by_name.at(stability_sizes ? "tail.oei_yaw_trim" : "tail.cn_beta_target").margin > 0.0);
+    CHECK(by_name.at("gear.turnover").active_by_sizing == (c["gear.track_driver"] == 1.0));
+    CHECK(by_name.at("aileron.roll_rate").active_by_sizing);
+    // A requirement no rule sizes is never reported so, whatever its margin.
+    CHECK_FALSE(by_name.at("wing.static_stability").active_by_sizing);
+    CHECK_FALSE(by_name.at("gear.placement_feasible").active_by_sizing);
+    for (const auto& r : c.run.constraints) {
+      if (r.active_by_sizing) CHECK(r.holds);
+    }
+    // In the result JSON, and as "size" in the summary.
+    for (const auto& j : constraints_json(c.run.constraints)) {
+      CHECK(j["active_by_sizing"] == by_name.at(j["name"].get<std::string>()).active_by_sizing);
+    }
+    CHECK_THAT(summary_text(c.problem, c.run), Catch::Contains("  size tail."));
+  }
+  // The rule itself: sized, holding and on its bound to 1e-9 of the value.
+  const ConstraintSpec sized{.name = "x", .variable = "x", .sized = true};
+  CHECK(evaluate_constraint(sized, "-", 2.0, 2.0, 1e300).active_by_sizing);
+  CHECK(evaluate_constraint(sized, "-", 2.0 + 1e-12, 2.0, 1e300).active_by_sizing);
+  CHECK_FALSE(evaluate_constraint(sized, "-", 2.001, 2.0, 1e300).active_by_sizing);
+  CHECK_FALSE(evaluate_constraint(sized, "-", 1.999, 2.0, 1e300).active_by_sizing);
+  const ConstraintSpec unsized{.name = "x", .variable = "x"};
+  CHECK_FALSE(evaluate_constraint(unsized, "-", 2.0, 2.0, 1e300).active_by_sizing);
 }
