@@ -21,15 +21,27 @@ constexpr double kRankTolerance = 1e-12;
 // set with G on its boundary (Du's hexacopter with a rotor out) gives +-1e-16 instead of 0.
 constexpr double kZeroTolerance = 1e-10;
 
+// Bound on the rounding error of a computed rank ratio |n| / (|u| |v| |w|): each of the four
+// 3x3 minors sums three products of a column entry and a 2x2 minor, about 30 unit roundoffs of
+// |u| |v| |w| each, and the norm of four of them doubles it.
+constexpr double kRatioRounding = 64.0 * std::numeric_limits<double>::epsilon();
+
+// Largest singular value of the shear S = I + d u e0^T (|u| = 1, u orthogonal to e0): that of
+// [[1, 0], [d, 1]], (sqrt(d^2 + 4) + d) / 2; the smallest is its inverse (det S = 1).
+double shear_largest_singular_value(double d) { return 0.5 * (std::sqrt(d * d + 4.0) + d); }
+
 std::size_t choose3(std::size_t m) { return m < 3 ? 0 : m * (m - 1) * (m - 2) / 6; }
 
 double norm(const Column& c) {
   return std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3]);
 }
 
-// Removes the failed generators' contributions from facet j's two support values.
-void remove_failed(const FacetTable& table, std::size_t j, RotorMask failed, double& positive,
-                   double& negative) {
+// Facet j's two support values h_j(+n), h_j(-n) without the failed generators, at the columns
+// of `frame`.
+void supports_without(const FacetTable& table, const FacetFrame& frame, std::size_t j,
+                      RotorMask failed, double& positive, double& negative) {
+  positive = table.positive_support[j];
+  negative = table.negative_support[j];
   const double* row = &table.contribution[j * table.rotor_count];
   for (RotorMask bits = failed; bits != 0; bits &= bits - 1) {
     const double c = row[std::countr_zero(bits)];
@@ -39,6 +51,8 @@ void remove_failed(const FacetTable& table, std::size_t j, RotorMask failed, dou
       negative += c;
     }
   }
+  positive *= frame.inverse_length[j];
+  negative *= frame.inverse_length[j];
 }
 
 // Du's toolbox rule: the smallest facet distance when none is negative, else minus the smallest
@@ -50,10 +64,13 @@ double du_index(std::size_t facets_used, double min_distance, double min_abs_dis
   return std::abs(index) <= tolerance ? 0.0 : index;
 }
 
-// Smallest s >= 0 with s * slope >= needed.
-double lower_bound_on_scale(double slope, double needed) {
-  if (needed <= 0.0) return 0.0;
-  return slope > 0.0 ? needed / slope : kInfinity;
+// Raises scale (>= 0) to the smallest s >= 0 with s * slope >= needed (slope >= 0) when that is
+// larger. The product test skips the division where the quotient cannot exceed scale: a margin of
+// four roundings keeps the result that of max(scale, needed / slope).
+void raise_to_lower_bound(double slope, double needed, double& scale) {
+  constexpr double kMargin = 1.0 - 4.0 * std::numeric_limits<double>::epsilon();
+  if (needed <= 0.0 || needed < kMargin * scale * slope) return;
+  scale = std::max(scale, slope > 0.0 ? needed / slope : kInfinity);
 }
 
 }  // namespace
@@ -71,16 +88,20 @@ void build_facets(std::span<const Column> columns, std::span<const double> max_t
   const std::size_t capacity = choose3(m);
   table.rotor_count = m;
   table.facet_count = 0;
-  table.thrust_normal.resize(capacity);
   table.members.resize(capacity);
   table.contribution.resize(capacity * m);
   table.positive_support.resize(capacity);
   table.negative_support.resize(capacity);
+  table.normal.resize(capacity);
+  table.generator.resize(m);
+  table.smallest_facet_ratio = kInfinity;
+  table.largest_rejected_ratio = -kInfinity;
   std::array<double, kMaxRotors> column_norm{};
-  table.generator_norm_sum = 0.0;
+  double generator_norm_sum = 0.0;
   for (std::size_t k = 0; k < m; ++k) {
     column_norm[k] = norm(columns[k]);
-    table.generator_norm_sum += column_norm[k] * max_thrust_n[k];
+    generator_norm_sum += column_norm[k] * max_thrust_n[k];
+    for (std::size_t r = 0; r < 4; ++r) table.generator[k][r] = columns[k][r] * max_thrust_n[k];
   }
   // Rows (a, b) of the 2x2 minors of two columns, and for each row r left out of the 3x3 minor
   // the three rows kept, as indices into the minor list.
@@ -111,9 +132,15 @@ void build_facets(std::span<const Column> columns, std::span<const double> max_t
           n[r] = (r % 2 == 0) ? det : -det;
         }
         const double length = norm(n);
-        if (!(length > kRankTolerance * column_norm[i] * column_norm[j] * column_norm[k])) {
+        const double norms = column_norm[i] * column_norm[j] * column_norm[k];
+        // A zero column stays zero under any shear: its subsets are left out in every frame.
+        const double ratio = norms > 0.0 ? length / norms : 0.0;
+        if (!(length > kRankTolerance * norms)) {
+          if (norms > 0.0)
+            table.largest_rejected_ratio = std::max(table.largest_rejected_ratio, ratio);
           continue;
         }
+        table.smallest_facet_ratio = std::min(table.smallest_facet_ratio, ratio);
         for (double& x : n) x /= length;
         const std::size_t f = table.facet_count++;
         const RotorMask spanning = (RotorMask{1} << i) | (RotorMask{1} << j) | (RotorMask{1} << k);
@@ -132,53 +159,150 @@ void build_facets(std::span<const Column> columns, std::span<const double> max_t
             negative -= c;
           }
         }
-        table.thrust_normal[f] = n[0];
+        table.normal[f] = n;
         table.members[f] = spanning;
         table.positive_support[f] = positive;
         table.negative_support[f] = negative;
       }
     }
   }
+  FacetFrame& frame = table.frame;
+  frame.thrust_normal.resize(table.facet_count);
+  frame.inverse_length.assign(table.facet_count, 1.0);
+  for (std::size_t f = 0; f < table.facet_count; ++f) frame.thrust_normal[f] = table.normal[f][0];
+  frame.generator_norm_sum = generator_norm_sum;
 }
 
-double acai(const FacetTable& table, double weight_n, double thrust_scale, RotorMask failed) {
+bool shear_facets(const FacetTable& table, double cg_shift_x_m, double cg_shift_y_m,
+                  FacetFrame& frame) {
+  const double sigma = shear_largest_singular_value(std::hypot(cg_shift_x_m, cg_shift_y_m));
+  const double ratio_factor = (sigma * sigma) * (sigma * sigma);
+  const bool facets_stay =
+      table.facet_count == 0 ||
+      (table.smallest_facet_ratio - kRatioRounding) / ratio_factor - kRatioRounding >
+          kRankTolerance;
+  const bool rejected_stay =
+      !(table.largest_rejected_ratio >= 0.0) ||
+      (table.largest_rejected_ratio + kRatioRounding) * ratio_factor + kRatioRounding <
+          kRankTolerance;
+  if (!facets_stay || !rejected_stay) return false;
+  frame.thrust_normal.resize(table.facet_count);
+  frame.inverse_length.resize(table.facet_count);
+  for (std::size_t f = 0; f < table.facet_count; ++f) {
+    const Column& n = table.normal[f];
+    // S^-T n: only the thrust component changes.
+    const double thrust = n[0] - cg_shift_y_m * n[1] - cg_shift_x_m * n[2];
+    const double inverse_length =
+        1.0 / std::sqrt(thrust * thrust + n[1] * n[1] + n[2] * n[2] + n[3] * n[3]);
+    frame.thrust_normal[f] = thrust * inverse_length;
+    frame.inverse_length[f] = inverse_length;
+  }
+  frame.generator_norm_sum = 0.0;
+  for (const Column& g : table.generator) {
+    frame.generator_norm_sum +=
+        norm({g[0], g[1] + cg_shift_y_m * g[0], g[2] + cg_shift_x_m * g[0], g[3]});
+  }
+  return true;
+}
+
+double acai(const FacetTable& table, const FacetFrame& frame, double weight_n, double thrust_scale,
+            RotorMask failed) {
   double min_distance = kInfinity, min_abs_distance = kInfinity;
   std::size_t used = 0;
   for (std::size_t j = 0; j < table.facet_count; ++j) {
     if ((table.members[j] & failed) != 0U) continue;
-    double positive = table.positive_support[j], negative = table.negative_support[j];
-    remove_failed(table, j, failed, positive, negative);
-    const double g = table.thrust_normal[j] * weight_n;
+    double positive = 0.0, negative = 0.0;
+    supports_without(table, frame, j, failed, positive, negative);
+    const double g = frame.thrust_normal[j] * weight_n;
     const double distance = std::min(thrust_scale * positive - g, thrust_scale * negative + g);
     min_distance = std::min(min_distance, distance);
     min_abs_distance = std::min(min_abs_distance, std::abs(distance));
     ++used;
   }
-  const double scale = weight_n + thrust_scale * table.generator_norm_sum;
+  const double scale = weight_n + thrust_scale * frame.generator_norm_sum;
   return du_index(used, min_distance, min_abs_distance, kZeroTolerance * scale);
 }
 
-void single_failure_acai(const FacetTable& table, double weight_n, double thrust_scale,
-                         std::span<double> result) {
-  assert(result.size() == table.rotor_count);
+namespace {
+
+// Calls visit(k, positive, negative, g) for facet j and every rotor k that does not span it, with
+// facet j's support values without rotor k at the columns of `frame` (as supports_without gives
+// them for the mask of rotor k) and n.G.
+template <typename Visit>
+void for_each_single_failure(const FacetTable& table, const FacetFrame& frame, std::size_t j,
+                             double weight_n, Visit&& visit) {
+  const double* row = &table.contribution[j * table.rotor_count];
+  const double positive = table.positive_support[j], negative = table.negative_support[j];
+  const double inverse_length = frame.inverse_length[j];
+  const double g = frame.thrust_normal[j] * weight_n;
+  const RotorMask members = table.members[j];
   for (std::size_t k = 0; k < table.rotor_count; ++k) {
-    result[k] = acai(table, weight_n, thrust_scale, RotorMask{1} << k);
+    if (((members >> k) & 1U) != 0U) continue;
+    const double c = row[k];
+    visit(k, (c > 0.0 ? positive - c : positive) * inverse_length,
+          (c > 0.0 ? negative : negative + c) * inverse_length, g);
   }
 }
 
-double required_thrust_scale(const FacetTable& table, double weight_n, double threshold,
-                             RotorMask failed) {
+}  // namespace
+
+void single_failure_acai(const FacetTable& table, const FacetFrame& frame, double weight_n,
+                         double thrust_scale, std::span<double> result) {
+  assert(result.size() == table.rotor_count);
+  std::array<double, kMaxRotors> min_distance, min_abs_distance;
+  std::array<std::size_t, kMaxRotors> used{};
+  min_distance.fill(kInfinity);
+  min_abs_distance.fill(kInfinity);
+  // Facet-major: one pass over the table for every failure, each rotor's minimum taken over the
+  // facets in the order acai() takes it.
+  for (std::size_t j = 0; j < table.facet_count; ++j) {
+    for_each_single_failure(
+        table, frame, j, weight_n, [&](std::size_t k, double positive, double negative, double g) {
+          const double distance =
+              std::min(thrust_scale * positive - g, thrust_scale * negative + g);
+          min_distance[k] = std::min(min_distance[k], distance);
+          min_abs_distance[k] = std::min(min_abs_distance[k], std::abs(distance));
+          ++used[k];
+        });
+  }
+  const double tolerance = kZeroTolerance * (weight_n + thrust_scale * frame.generator_norm_sum);
+  for (std::size_t k = 0; k < table.rotor_count; ++k) {
+    result[k] = du_index(used[k], min_distance[k], min_abs_distance[k], tolerance);
+  }
+}
+
+void single_failure_required_thrust_scale(const FacetTable& table, const FacetFrame& frame,
+                                          double weight_n, double threshold,
+                                          std::span<double> result) {
+  assert(threshold > 0.0 && result.size() == table.rotor_count);
+  std::array<double, kMaxRotors> scale{};
+  std::array<std::size_t, kMaxRotors> used{};
+  for (std::size_t j = 0; j < table.facet_count; ++j) {
+    for_each_single_failure(table, frame, j, weight_n,
+                            [&](std::size_t k, double positive, double negative, double g) {
+                              raise_to_lower_bound(positive, threshold + g, scale[k]);
+                              raise_to_lower_bound(negative, threshold - g, scale[k]);
+                              ++used[k];
+                            });
+  }
+  for (std::size_t k = 0; k < table.rotor_count; ++k) {
+    result[k] = used[k] == 0 ? kInfinity : scale[k];
+  }
+}
+
+double required_thrust_scale(const FacetTable& table, const FacetFrame& frame, double weight_n,
+                             double threshold, RotorMask failed) {
   assert(threshold > 0.0);
   double scale = 0.0;
   std::size_t used = 0;
   for (std::size_t j = 0; j < table.facet_count; ++j) {
     if ((table.members[j] & failed) != 0U) continue;
-    double positive = table.positive_support[j], negative = table.negative_support[j];
-    remove_failed(table, j, failed, positive, negative);
-    const double g = table.thrust_normal[j] * weight_n;
+    double positive = 0.0, negative = 0.0;
+    supports_without(table, frame, j, failed, positive, negative);
+    const double g = frame.thrust_normal[j] * weight_n;
     // min(s h+ - g, s h- + g) >= threshold, one linear condition per side of the slab.
-    scale = std::max(scale, lower_bound_on_scale(positive, threshold + g));
-    scale = std::max(scale, lower_bound_on_scale(negative, threshold - g));
+    raise_to_lower_bound(positive, threshold + g, scale);
+    raise_to_lower_bound(negative, threshold - g, scale);
     ++used;
   }
   return used == 0 ? kInfinity : scale;

@@ -43,22 +43,38 @@ using Column = std::array<double, 4>;
 // ACAI does not depend on these sign choices: flipping a moment axis mirrors the set through G.
 [[nodiscard]] Column effectiveness_column(const Rotor& rotor, double cg_x_m, double cg_y_m);
 
+// What a CG shift changes in a facet table (see shear_facets): each facet's unit normal n_j, seen
+// through its component n_j[0] along G, and the factor 1 / |S^-T n_j| that turns the table's
+// contributions n_j . b_k K_k into those of the shifted columns (1 for the columns the table was
+// built from).
+struct FacetFrame {
+  std::vector<double> thrust_normal;   // n_j[0] of the unit normal at these columns
+  std::vector<double> inverse_length;  // factor on the table's contributions and supports
+  double generator_norm_sum = 0.0;     // sum_k |b_k| K_k at these columns, the rounding scale
+};
+
 // The facets of the zonotope Bf [0, K]: one per 3-subset of generators of rank 3, with the
 // subset's unit normal n (4-D generalised cross product) and every generator's contribution
 // n . b_k K_k to the support function (exactly 0 for the subset's own generators). Filled by
 // build_facets, which reuses the vectors' capacity, so a table kept between calls does not
-// allocate. Contributions are linear in K, so one table serves any common thrust scale.
+// allocate. Contributions are linear in K, so one table serves any common thrust scale; a CG shift
+// is a shear of the columns, so one table serves every CG near the one it was built at
+// (shear_facets).
 struct FacetTable {
   std::size_t rotor_count = 0;
   std::size_t facet_count = 0;
-  std::vector<double> thrust_normal;     // n_j[0], the component along G
   std::vector<std::uint32_t> members;    // bit k set: generator k spans facet j
   std::vector<double> contribution;      // n_j . b_k K_k, facet-major, rotor_count per facet
   std::vector<double> positive_support;  // h_j(+n) = sum_k max(0, n_j . b_k K_k)
   std::vector<double> negative_support;  // h_j(-n) = sum_k max(0, -n_j . b_k K_k)
-  double generator_norm_sum = 0.0;       // sum_k |b_k| K_k, the scale of rounding errors
+  std::vector<Column> normal;            // n_j, unit at the columns built from
+  std::vector<Column> generator;         // b_k K_k of the columns built from
+  // The rank test's margins (|cross product| / (|u| |v| |w|)): the smallest among the facets and
+  // the largest among the subsets left out; shear_facets keeps every decision on its side.
+  double smallest_facet_ratio = 0.0;
+  double largest_rejected_ratio = 0.0;
+  FacetFrame frame;  // the columns built from
 };
-
 // Builds the facets of Bf [0, K] from the columns b_k and the maximum thrusts K_k (equal sizes,
 // at most kMaxRotors). Subsets of rank < 3 are skipped (Du: no hyperplane is defined).
 void build_facets(std::span<const Column> columns, std::span<const double> max_thrust_n,
@@ -67,25 +83,60 @@ void build_facets(std::span<const Column> columns, std::span<const double> max_t
 // Rotors out of service, one bit per rotor (bit k: rotor k has efficiency 0).
 using RotorMask = std::uint32_t;
 
-// ACAI with every maximum thrust multiplied by thrust_scale and the rotors in `failed` removed.
-// Facet j's distance (Du's sum_{k not in S} |n.b_k| K_k/2 - |n.(Fc - G)|, Fc = Bf K/2) is
-// written as min(h_j(+n) - n.G, h_j(-n) + n.G); a failed rotor removes its generator, which
-// keeps the other facets' normals and removes its contribution. Values within rounding of 0
-// are returned as 0. No allocation.
-[[nodiscard]] double acai(const FacetTable& table, double weight_n, double thrust_scale = 1.0,
-                          RotorMask failed = 0);
+// Eq 81 under a CG shift (dx, dy): every column gains dy b_k[0] in its roll row and dx b_k[0] in
+// its pitch row, B' = S B with S = I + dy e1 e0^T + dx e2 e0^T (det S = 1). The zonotope's facets
+// map with it: the same subsets, normals S^-T n = n - (dy n[1] + dx n[2]) e0, and unchanged
+// contributions (S^-T n) . (S b) = n . b, so only each normal's length changes. Fills `frame` for
+// the columns of `table` with the CG moved by (dx, dy) and returns true; returns false, leaving
+// `frame` unspecified, when the shear could move a subset across the rank test's tolerance
+// (ratios change by at most sigma_max(S)^4), so that build_facets on the shifted columns might
+// choose other subsets: the caller then builds the table for them. The result equals
+// build_facets on the shifted columns to rounding. No allocation once `frame` has the capacity.
+[[nodiscard]] bool shear_facets(const FacetTable& table, double cg_shift_x_m, double cg_shift_y_m,
+                                FacetFrame& frame);
+
+// ACAI with every maximum thrust multiplied by thrust_scale and the rotors in `failed` removed,
+// for the columns of `frame` (a frame of `table`). Facet j's distance (Du's
+// sum_{k not in S} |n.b_k| K_k/2 - |n.(Fc - G)|, Fc = Bf K/2) is written as
+// min(h_j(+n) - n.G, h_j(-n) + n.G); a failed rotor removes its generator, which keeps the other
+// facets' normals and removes its contribution. Values within rounding of 0 are returned as 0. No
+// allocation.
+[[nodiscard]] double acai(const FacetTable& table, const FacetFrame& frame, double weight_n,
+                          double thrust_scale = 1.0, RotorMask failed = 0);
+// The same at the columns the table was built from.
+[[nodiscard]] inline double acai(const FacetTable& table, double weight_n,
+                                 double thrust_scale = 1.0, RotorMask failed = 0) {
+  return acai(table, table.frame, weight_n, thrust_scale, failed);
+}
 
 // acai() for each single failure in turn: result[k] has rotor k out. result.size() must equal
-// table.rotor_count. Reuses the nominal facets (no allocation).
-void single_failure_acai(const FacetTable& table, double weight_n, double thrust_scale,
-                         std::span<double> result);
+// table.rotor_count. Reuses the nominal facets in one pass over them (no allocation); equal to
+// acai(table, frame, weight_n, thrust_scale, 1 << k) for each k.
+void single_failure_acai(const FacetTable& table, const FacetFrame& frame, double weight_n,
+                         double thrust_scale, std::span<double> result);
+// The same at the columns the table was built from.
+inline void single_failure_acai(const FacetTable& table, double weight_n, double thrust_scale,
+                                std::span<double> result) {
+  single_failure_acai(table, table.frame, weight_n, thrust_scale, result);
+}
 
-// The smallest common thrust scale s >= 0 with acai(table, weight_n, s, failed) >= threshold
-// (threshold > 0). Every facet distance min(s h+ - g, s h- + g) is piecewise linear and
+// The smallest common thrust scale s >= 0 with acai(table, frame, weight_n, s, failed) >=
+// threshold (threshold > 0). Every facet distance min(s h+ - g, s h- + g) is piecewise linear and
 // non-decreasing in s, so each facet gives a closed-form lower bound on s; the answer is their
 // maximum. +infinity when no scale suffices (a facet with h+ = 0 or h- = 0 in the way, or fewer
 // than three independent generators left).
-[[nodiscard]] double required_thrust_scale(const FacetTable& table, double weight_n,
-                                           double threshold, RotorMask failed = 0);
+[[nodiscard]] double required_thrust_scale(const FacetTable& table, const FacetFrame& frame,
+                                           double weight_n, double threshold, RotorMask failed = 0);
+// The same at the columns the table was built from.
+[[nodiscard]] inline double required_thrust_scale(const FacetTable& table, double weight_n,
+                                                  double threshold, RotorMask failed = 0) {
+  return required_thrust_scale(table, table.frame, weight_n, threshold, failed);
+}
+
+// required_thrust_scale() for each single failure in turn: result[k] has rotor k out, in one pass
+// over the facets (no allocation). result.size() must equal table.rotor_count.
+void single_failure_required_thrust_scale(const FacetTable& table, const FacetFrame& frame,
+                                          double weight_n, double threshold,
+                                          std::span<double> result);
 
 }  // namespace tandem::hover

@@ -59,6 +59,97 @@ struct WorstCase {
 int lowest_rotor(RotorMask mask) { return std::countr_zero(mask); }
 int highest_rotor(RotorMask mask) { return 31 - std::countl_zero(mask); }
 
+// Columns of Eq 81 at CG (cg_x_m, 0) for rotors of 1 N maximum thrust.
+void unit_columns(std::span<const RotorPlacement> placed, double torque_coefficient_m,
+                  double cg_x_m, std::span<Column> columns) {
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    const Rotor rotor{.x_m = placed[i].x_m,
+                      .y_m = placed[i].y_m,
+                      .max_thrust_n = 1.0,
+                      .spin = placed[i].spin,
+                      .torque_coefficient_m = torque_coefficient_m,
+                      .efficiency = 1.0};
+    columns[i] = effectiveness_column(rotor, cg_x_m, 0.0);
+  }
+}
+
+// The facets at one CG: a table and the frame of that CG.
+struct CgFacets {
+  const FacetTable* table;
+  const FacetFrame* frame;
+};
+
+// Facet tables kept per thread between evaluations, so that neither a sweep of the CG nor a
+// fixed-point pass that moves it searches the facets again. A table is built at a reference CG x
+// on a grid of kReferenceStep_m and kept with its columns there, which depend on the rotor geometry
+// only: the validity check is that the columns of this evaluation at that reference are the same
+// numbers. Every CG within half a step of its reference is then a shear of the table
+// (shear_facets: sigma_max(S)^4 <= 2.7), and when shear_facets refuses, the facets are searched
+// at the CG itself. The reference depends on the geometry and the CG only, never on what the thread
+// evaluated before, so a result does not depend on the order of the cases or on the thread.
+class FacetCache {
+ public:
+  // The facets of `placed` (1 N per rotor) at CG (cg_x_m, 0); `extreme` (0 or 1, one per CG
+  // extreme of an evaluation) owns the frame, and the table stays valid until the next call
+  // for the same extreme.
+  CgFacets at(std::span<const RotorPlacement> placed, double torque_coefficient_m, double cg_x_m,
+              std::size_t extreme) {
+    const double reference_x_m = kReferenceStep_m * std::round(cg_x_m / kReferenceStep_m);
+    std::array<Column, kMaxRotors> storage;
+    const std::span<Column> columns(storage.data(), placed.size());
+    unit_columns(placed, torque_coefficient_m, reference_x_m, columns);
+    Reference& reference = find_or_build(columns);
+    if (shear_facets(reference.table, cg_x_m - reference_x_m, 0.0, frames_[extreme])) {
+      return {&reference.table, &frames_[extreme]};
+    }
+    unit_columns(placed, torque_coefficient_m, cg_x_m, columns);
+    build_facets(columns, unit_thrust(columns.size()), direct_[extreme]);
+    return {&direct_[extreme], &direct_[extreme].frame};
+  }
+
+ private:
+  static constexpr double kReferenceStep_m = 1.0;
+
+  struct Reference {
+    std::size_t rotor_count = 0;
+    std::array<Column, kMaxRotors> columns{};
+    FacetTable table;
+  };
+
+  static std::span<const double> unit_thrust(std::size_t count) {
+    static const std::array<double, kMaxRotors> ones = [] {
+      std::array<double, kMaxRotors> a{};
+      a.fill(1.0);
+      return a;
+    }();
+    return std::span<const double>(ones.data(), count);
+  }
+
+  // The table kept for these reference columns, or a new one in place of the table used least
+  // recently (never the one the other CG extreme of this evaluation holds).
+  Reference& find_or_build(std::span<const Column> columns) {
+    for (std::size_t r = 0; r < references_.size(); ++r) {
+      Reference& reference = references_[r];
+      if (reference.rotor_count == columns.size() &&
+          std::equal(columns.begin(), columns.end(), reference.columns.begin())) {
+        last_used_ = r;
+        return reference;
+      }
+    }
+    last_used_ = 1 - last_used_;
+    Reference& reference = references_[last_used_];
+    reference.rotor_count = columns.size();
+    std::copy(columns.begin(), columns.end(), reference.columns.begin());
+    build_facets(columns, unit_thrust(columns.size()), reference.table);
+    return reference;
+  }
+
+  std::array<Reference, 2> references_;
+  std::size_t last_used_ = 0;
+  std::array<FacetFrame, 2> frames_;
+  std::array<FacetTable, 2> direct_;
+};
+
 enum class Layout { tandem_wing, explicit_list };
 
 // One rotor's hub in hover and in cruise (y is the same in both).
@@ -422,36 +513,29 @@ class HoverComponent final : public Component {
            " is above max_thrust_to_weight " + format_number(in[max_tw_]));
     }
 
-    // One facet table per CG extreme, at 1 N per rotor: the thrust scale is then the maximum
+    // The facets at each CG extreme, at 1 N per rotor: the thrust scale is then the maximum
     // thrust per rotor in newtons.
     const std::array<double, 2> cg_x = {in[cg_fwd_], in[cg_aft_]};
     const std::size_t cg_count = cg_x[0] == cg_x[1] ? 1 : 2;
-    // Kept per thread between evaluations: build_facets refills them without allocating.
-    thread_local std::array<FacetTable, 2> tables;
-    std::array<Column, kMaxRotors> columns;
-    std::array<double, kMaxRotors> unit_thrust;
-    unit_thrust.fill(1.0);
+    thread_local FacetCache cache;
+    std::array<CgFacets, 2> facets{};
     for (std::size_t c = 0; c < cg_count; ++c) {
-      for (std::size_t i = 0; i < rotor_count_; ++i) {
-        const Rotor rotor{.x_m = placed[i].x_m,
-                          .y_m = placed[i].y_m,
-                          .max_thrust_n = 1.0,
-                          .spin = placed[i].spin,
-                          .torque_coefficient_m = in[torque_coefficient_],
-                          .efficiency = 1.0};
-        columns[i] = effectiveness_column(rotor, cg_x[c], 0.0);
-      }
-      build_facets(std::span<const Column>(columns.data(), rotor_count_),
-                   std::span<const double>(unit_thrust.data(), rotor_count_), tables[c]);
+      facets[c] = cache.at(placed, in[torque_coefficient_], cg_x[c], c);
     }
 
     // Sizing (paper VII): the smallest thrust for which every failure case keeps ACAI >= the
     // threshold at both CG extremes, closed form per facet; then the floor and the ceiling.
     double required_n = 0.0;
+    std::array<double, kMaxRotors> by_failure;
+    const std::span<double> singles(by_failure.data(), rotor_count_);
     for (std::size_t c = 0; c < cg_count; ++c) {
-      for_each_failure([&](RotorMask failed) {
-        required_n = std::max(required_n,
-                              required_thrust_scale(tables[c], weight_n, in[threshold_], failed));
+      const FacetTable& table = *facets[c].table;
+      const FacetFrame& frame = *facets[c].frame;
+      single_failure_required_thrust_scale(table, frame, weight_n, in[threshold_], singles);
+      required_n = std::max(required_n, *std::max_element(singles.begin(), singles.end()));
+      for_each_pair([&](RotorMask failed) {
+        required_n = std::max(
+            required_n, required_thrust_scale(table, frame, weight_n, in[threshold_], failed));
       });
     }
     const std::size_t n = rotor_count_;
@@ -464,14 +548,16 @@ class HoverComponent final : public Component {
     auto by_rotor = out.vector(single_by_rotor_);
     std::fill(by_rotor.begin(), by_rotor.end(), std::numeric_limits<double>::infinity());
     for (std::size_t c = 0; c < cg_count; ++c) {
-      nominal = std::min(nominal, acai(tables[c], weight_n, thrust_n));
-      for_each_failure([&](RotorMask failed) {
-        const double value = acai(tables[c], weight_n, thrust_n, failed);
-        if (std::popcount(failed) == 1) {
-          const auto rotor = static_cast<std::size_t>(lowest_rotor(failed));
-          by_rotor[rotor] = std::min(by_rotor[rotor], value);
-        }
-        (std::popcount(failed) == 1 ? single : pair).update(value, failed, cg_x[c]);
+      const FacetTable& table = *facets[c].table;
+      const FacetFrame& frame = *facets[c].frame;
+      nominal = std::min(nominal, acai(table, frame, weight_n, thrust_n));
+      single_failure_acai(table, frame, weight_n, thrust_n, singles);
+      for (std::size_t k = 0; k < rotor_count_; ++k) {
+        by_rotor[k] = std::min(by_rotor[k], singles[k]);
+        single.update(singles[k], RotorMask{1} << k, cg_x[c]);
+      }
+      for_each_pair([&](RotorMask failed) {
+        pair.update(acai(table, frame, weight_n, thrust_n, failed), failed, cg_x[c]);
       });
     }
     const int rank =
@@ -497,12 +583,11 @@ class HoverComponent final : public Component {
     out[rear_rotor_mass_] = group_kg;
   }
 
-  // Calls visit(mask) for every single failure, then (when enabled) every pair.
+  // Calls visit(mask) for every pair of failed rotors when pair failures are enabled.
   template <typename Visit>
-  void for_each_failure(Visit&& visit) const {
+  void for_each_pair(Visit&& visit) const {
+    if (!pairs_) return;
     for (std::size_t i = 0; i < rotor_count_; ++i) {
-      visit(RotorMask{1} << i);
-      if (!pairs_) continue;
       for (std::size_t j = i + 1; j < rotor_count_; ++j)
         visit((RotorMask{1} << i) | (RotorMask{1} << j));
     }
