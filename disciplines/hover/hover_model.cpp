@@ -19,13 +19,18 @@ HoverStateSpace hover_state_space(double mass_kg, double ixx_kg_m2, double iyy_k
 }
 
 int controllability_rank(const HoverStateSpace& model) {
-  Eigen::Matrix<double, 8, 32> c;
-  Eigen::Matrix<double, 8, 4> power = model.b;
-  for (int k = 0; k < 8; ++k) {
-    c.middleCols<4>(4 * k) = power;
-    power = model.a * power;
+  // Once a block A^k B is zero every later one is too and adds nothing to the rank (nor to the
+  // pivots of the LU), so the matrix stops there: [B AB] for the hover model, whose A^2 = 0.
+  constexpr int kStates = 8;
+  Eigen::Matrix<double, kStates, Eigen::Dynamic, 0, kStates, 4 * kStates> c(kStates, 0);
+  Eigen::Matrix<double, kStates, 4> power = model.b;
+  for (int k = 0; k < kStates && !power.isZero(0.0); ++k) {
+    c.conservativeResize(Eigen::NoChange, 4 * (k + 1));
+    c.rightCols<4>() = power;
+    power = model.a.lazyProduct(power);
   }
-  return static_cast<int>(Eigen::FullPivLU<Eigen::Matrix<double, 8, 32>>(c).rank());
+  if (c.cols() == 0) return 0;
+  return static_cast<int>(Eigen::FullPivLU<decltype(c)>(c).rank());
 }
 
 void place_wing_rotors(double x_m, double inner_y_m, double outer_y_m, SpinDirection spin,

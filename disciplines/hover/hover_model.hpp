@@ -19,7 +19,8 @@ struct HoverStateSpace {
                                                 double izz_kg_m2);
 
 // Eq 82: rank of the controllability matrix C(A, B) = [B AB A^2B ... A^7B]. Condition 1 of
-// Du et al.: 8 for the hover model whenever mass and inertias are non-zero.
+// Du et al.: 8 for the hover model whenever mass and inertias are non-zero. The blocks after the
+// first zero one are left out (they are zero and change neither the rank nor the pivots).
 [[nodiscard]] int controllability_rank(const HoverStateSpace& model);
 
 // Which way the rotors of the generated layout turn. inboard (paper IV): port rotors
