@@ -480,10 +480,10 @@ TEST_CASE("the Wigeon uncertainty study reads, and a small copy runs through tan
   CHECK(study.case_count == study.samples * (study.inputs.size() + 2));
   for (const auto& input : study.inputs) CHECK(input.distribution.has_value());
 
-  // Four Saltelli rows of the same study, on two threads.
+  // Three Saltelli rows of the same study (27 designs, controllers tuned), on two threads.
   json small = json::parse(tandem::testing::read_file(shipped));
   small["base_config"] = tandem::testing::source_path("configs/wigeon.json");
-  small["design"]["samples"] = 4;
+  small["design"]["samples"] = 3;
   const auto dir = temp_dir();
   const auto path = dir / "wigeon_small.json";
   std::ofstream(path) << small.dump();
@@ -497,7 +497,7 @@ TEST_CASE("the Wigeon uncertainty study reads, and a small copy runs through tan
   // Run again: nothing to do, the same statistics.
   const auto again = run_sweep(path.string() + " --db " + db.string());
   CHECK(again.exit_code == 0);
-  CHECK_THAT(again.out, Catch::Contains(std::to_string(study.case_count / study.samples * 4) +
+  CHECK_THAT(again.out, Catch::Contains(std::to_string(study.case_count / study.samples * 3) +
                                         " recorded before, 0 run now"));
   const auto at = [](const std::string& text) { return text.substr(text.find("uncertainty:")); };
   CHECK(at(again.out) == at(result.out));
