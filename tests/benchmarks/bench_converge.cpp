@@ -46,6 +46,25 @@ void BM_WigeonConvergenceWithControlTuning(benchmark::State& state) {
 }
 BENCHMARK(BM_WigeonConvergenceWithControlTuning)->Unit(benchmark::kMillisecond);
 
+// The design loop's cost against the number of fixed-point passes: the Wigeon's loop (without
+// the post-convergence analyses) run for exactly N passes, tolerances too tight to stop earlier.
+void BM_WigeonPasses(benchmark::State& state) {
+  const tandem::Problem problem = wigeon({"cruise_control"});
+  tandem::FixedPointOptions options = problem.options;
+  options.max_iterations = static_cast<std::size_t>(state.range(0));
+  options.absolute_tolerance = 1e-300;
+  options.relative_tolerance = 0.0;
+  options.stall_limit = 0;
+  std::vector<double> values;
+  for (auto _ : state) {
+    values = problem.start;
+    auto result = tandem::solve_fixed_point(*problem.model, values, options);
+    if (result.iterations != options.max_iterations) state.SkipWithError("stopped early");
+    benchmark::DoNotOptimize(values.data());
+  }
+}
+BENCHMARK(BM_WigeonPasses)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
+
 void BM_WigeonAssembly(benchmark::State& state) {
   for (auto _ : state) {
     auto problem = wigeon();

@@ -1,9 +1,11 @@
 // Hover controllability on the Wigeon layout (12 rotors, 220 facets): the nominal ACAI, the
-// single-failure sweep, the closed-form thrust sizing at both CG extremes and one evaluation of
-// the whole component.
+// single-failure sweep, the closed-form thrust sizing at both CG extremes, the same from a table
+// sheared to the CG, one evaluation of the whole component, and the cost against the rotor count.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "core/problem.hpp"
@@ -99,6 +101,82 @@ void BM_ThrustSizing(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ThrustSizing);
+
+// What a Fig 26 case costs in the ACAI: a table built at a reference CG sheared to the case's CG
+// (shear_facets), then the nominal index and every single failure in one pass.
+void BM_ShearedSingleFailureSweep(benchmark::State& state) {
+  const Layout layout = wigeon(3.0, 3745.0);
+  FacetTable table;
+  build_facets(layout.columns, layout.max_thrust_n, table);
+  FacetFrame frame;
+  std::vector<double> singles(12);
+  for (auto _ : state) {
+    if (!shear_facets(table, 2.604 - 3.0, 0.0, frame)) state.SkipWithError("shear refused");
+    benchmark::DoNotOptimize(acai(table, frame, kWeightN));
+    single_failure_acai(table, frame, kWeightN, 1.0, singles);
+    benchmark::DoNotOptimize(singles.data());
+  }
+}
+BENCHMARK(BM_ShearedSingleFailureSweep);
+
+// n rotors of 3745 N on a circle of 3 m radius about the CG, spins alternating (any even n).
+Layout ring(std::size_t n) {
+  Layout layout;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double angle = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n);
+    const Rotor rotor{.x_m = 3.0 * std::cos(angle),
+                      .y_m = 3.0 * std::sin(angle),
+                      .max_thrust_n = 3745.0,
+                      .spin = k % 2 == 0 ? 1 : -1,
+                      .torque_coefficient_m = 0.1};
+    layout.columns.push_back(effectiveness_column(rotor, 0.0, 0.0));
+    layout.max_thrust_n.push_back(rotor.max_thrust_n);
+  }
+  return layout;
+}
+
+// One ACAI from scratch against the rotor count: the facet search (n choose 3 subsets) and the
+// index.
+void BM_AcaiByRotorCount(benchmark::State& state) {
+  const Layout layout = ring(static_cast<std::size_t>(state.range(0)));
+  FacetTable table;
+  for (auto _ : state) {
+    build_facets(layout.columns, layout.max_thrust_n, table);
+    benchmark::DoNotOptimize(acai(table, kWeightN));
+  }
+  state.counters["facets"] = static_cast<double>(table.facet_count);
+}
+BENCHMARK(BM_AcaiByRotorCount)->Arg(4)->Arg(6)->Arg(8)->Arg(12)->Arg(16)->Arg(24);
+
+// The same ACAI from a table sheared to a CG 0.3 m aft, without the facet search.
+void BM_ShearedAcaiByRotorCount(benchmark::State& state) {
+  const Layout layout = ring(static_cast<std::size_t>(state.range(0)));
+  FacetTable table;
+  build_facets(layout.columns, layout.max_thrust_n, table);
+  FacetFrame frame;
+  for (auto _ : state) {
+    if (!shear_facets(table, 0.3, 0.0, frame)) state.SkipWithError("shear refused");
+    benchmark::DoNotOptimize(acai(table, frame, kWeightN));
+  }
+}
+BENCHMARK(BM_ShearedAcaiByRotorCount)->Arg(4)->Arg(6)->Arg(8)->Arg(12)->Arg(16)->Arg(24);
+
+// Nominal plus every single failure from a sheared table, against the rotor count.
+void BM_ShearedSingleFailuresByRotorCount(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Layout layout = ring(n);
+  FacetTable table;
+  build_facets(layout.columns, layout.max_thrust_n, table);
+  FacetFrame frame;
+  std::vector<double> singles(n);
+  for (auto _ : state) {
+    if (!shear_facets(table, 0.3, 0.0, frame)) state.SkipWithError("shear refused");
+    benchmark::DoNotOptimize(acai(table, frame, kWeightN));
+    single_failure_acai(table, frame, kWeightN, 1.0, singles);
+    benchmark::DoNotOptimize(singles.data());
+  }
+}
+BENCHMARK(BM_ShearedSingleFailuresByRotorCount)->Arg(4)->Arg(6)->Arg(8)->Arg(12)->Arg(16)->Arg(24);
 
 // One compute of the hover component inside a model (layout, sizing, failures, rank, masses).
 void BM_ComponentCompute(benchmark::State& state) {
