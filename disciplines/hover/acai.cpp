@@ -273,15 +273,17 @@ void single_failure_acai(const FacetTable& table, const FacetFrame& frame, doubl
 
 void single_failure_required_thrust_scale(const FacetTable& table, const FacetFrame& frame,
                                           double weight_n, double threshold,
-                                          std::span<double> result) {
+                                          std::span<double> result, double ceiling) {
   assert(threshold > 0.0 && result.size() == table.rotor_count);
   std::array<double, kMaxRotors> scale{};
   std::array<std::size_t, kMaxRotors> used{};
-  for (std::size_t j = 0; j < table.facet_count; ++j) {
+  double largest = 0.0;
+  for (std::size_t j = 0; j < table.facet_count && largest < ceiling; ++j) {
     for_each_single_failure(table, frame, j, weight_n,
                             [&](std::size_t k, double positive, double negative, double g) {
                               raise_to_lower_bound(positive, threshold + g, scale[k]);
                               raise_to_lower_bound(negative, threshold - g, scale[k]);
+                              largest = std::max(largest, scale[k]);
                               ++used[k];
                             });
   }

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -134,9 +135,12 @@ inline void single_failure_acai(const FacetTable& table, double weight_n, double
 }
 
 // required_thrust_scale() for each single failure in turn: result[k] has rotor k out, in one pass
-// over the facets (no allocation). result.size() must equal table.rotor_count.
+// over the facets (no allocation). result.size() must equal table.rotor_count. The pass stops
+// once some failure needs at least `ceiling` (a sizing capped there need not know by how much):
+// the results are then lower bounds, at least one of them >= ceiling.
 void single_failure_required_thrust_scale(const FacetTable& table, const FacetFrame& frame,
                                           double weight_n, double threshold,
-                                          std::span<double> result);
+                                          std::span<double> result,
+                                          double ceiling = std::numeric_limits<double>::infinity());
 
 }  // namespace tandem::hover

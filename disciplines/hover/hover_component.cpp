@@ -525,15 +525,22 @@ class HoverComponent final : public Component {
 
     // Sizing (paper VII): the smallest thrust for which every failure case keeps ACAI >= the
     // threshold at both CG extremes, closed form per facet; then the floor and the ceiling.
+    // A required thrust at or above the ceiling's is reported as the ceiling, so the search stops
+    // there: kCeilingMargin makes thrust_to_weight of anything above ceiling_n at least max_tw.
+    constexpr double kCeilingMargin = 1.0 + 4.0 * std::numeric_limits<double>::epsilon();
+    const double ceiling_n =
+        kCeilingMargin * in[max_tw_] * weight_n / static_cast<double>(rotor_count_);
     double required_n = 0.0;
     std::array<double, kMaxRotors> by_failure;
     const std::span<double> singles(by_failure.data(), rotor_count_);
-    for (std::size_t c = 0; c < cg_count; ++c) {
+    for (std::size_t c = 0; c < cg_count && required_n < ceiling_n; ++c) {
       const FacetTable& table = *facets[c].table;
       const FacetFrame& frame = *facets[c].frame;
-      single_failure_required_thrust_scale(table, frame, weight_n, in[threshold_], singles);
+      single_failure_required_thrust_scale(table, frame, weight_n, in[threshold_], singles,
+                                           ceiling_n);
       required_n = std::max(required_n, *std::max_element(singles.begin(), singles.end()));
       for_each_pair([&](RotorMask failed) {
+        if (required_n >= ceiling_n) return;
         required_n = std::max(
             required_n, required_thrust_scale(table, frame, weight_n, in[threshold_], failed));
       });
