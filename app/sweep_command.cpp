@@ -13,6 +13,7 @@
 #include "core/output_file.hpp"
 #include "disciplines/all.hpp"
 #include "optimizers/sweep/recorder.hpp"
+#include "optimizers/sweep/refinement.hpp"
 #include "optimizers/sweep/runner.hpp"
 #include "optimizers/sweep/statistics.hpp"
 #include "optimizers/sweep/study.hpp"
@@ -152,17 +153,32 @@ int sweep_command(const SweepCommandOptions& options) {
     }
   };
   const sweep::RunSummary summary = sweep::run_study(study, recorder.recorded_hashes(), run);
+  // The grid complete, its refinement near the requirements' boundaries (design/refine).
+  sweep::RefinementSummary refined;
+  if (!summary.interrupted && study.refinement.levels > 0) {
+    refined = sweep::refine_study(study, recorder, threads, &g_stop, report);
+  }
+  const bool interrupted = summary.interrupted || refined.interrupted;
 
   recorder.set_metadata("last_run_finished_at", sweep::utc_now());
-  recorder.set_metadata("state", summary.interrupted ? "interrupted" : "complete");
+  recorder.set_metadata("state", interrupted ? "interrupted" : "complete");
   if (csv) csv->write([&](std::ostream& out) { recorder.export_csv(out); });
 
   report << "study " << options.study_path << ": " << study.case_count << " cases ("
          << summary.skipped << " recorded before, " << summary.run << " run now, " << summary.failed
          << " of them failed) in " << summary.elapsed_s << " s on " << threads
-         << (threads == 1 ? " thread" : " threads") << "\n"
-         << "database: " << db_path.string() << "\n";
+         << (threads == 1 ? " thread" : " threads") << "\n";
+  if (study.refinement.levels > 0 && !summary.interrupted) {
+    report << "refinement: " << refined.run + refined.skipped << " cases (" << refined.skipped
+           << " recorded before, " << refined.run << " run now, " << refined.failed
+           << " of them failed)\n";
+  }
+  report << "database: " << db_path.string() << "\n";
   if (csv) report << "csv: " << csv->describe() << "\n";
+  if (refined.interrupted) {
+    report << "interrupted during the refinement; run the same command again to complete it\n";
+    return kExitInterrupted;
+  }
   if (summary.interrupted) {
     report << "interrupted: " << study.case_count - summary.skipped - summary.run
            << " cases left; run the same command again to complete the study"

@@ -14,12 +14,14 @@ Usage: plot_design_space_map.py STUDY.sqlite OUT.png [--design RESULT.json]
               convergences say (feasible inside, an optimum with an active constraint on the
               boundary); exit 1 when a check fails
 
-Refined cases (`design.refine` in the study) are drawn as dots; the contours are interpolated
-on the grid cases."""
+Refined cases (`design/refine` in the study: bisections between neighbouring designs that disagree
+on a requirement) are drawn as dots, and then every contour is interpolated on the triangulation
+of all converged cases, grid and refined, so it follows the bisected boundary."""
 import argparse
 import json
 import sys
 
+import matplotlib.tri as mtri
 import numpy as np
 
 from plot_common import load_cases, metadata, ok, plt, require, save
@@ -122,6 +124,28 @@ def check_contour(segments, xs, ys, z):
     return checked, failures
 
 
+def check_tri_contour(segments, tri, z):
+    """Every vertex of a zero contour on a triangulation edge whose two cases have opposite signs
+    (or one on zero). Returns the number of vertices checked and the failures."""
+    failures, checked = [], 0
+    edges = tri.edges
+    p, q = np.column_stack([tri.x, tri.y])[edges[:, 0]], np.column_stack([tri.x, tri.y])[edges[:, 1]]
+    a, b = z[edges[:, 0]], z[edges[:, 1]]
+    scale = np.array([np.ptp(tri.x), np.ptp(tri.y)])
+    for segment in segments:
+        for vertex in segment:
+            checked += 1
+            d, v = (q - p) / scale, (vertex - p) / scale
+            t = np.clip(np.sum(v * d, axis=1) / np.maximum(np.sum(d * d, axis=1), 1e-300), 0, 1)
+            distance = np.linalg.norm(v - t[:, None] * d, axis=1)
+            on = distance <= 1e-9
+            opposite = (a * b <= 0.0) | ((a >= 0.0) != (b >= 0.0))
+            if not np.any(on & opposite):
+                failures.append((vertex[0], vertex[1], "not on an edge between cases of opposite "
+                                 "margin sign"))
+    return checked, failures
+
+
 def cell_classes(feasible_grid, xs, ys, point):
     """Feasibility of the four grid cases around a point (those that exist)."""
     i = np.clip(np.searchsorted(xs, point[0]) - 1, 0, len(xs) - 2)
@@ -153,6 +177,11 @@ def main():
               if np.nanmin(margins[n]) < 0.0 and np.nanmax(holds[n]) == 1.0]
     sized = {n: not np.nanmax(margins[n]) > 0.0 for n in active}
 
+    refined = np.array([not (np.any(np.isclose(xs, x)) and np.any(np.isclose(ys, y)))
+                        for x, y in zip(cases[x_name], cases[y_name])])
+    # With refined cases the contours run on the triangulation of every converged case.
+    tri = mtri.Triangulation(cases[x_name][good], cases[y_name][good]) if refined.any() else None
+
     fig, (ax, panel) = plt.subplots(1, 2, figsize=(12, 6), gridspec_kw={"width_ratios": [3, 1.3]})
     ax.contourf(xs, ys, feasible.astype(float), levels=[0.5, 1.5], colors=["#b8e6b8"])
     colours = plt.cm.tab10(np.linspace(0, 1, 10))
@@ -160,7 +189,13 @@ def main():
     checked = 0
     for k, n in enumerate(active):
         field, level = (holds[n], 0.5) if sized[n] else (margins[n], 0.0)
-        cs = ax.contour(xs, ys, field, levels=[level], colors=[colours[k % 10]], linewidths=1.8)
+        if tri is not None:
+            column = cases[("holds:" if sized[n] else "margin:") + n][good]
+            cs = ax.tricontour(tri, column, levels=[level], colors=[colours[k % 10]],
+                               linewidths=1.8)
+        else:
+            cs = ax.contour(xs, ys, field, levels=[level], colors=[colours[k % 10]],
+                            linewidths=1.8)
         ax.plot([], [], color=colours[k % 10],
                 label=f"{n}: " + ("edge of the violated designs" if sized[n] else "margin 0"))
         segments = cs.allsegs[0]
@@ -169,7 +204,9 @@ def main():
             x0, y0 = longest[(k + 1) * len(longest) // (len(active) + 1)]
             ax.annotate(n.split(".", 1)[1], (x0, y0), fontsize=7, color=colours[k % 10])
         if args.verify:
-            n_checked, bad = check_contour(segments, xs, ys, margins[n])
+            n_checked, bad = (check_tri_contour(segments, tri, cases["margin:" + n][good])
+                              if tri is not None else
+                              check_contour(segments, xs, ys, margins[n]))
             checked += n_checked
             failures += [f"{n}: ({x:.6g}, {y:.6g}) {why}" for x, y, why in bad]
     statuses = sorted({s for s, g in zip(cases["status"], good) if not g})
@@ -177,8 +214,6 @@ def main():
         mask = np.array([s == status for s in cases["status"]])
         ax.plot(cases[x_name][mask], cases[y_name][mask], "kx^sd"[k % 5], markersize=4,
                 linestyle="none", label=f"not converged: {status} ({mask.sum()})")
-    refined = np.array([not (np.any(np.isclose(xs, x)) and np.any(np.isclose(ys, y)))
-                        for x, y in zip(cases[x_name], cases[y_name])])
     if refined.any():
         ax.plot(cases[x_name][refined], cases[y_name][refined], ".", color="0.3", markersize=2,
                 label=f"refined cases ({refined.sum()})")
@@ -206,7 +241,7 @@ def main():
     ax.set_xlim(xs[0], xs[-1])
     ax.set_ylim(ys[0], ys[-1])
     ax.set_title(f"feasible (green): {int(feasible.sum())} of {feasible.size} grid designs")
-    ax.legend(loc="upper right", fontsize=7)
+    ax.legend(loc="lower right", fontsize=7)
 
     sides = binding_sides(feasible, violated, names, x_name, y_name)
     lines = ["binding across the edge", "of the feasible region", ""]

@@ -2,7 +2,7 @@
 # parallel runner and its SQLite recorder.
 find_package(SQLite3 REQUIRED)
 add_library(tandem_sweep study.cpp sampling.cpp distributions.cpp statistics.cpp recorder.cpp
-                         runner.cpp)
+                         runner.cpp refinement.cpp)
 target_link_libraries(tandem_sweep PUBLIC tandem_core PRIVATE SQLite::SQLite3 Threads::Threads)
 
 # The tests run the real `tandem sweep` (app/), including the interruption tests.
@@ -22,4 +22,11 @@ tandem_add_test(uncertainty SOURCES ${PROJECT_SOURCE_DIR}/tests/optimizers/test_
 if(TARGET test_uncertainty)
   add_dependencies(test_uncertainty tandem)
   target_compile_definitions(test_uncertainty PRIVATE TANDEM_EXECUTABLE="$<TARGET_FILE:tandem>")
+endif()
+
+# Refinement of a grid near its requirements' boundaries (issue 25); runs the real `tandem sweep`.
+tandem_add_test(refinement SOURCES ${PROJECT_SOURCE_DIR}/tests/optimizers/test_refinement.cpp
+                LIBS tandem_sweep tandem_disciplines SQLite::SQLite3)
+if(TARGET test_refinement)
+  add_dependencies(test_refinement tandem)
 endif()

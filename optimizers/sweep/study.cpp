@@ -464,6 +464,33 @@ Study read_study(const Registry& registry, const std::filesystem::path& path) {
   return make_study(registry, read_json_file(path, "study file"), path);
 }
 
+namespace {
+
+// design/refine of a grid study: the number of halvings and the constraints they follow.
+void read_refinement(const ConfigNode& refine, Study& study) {
+  if (study.design != Design::grid) {
+    throw InputError(refine.pointer(),
+                     "refinement bisects between neighbouring grid cases: it "
+                     "needs \"type\": \"grid\"");
+  }
+  study.refinement.levels = static_cast<int>(refine.integer("levels", 1, 10));
+  if (!refine.has("constraints")) return;
+  for (const auto& entry : refine.array("constraints", 1)) {
+    const std::string name = entry.json().is_string() ? entry.json().get<std::string>() : "";
+    const auto found = std::find(study.constraints.begin(), study.constraints.end(), name);
+    if (found == study.constraints.end()) {
+      const std::string hint = closest_match(name, study.constraints);
+      throw InputError(entry.pointer(),
+                       "\"" + name + "\" is no constraint of the base config" +
+                           (hint.empty() ? "" : "; did you mean \"" + hint + "\"?"));
+    }
+    study.refinement.constraints.push_back(
+        static_cast<std::size_t>(found - study.constraints.begin()));
+  }
+}
+
+}  // namespace
+
 Study make_study(const Registry& registry, const nlohmann::json& json,
                  const std::filesystem::path& path) {
   const auto document = ConfigDocument::from_json(json, path.string());
@@ -677,6 +704,7 @@ Study make_study(const Registry& registry, const nlohmann::json& json,
       study.constraints.push_back(constraint.name);
     }
   }
+  if (const auto refine = design.optional_object("refine")) read_refinement(*refine, study);
   document->check_unknown_keys();
 
   nlohmann::json defining = without_notes(json);

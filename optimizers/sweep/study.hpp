@@ -87,6 +87,13 @@ struct Study {
   // The values every case starts from: the assembled base config with the study's "fixed"
   // values applied.
   std::vector<double> start;
+  // Refinement of a grid near the boundaries of its requirements (design/refine; refinement.hpp):
+  // `levels` halvings, of the constraints at these indices into `constraints` (empty: all).
+  struct Refinement {
+    int levels = 0;
+    std::vector<std::size_t> constraints;
+  };
+  Refinement refinement;
   std::optional<std::string> database;  // the study's "database" key
   std::shared_ptr<const Problem> problem;
 };
