@@ -45,14 +45,19 @@ std::vector<ConfigNode> read_rotor_list(const ConfigNode& node) {
 }
 
 // The worst (smallest) ACAI of a set of failure cases and where it occurs.
+// An ACAI's rounding is that of the weight and the generators it is computed from, not of its own
+// value (near 0, or below it when the weight is outside the set, a relative test would split
+// mirror-image rotors on the last bits): a tie is within this fraction of the weight.
+constexpr double kTieFractionOfWeight = 1e-10;
+
 struct WorstCase {
   double acai = std::numeric_limits<double>::infinity();
   RotorMask rotors = 0;
   double cg_x_m = 0.0;
 
   // Ties within rounding (mirror-image rotors) keep the case found first.
-  void update(double value, RotorMask failed, double cg) {
-    if (rotors == 0 || value < acai - 1e-12 * std::abs(acai)) *this = {value, failed, cg};
+  void update(double value, RotorMask failed, double cg, double weight_n) {
+    if (rotors == 0 || value < acai - kTieFractionOfWeight * weight_n) *this = {value, failed, cg};
   }
 };
 
@@ -561,10 +566,10 @@ class HoverComponent final : public Component {
       single_failure_acai(table, frame, weight_n, thrust_n, singles);
       for (std::size_t k = 0; k < rotor_count_; ++k) {
         by_rotor[k] = std::min(by_rotor[k], singles[k]);
-        single.update(singles[k], RotorMask{1} << k, cg_x[c]);
+        single.update(singles[k], RotorMask{1} << k, cg_x[c], weight_n);
       }
       for_each_pair([&](RotorMask failed) {
-        pair.update(acai(table, frame, weight_n, thrust_n, failed), failed, cg_x[c]);
+        pair.update(acai(table, frame, weight_n, thrust_n, failed), failed, cg_x[c], weight_n);
       });
     }
     const int rank =
@@ -686,7 +691,7 @@ nlohmann::json evaluate_hover(const ConfigNode& input) {
       for (std::size_t j = i + 1; j < n; ++j) {
         const RotorMask failed = (RotorMask{1} << i) | (RotorMask{1} << j);
         const double value = acai(table, weight_n, 1.0, failed);
-        worst_pair.update(value, failed, cg_x_m);
+        worst_pair.update(value, failed, cg_x_m, weight_n);
         pair_list.push_back({{"rotors", {i, j}}, {"acai", value}});
       }
     }
