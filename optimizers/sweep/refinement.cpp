@@ -110,7 +110,8 @@ RefinementSummary refine_study(const Study& study, Recorder& recorder, std::size
     const auto points = refinement_points(study, known);
     if (points.empty()) break;
     std::vector<CaseResult> results(points.size());
-    std::vector<bool> ran(points.size(), false);
+    // One byte per case (not vector<bool>, whose bits the threads would share).
+    std::vector<char> ran(points.size(), 0);
     std::atomic<std::size_t> next{0};
     const auto worker = [&] {
       std::vector<double> scratch;
@@ -119,7 +120,7 @@ RefinementSummary refine_study(const Study& study, Recorder& recorder, std::size
         const std::string hash = case_hash(study, next_index + k, points[k]);
         if (by_hash.contains(hash)) continue;
         results[k] = run_case(study, next_index + k, points[k], scratch);
-        ran[k] = true;
+        ran[k] = 1;
       }
     };
     std::vector<std::thread> pool;

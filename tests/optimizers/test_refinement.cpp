@@ -20,6 +20,7 @@
 #include "optimizers/sweep/refinement.hpp"
 #include "optimizers/sweep/study.hpp"
 #include "tests/support/run_cli.hpp"
+#include "tests/support/study_fixtures.hpp"
 
 using namespace tandem;
 using namespace tandem::sweep;
@@ -28,18 +29,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const Registry& registry() {
-  static const Registry r = make_registry();
-  return r;
-}
+const Registry& registry() { return tandem::testing::shared_registry(); }
 
-fs::path temp_dir() {
-  static int counter = 0;
-  const auto dir = fs::temp_directory_path() / ("tandem_refine_" + std::to_string(::getpid()) +
-                                                "_" + std::to_string(counter++));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path temp_dir() { return tandem::testing::fresh_temp_dir("tandem_refine"); }
 
 // The design-space map on a 7 x 5 grid with `levels` halvings, written to `dir`.
 fs::path small_map(const fs::path& dir, int levels, const std::string& name = "map.json") {

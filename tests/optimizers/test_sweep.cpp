@@ -27,6 +27,7 @@
 #include "optimizers/sweep/sampling.hpp"
 #include "optimizers/sweep/study.hpp"
 #include "tests/support/run_cli.hpp"
+#include "tests/support/study_fixtures.hpp"
 
 using namespace tandem;
 using namespace tandem::sweep;
@@ -35,18 +36,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const Registry& registry() {
-  static const Registry r = make_registry();
-  return r;
-}
+const Registry& registry() { return tandem::testing::shared_registry(); }
 
-fs::path temp_dir() {
-  static int counter = 0;
-  const auto dir = fs::temp_directory_path() /
-                   ("tandem_sweep_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path temp_dir() { return tandem::testing::fresh_temp_dir("tandem_sweep"); }
 
 std::string source(const std::string& relative) { return tandem::testing::source_path(relative); }
 
