@@ -5,14 +5,15 @@
 #include "disciplines/tail/effectiveness.hpp"
 #include "disciplines/tail/elevon.hpp"
 #include "disciplines/tail/requirement_search.hpp"
+#include "disciplines/wing/wing_inputs.hpp"
 
 namespace tandem::tail {
 
 namespace {
 
 // The wing inputs and the elevon outputs of one wing ("front" or "rear").
-struct ElevonWing {
-  InputId area, span, mac, lift_slope, x_ac, z, cl_max, cd0, aspect_ratio, oswald, cm_ac;
+struct ElevonWing : wing::WingInputIds {
+  InputId cl_max;
   OutputId span_ratio, area_ratio, effectiveness, chord, elevon_span, lift_derivative, delta_cl;
 };
 
@@ -100,22 +101,11 @@ class ElevonComponent final : public Component {
   }
 
   ElevonWing declare_wing(const std::string& side) {
-    const std::string p = "wing." + side + "_";
-    const std::string of = " of the " + side + " wing";
     ElevonWing w{};
-    w.area = coupled(p + "area_m2", "m2", "area" + of, positive());
-    w.span = coupled(p + "span_m", "m", "span" + of, positive());
-    w.mac = coupled(p + "mac_m", "m", "mean aerodynamic chord" + of, positive());
-    w.lift_slope = coupled(p + "cl_alpha_per_rad", "1/rad", "lift slope (Eq 10)" + of, positive());
-    w.x_ac = coupled(p + "x_ac_m", "m", "x of the aerodynamic centre" + of, any_value());
-    w.z = coupled(p + "z_m", "m", "z of the aerodynamic centre" + of, any_value());
-    w.cl_max = coupled(p + "cl_max", "-", "lift coefficient at stall" + of, positive());
-    w.cd0 = coupled(p + "cd0", "-", "zero-lift drag coefficient" + of, non_negative());
-    w.aspect_ratio = coupled(p + "aspect_ratio", "-", "aspect ratio" + of, positive());
-    w.oswald = coupled(p + "oswald_factor", "-", "Oswald factor" + of,
-                       {.lower = 0.0, .upper = 1.0, .lower_open = true});
-    w.cm_ac = coupled(p + "cm_ac", "-", "moment coefficient about the aerodynamic centre" + of,
-                      any_value());
+    static_cast<wing::WingInputIds&>(w) = wing::declare_wing_inputs(
+        side, [this](auto&&... a) { return coupled(std::forward<decltype(a)>(a)...); });
+    w.cl_max = coupled("wing." + side + "_cl_max", "-",
+                       "lift coefficient at stall of the " + side + " wing", positive());
     return w;
   }
 

@@ -12,6 +12,7 @@
 #include "disciplines/aero/planform.hpp"
 #include "disciplines/aero/tandem_polar.hpp"
 #include "disciplines/trim/cruise_trim.hpp"
+#include "disciplines/wing/wing_inputs.hpp"
 
 namespace tandem::trim {
 
@@ -20,9 +21,8 @@ namespace {
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // The inputs of one wing ("front" or "rear"), all owned by the wing placement or the elevon.
-struct WingIds {
-  InputId area, mac, span, x_ac, z, lift_slope, cm_ac, cd0, aspect_ratio, oswald, taper, sweep_deg;
-  InputId elevon_lift, incidence_deg, zero_lift_deg;
+struct WingIds : wing::WingInputIds {
+  InputId taper, sweep_deg, elevon_lift, incidence_deg, zero_lift_deg;
 };
 
 // The outputs at one loading state.
@@ -67,17 +67,8 @@ class CruiseTrimComponent final : public Component {
     const std::string p = "wing." + side + "_";
     const std::string of = " of the " + side + " wing";
     WingIds w{};
-    w.area = coupled(p + "area_m2", "m2", "area" + of, positive());
-    w.mac = coupled(p + "mac_m", "m", "mean aerodynamic chord" + of, positive());
-    w.span = coupled(p + "span_m", "m", "span" + of, positive());
-    w.x_ac = coupled(p + "x_ac_m", "m", "x of the aerodynamic centre" + of, any_value());
-    w.z = coupled(p + "z_m", "m", "z of the aerodynamic centre" + of, any_value());
-    w.lift_slope = coupled(p + "cl_alpha_per_rad", "1/rad", "lift slope (Eq 10)" + of, positive());
-    w.cm_ac = coupled(p + "cm_ac", "-", "C_m about the aerodynamic centre" + of, any_value());
-    w.cd0 = coupled(p + "cd0", "-", "zero-lift drag coefficient" + of, non_negative());
-    w.aspect_ratio = coupled(p + "aspect_ratio", "-", "aspect ratio" + of, positive());
-    w.oswald = coupled(p + "oswald_factor", "-", "Oswald factor" + of,
-                       {.lower = 0.0, .upper = 1.0, .lower_open = true});
+    static_cast<wing::WingInputIds&>(w) = wing::declare_wing_inputs(
+        side, [this](auto&&... a) { return coupled(std::forward<decltype(a)>(a)...); });
     w.taper = coupled(p + "taper", "-", "taper ratio" + of,
                       {.lower = 0.0, .upper = 1.0, .lower_open = true});
     w.sweep_deg = coupled(p + "sweep_quarter_chord_deg", "deg", "quarter-chord sweep" + of,
