@@ -6,3 +6,7 @@ tandem_add_test(coupling SOURCES integration/test_coupling.cpp LIBS tandem_disci
 tandem_add_test(wigeon_optimize SOURCES integration/test_wigeon_optimize.cpp LIBS tandem_core)
 tandem_add_test(design_space_map SOURCES integration/test_design_space_map.cpp LIBS tandem_core)
 tandem_add_benchmark(converge SOURCES benchmarks/bench_converge.cpp LIBS tandem_disciplines)
+# CI smoke run: every convergence benchmark executes (a few iterations each; no timing is checked).
+if(TARGET bench_converge)
+  add_test(NAME "bench_converge executes" COMMAND bench_converge --benchmark_min_time=0.001)
+endif()

@@ -14,6 +14,10 @@ if(TARGET test_sweep)
 endif()
 tandem_add_benchmark(sweep SOURCES ${PROJECT_SOURCE_DIR}/tests/benchmarks/bench_sweep.cpp
                      LIBS tandem_sweep tandem_disciplines)
+# CI smoke run: every sweep benchmark executes (one pass each; no timing is checked).
+if(TARGET bench_sweep)
+  add_test(NAME "bench_sweep executes" COMMAND bench_sweep --benchmark_min_time=0.001)
+endif()
 
 # Uncertainty studies (issue 24): distributions, statistics, Sobol indices; the bad-input and
 # Wigeon checks run the real `tandem sweep`.
