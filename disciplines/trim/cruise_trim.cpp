@@ -103,7 +103,6 @@ TrimState trim_cruise(const TrimAircraft& a, const TrimLoad& load, double q_pa) 
   TrimState s1 = state_at(a, load, q_pa, x1);
   for (int i = 1; i <= kMaxIterations; ++i) {
     if (std::abs(s1.moment_coefficient) <= kMomentTolerance) {
-      s1.iterations = i;
       solve_attitude(a, s1);
       return s1;
     }
@@ -113,7 +112,6 @@ TrimState trim_cruise(const TrimAircraft& a, const TrimLoad& load, double q_pa) 
     // At the rounding floor the step vanishes before C_m reaches the tolerance.
     if (std::abs(x2 - x1) <= 4e-16 * std::abs(x1) &&
         std::abs(s1.moment_coefficient) <= kRoundingMoment) {
-      s1.iterations = i;
       solve_attitude(a, s1);
       return s1;
     }

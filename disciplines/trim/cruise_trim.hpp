@@ -57,7 +57,6 @@ struct TrimState {
   double alpha_rad;
   double elevon_rad;
   double moment_coefficient;  // Eq 1 at the trim: the residual, |C_m| <= 1e-12
-  int iterations;
 };
 
 // Throws std::domain_error when no trim exists: the wings give no lift, the elevons no moment,
