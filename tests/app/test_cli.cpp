@@ -101,6 +101,7 @@ fs::path fresh_dir() {
   static int counter = 0;
   const auto dir = fs::temp_directory_path() / ("tandem_cli_out_" + std::to_string(::getpid()) +
                                                 "_" + std::to_string(counter++));
+  fs::remove_all(dir);  // a leftover of an earlier process with the same (reused) pid
   fs::create_directories(dir);
   return dir;
 }

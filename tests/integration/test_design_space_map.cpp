@@ -47,6 +47,7 @@ TEST_CASE("The design-space map draws its boundaries where the margins change si
     return;
   }
   const fs::path dir = fs::temp_directory_path() / ("tandem_map_dir_" + std::to_string(::getpid()));
+  fs::remove_all(dir);  // a leftover of an earlier process with the same (reused) pid
   fs::create_directories(dir);
   json study = json::parse(read_file(source_path("configs/studies/design_space_map.json")));
   study["base_config"] = source_path("configs/wigeon.json");

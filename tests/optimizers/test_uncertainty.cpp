@@ -20,6 +20,7 @@
 #include "optimizers/sweep/statistics.hpp"
 #include "optimizers/sweep/study.hpp"
 #include "tests/support/run_cli.hpp"
+#include "tests/support/study_fixtures.hpp"
 
 using namespace tandem;
 using namespace tandem::sweep;
@@ -87,13 +88,7 @@ const Registry& analytic_registry() {
   return registry;
 }
 
-fs::path temp_dir() {
-  static int counter = 0;
-  const auto dir = fs::temp_directory_path() / ("tandem_uncertainty_" + std::to_string(::getpid()) +
-                                                "_" + std::to_string(counter++));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path temp_dir() { return tandem::testing::fresh_temp_dir("tandem_uncertainty"); }
 
 // A study of the analytic discipline, written beside its base section.
 Study analytic_study(const json& uncertain, const json& design, json section = json::object(),
