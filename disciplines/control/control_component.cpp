@@ -187,16 +187,22 @@ Design design_controllers(const Plants& p, const Settings& s, const Structure& s
                           const MarginGrid& grid) {
   Design d;
   // A constant moment at the primary surface: the elevon, and the aileron (channel 0 of each).
+  // The tuner simulates it only when its requirement is checked (a residual never exceeds 1);
+  // the final analysis always reports it.
   const DisturbanceTest pitch_disturbance{0, s.pitch_rejection_time_s};
   const DisturbanceTest heading_disturbance{0, s.heading_rejection_time_s};
+  const auto test = [](const DisturbanceTest& t, double max_residual, bool for_tuning) {
+    return for_tuning && max_residual >= 1.0 ? nullptr : &t;
+  };
   const auto analyse_pitch = [&](const std::vector<double>& g, bool for_tuning) {
     return analyse_loop(pitch_loop(p.symmetric, pitch_gains(p, g[0], g[1]), s.pitch_tau_s),
-                        kPitchTheta, structure.pitch.step, grid, for_tuning, &pitch_disturbance);
+                        kPitchTheta, structure.pitch.step, grid, for_tuning,
+                        test(pitch_disturbance, s.pitch_max_residual, for_tuning));
   };
   const auto analyse_heading = [&](const std::vector<double>& g, bool for_tuning) {
     return analyse_loop(heading_loop(p.asymmetric, heading_gains(p, g), actuators_of(s)),
                         kHeadingPsi, structure.heading.step, grid, for_tuning,
-                        &heading_disturbance);
+                        test(heading_disturbance, s.heading_max_residual, for_tuning));
   };
   const Requirements pitch_req{s.pitch_gm_db, s.pitch_pm_deg, s.pitch_os_percent, s.pitch_damping,
                                s.pitch_max_residual};
