@@ -39,23 +39,20 @@ def parse():
     return parser.parse_args()
 
 
-def study_inputs(db):
+def grid_inputs(db):
+    """The study's two input names and each one's grid levels (a refined case adds values that are
+    not levels)."""
     inputs = metadata(db)["study_json"]["inputs"]
     if len(inputs) != 2 or any("linspace" not in i and "values" not in i for i in inputs):
         sys.exit("error: the map needs a grid study of exactly two inputs")
-    return [i["name"] for i in inputs]
-
-
-def grid_levels(db):
-    """The grid's own levels, from the study (a refined case adds values that are not levels)."""
     levels = []
-    for i in metadata(db)["study_json"]["inputs"]:
+    for i in inputs:
         if "values" in i:
             levels.append(np.array(sorted(i["values"]), dtype=float))
         else:
             s = i["linspace"]
             levels.append(np.linspace(s["from"], s["to"], s["count"]))
-    return levels
+    return [i["name"] for i in inputs], levels
 
 
 def nearest_level(levels, values):
@@ -156,11 +153,10 @@ def cell_classes(feasible_grid, xs, ys, point):
 def main():
     args = parse()
     cases = load_cases(args.database)
-    x_name, y_name = study_inputs(args.database)
+    (x_name, y_name), (xs, ys) = grid_inputs(args.database)
     require(cases, x_name, y_name, "status")
     names = constraint_names(cases)
     good = ok(cases)
-    xs, ys = grid_levels(args.database)
     holds = {n: on_levels(cases, good, x_name, y_name, xs, ys, cases["holds:" + n]) for n in names}
     margins = {n: on_levels(cases, good, x_name, y_name, xs, ys, cases["margin:" + n])
                for n in names}
