@@ -1,20 +1,44 @@
 #include "core/component.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/errors.hpp"
 #include "core/text.hpp"
 
 namespace tandem {
 
-Component::Component(std::string name, std::string description, std::string config_section)
+Component::Component(std::string name, std::string description, std::string config_section,
+                     std::string variable_prefix)
     : name_(std::move(name)),
       description_(std::move(description)),
-      config_section_(std::move(config_section)) {}
+      config_section_(std::move(config_section)),
+      variable_prefix_(std::move(variable_prefix)) {}
 
 InputId Component::add_input(VariableSpec spec) {
   inputs_.push_back(std::move(spec));
   return {inputs_.size() - 1};
+}
+
+InputId Component::parameter(const std::string& key, std::string unit, std::string description,
+                             Bounds bounds, std::optional<double> fallback, std::size_t size) {
+  if (variable_prefix_.empty()) {
+    throw std::logic_error(name_ + ": parameter(\"" + key + "\") needs a variable prefix");
+  }
+  return add_input({.name = variable_prefix_ + key,
+                    .unit = std::move(unit),
+                    .description = std::move(description),
+                    .size = size,
+                    .bounds = bounds,
+                    .config_key = key,
+                    .default_value = fallback});
+}
+
+InputId Component::parameter(VariableSpec spec) {
+  if (spec.name.empty() || spec.config_key.empty()) {
+    throw std::logic_error(name_ + ": a named parameter needs its name and its config key");
+  }
+  return add_input(std::move(spec));
 }
 
 InputId Component::owned_input(VariableSpec spec, bool given) {
@@ -24,11 +48,12 @@ InputId Component::owned_input(VariableSpec spec, bool given) {
 }
 
 InputId Component::coupled(std::string name, std::string unit, std::string description,
-                           Bounds bounds) {
+                           Bounds bounds, std::optional<double> fallback) {
   return add_input({.name = std::move(name),
                     .unit = std::move(unit),
                     .description = std::move(description),
-                    .bounds = bounds});
+                    .bounds = bounds,
+                    .default_value = fallback});
 }
 
 OutputId Component::add_output(VariableSpec spec) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -74,14 +75,29 @@ class Component {
   void compute(std::span<double> values, const Binding& binding) const;
 
  protected:
-  Component(std::string name, std::string description, std::string config_section);
+  // `variable_prefix` names the component's parameters: parameter("x_m") declares "gear.x_m"
+  // for the prefix "gear.".
+  Component(std::string name, std::string description, std::string config_section,
+            std::string variable_prefix = {});
   InputId add_input(VariableSpec spec);
+  // A parameter: an input the component's config section gives at `key` (a JSON pointer relative
+  // to the section), named variable_prefix + key in the model. Without a fallback the key is
+  // required.
+  InputId parameter(const std::string& key, std::string unit, std::string description,
+                    Bounds bounds, std::optional<double> fallback = std::nullopt,
+                    std::size_t size = 1);
+  // The same for a parameter whose model name is not variable_prefix + key (spec.name and
+  // spec.config_key both given).
+  InputId parameter(VariableSpec spec);
   // An input whose quantity another component owns (a fuselage dimension): with `given` (a
   // one-discipline eval that reproduces a published case), the value comes from spec.config_key,
   // and assembly refuses that key when the owner is in the model; otherwise it is read by name.
   InputId owned_input(VariableSpec spec, bool given);
   // An input another discipline produces (no config key).
-  InputId coupled(std::string name, std::string unit, std::string description, Bounds bounds = {});
+  // `fallback`: the value when no component produces it and the section's "coupled" object does
+  // not give it.
+  InputId coupled(std::string name, std::string unit, std::string description, Bounds bounds = {},
+                  std::optional<double> fallback = std::nullopt);
   OutputId add_output(VariableSpec spec);
   // An output by its name, unit and description; `key` shows it in the run summary.
   OutputId output(std::string name, std::string unit, std::string description, bool key = false,
@@ -99,6 +115,7 @@ class Component {
   std::string name_;
   std::string description_;
   std::string config_section_;
+  std::string variable_prefix_;
   std::vector<VariableSpec> inputs_;
   std::vector<VariableSpec> outputs_;
   std::vector<ConstraintSpec> constraints_;

@@ -1,8 +1,19 @@
 #include "core/registry.hpp"
 
+#include <algorithm>
+#include <stdexcept>
+
 namespace tandem {
 
-void Registry::add(DisciplineEntry entry) { entries_.push_back(std::move(entry)); }
+void Registry::add(DisciplineEntry entry) {
+  for (const auto& e : entries_) {
+    if (e.name == entry.name) throw std::logic_error("discipline " + entry.name + " added twice");
+  }
+  const auto after = std::find_if(entries_.begin(), entries_.end(), [&](const DisciplineEntry& e) {
+    return e.run_position > entry.run_position;
+  });
+  entries_.insert(after, std::move(entry));
+}
 
 const DisciplineEntry* Registry::find(const std::string& name) const {
   for (const auto& entry : entries_) {

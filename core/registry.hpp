@@ -11,10 +11,14 @@
 
 namespace tandem {
 
-// A discipline the engine can assemble: its name is also its config section.
+// A discipline the engine can assemble, declared beside its component (`discipline()` in its
+// folder): its name is also its config section, and its description is the component's own.
 struct DisciplineEntry {
   std::string name;
   std::string description;
+  // Where the Model runs it (paper section VII): disciplines run in increasing run_position.
+  // The shipped ones are spaced by 10, so that a new one fits between two without renumbering.
+  int run_position = 0;
   // Builds the component from its config section (structure is read here; numeric inputs are
   // bound later from the component's declared config keys).
   std::function<std::unique_ptr<Component>(const ConfigNode& section)> make;
@@ -31,6 +35,8 @@ struct DisciplineEntry {
 // The disciplines in the order the Model runs them (paper section VII).
 class Registry {
  public:
+  // Places the entry by its run_position, after those of the same position; a second entry of
+  // the same name is a programming error (std::logic_error).
   void add(DisciplineEntry entry);
   [[nodiscard]] const DisciplineEntry* find(const std::string& name) const;
   [[nodiscard]] const std::vector<DisciplineEntry>& entries() const { return entries_; }
