@@ -8,21 +8,22 @@
 
 namespace tandem {
 
+double SolverOption::value(const FixedPointOptions& options) const {
+  return std::visit([&](auto field) { return static_cast<double>(options.*field); }, member);
+}
+
 std::string FixedPointOptions::validate() const {
-  if (max_iterations < 1) return "max_iterations must be at least 1";
-  if (!(absolute_tolerance >= 0.0) || !(relative_tolerance >= 0.0) ||
-      absolute_tolerance + relative_tolerance <= 0.0) {
+  for (const SolverOption& option : kSolverOptions) {
+    const double value = option.value(*this);
+    if (!option.bounds.contains(value)) {
+      return std::string(option.name) + " = " + format_number(value) + " must be in " +
+             option.bounds.describe();
+    }
+  }
+  if (absolute_tolerance + relative_tolerance <= 0.0) {
     return "absolute_tolerance and relative_tolerance must be >= 0 and not both 0";
   }
-  if (!(relaxation > 0.0 && relaxation <= 2.0)) {
-    return "relaxation = " + format_number(relaxation) + " must be in (0, 2]";
-  }
-  if (!(aitken_min > 0.0 && aitken_min <= aitken_max)) {
-    return "aitken_min must be > 0 and <= aitken_max";
-  }
-  if (!(stall_tolerance >= 0.0 && stall_tolerance < 1.0))
-    return "stall_tolerance must be in [0, 1)";
-  if (!(divergence_factor > 1.0)) return "divergence_factor must be > 1";
+  if (aitken_min > aitken_max) return "aitken_min must be > 0 and <= aitken_max";
   return {};
 }
 

@@ -1,15 +1,20 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <span>
 #include <string>
+#include <string_view>
+#include <variant>
 #include <vector>
 
+#include "core/bounds.hpp"
 #include "core/model.hpp"
 
 namespace tandem {
 
-// Options of the Gauss-Seidel fixed-point iteration on a model's coupling variables.
+// Options of the Gauss-Seidel fixed-point iteration on a model's coupling variables. The defaults
+// are here; kSolverOptions below gives each option's config key, range and meaning.
 struct FixedPointOptions {
   std::size_t max_iterations = 100;
   // Converged when every coupling variable changes by at most
@@ -29,8 +34,84 @@ struct FixedPointOptions {
   // Diverged: the residual norm exceeds divergence_factor x the first one.
   double divergence_factor = 1e8;
 
-  // Empty when valid; otherwise what is wrong, naming the option.
+  // Empty when valid; otherwise what is wrong, naming the option: an option outside its range in
+  // kSolverOptions, both tolerances 0, or aitken_min above aitken_max.
   [[nodiscard]] std::string validate() const;
+};
+
+// One option of the "solver" config section, declared once: the reader (assemble_problem), the
+// validation and the solver table of docs/config.md (a test compares it) follow from it. Its
+// default is the member's value in FixedPointOptions{}; a whole-number option's range is in
+// whole numbers, a boolean's is unused.
+struct SolverOption {
+  using Member = std::variant<std::size_t FixedPointOptions::*, double FixedPointOptions::*,
+                              bool FixedPointOptions::*>;
+  std::string_view name;  // the config key, also the member's name
+  std::string_view unit;
+  Bounds bounds;
+  std::string_view description;  // the docs/config.md text (Markdown)
+  Member member;
+
+  // The option's value in `options` (a boolean as 0 or 1).
+  [[nodiscard]] double value(const FixedPointOptions& options) const;
+  [[nodiscard]] double default_value() const { return value(FixedPointOptions{}); }
+  [[nodiscard]] bool is_boolean() const {
+    return std::holds_alternative<bool FixedPointOptions::*>(member);
+  }
+};
+
+// In the order they are read (the first bad key of a config is the one reported).
+inline constexpr std::array kSolverOptions = {
+    SolverOption{"max_iterations",
+                 "-",
+                 {.lower = 1.0, .upper = 100000.0},
+                 "Gauss-Seidel passes at most",
+                 &FixedPointOptions::max_iterations},
+    SolverOption{"absolute_tolerance",
+                 "-",
+                 {.lower = 0.0},
+                 "converged when every coupling variable changes by at most "
+                 "`absolute_tolerance + relative_tolerance * abs(value)` in one pass (in the unit "
+                 "of each variable)",
+                 &FixedPointOptions::absolute_tolerance},
+    SolverOption{"relative_tolerance",
+                 "-",
+                 {.lower = 0.0},
+                 "see above; not both 0",
+                 &FixedPointOptions::relative_tolerance},
+    SolverOption{"relaxation",
+                 "-",
+                 {.lower = 0.0, .upper = 2.0, .lower_open = true},
+                 "fixed relaxation factor (first factor with Aitken)",
+                 &FixedPointOptions::relaxation},
+    SolverOption{
+        "aitken", "-", {}, "Aitken dynamic relaxation (Irons-Tuck)", &FixedPointOptions::aitken},
+    SolverOption{"aitken_min",
+                 "-",
+                 {.lower = 0.0, .lower_open = true},
+                 "lower clamp of the Aitken factor; at most `aitken_max`",
+                 &FixedPointOptions::aitken_min},
+    SolverOption{"aitken_max",
+                 "-",
+                 {.lower = 0.0, .lower_open = true},
+                 "upper clamp of the Aitken factor",
+                 &FixedPointOptions::aitken_max},
+    SolverOption{"stall_limit",
+                 "-",
+                 {.lower = 0.0, .upper = 100000.0},
+                 "passes without a (1 - `stall_tolerance`) fall of the residual before the run is "
+                 "called stalled; 0 disables",
+                 &FixedPointOptions::stall_limit},
+    SolverOption{"stall_tolerance",
+                 "-",
+                 {.lower = 0.0, .upper = 0.999},
+                 "see above",
+                 &FixedPointOptions::stall_tolerance},
+    SolverOption{"divergence_factor",
+                 "-",
+                 {.lower = 1.0, .lower_open = true},
+                 "diverged when the residual exceeds this times the first one",
+                 &FixedPointOptions::divergence_factor},
 };
 
 enum class SolveStatus {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
+#include <variant>
 
 #include "core/errors.hpp"
 #include "core/text.hpp"
@@ -10,26 +12,26 @@ namespace tandem {
 
 namespace {
 
+// Every option of kSolverOptions, by its type: a whole number, a number or a boolean.
 FixedPointOptions read_options(const ConfigNode& solver) {
-  const FixedPointOptions defaults;
   FixedPointOptions options;
-  options.max_iterations = static_cast<std::size_t>(
-      solver.integer("max_iterations", 1, 100000, static_cast<long>(defaults.max_iterations)));
-  options.absolute_tolerance =
-      solver.number("absolute_tolerance", "-", non_negative(), defaults.absolute_tolerance);
-  options.relative_tolerance =
-      solver.number("relative_tolerance", "-", non_negative(), defaults.relative_tolerance);
-  options.relaxation = solver.number(
-      "relaxation", "-", {.lower = 0.0, .upper = 2.0, .lower_open = true}, defaults.relaxation);
-  options.aitken = solver.boolean("aitken", defaults.aitken);
-  options.aitken_min = solver.number("aitken_min", "-", positive(), defaults.aitken_min);
-  options.aitken_max = solver.number("aitken_max", "-", positive(), defaults.aitken_max);
-  options.stall_limit = static_cast<std::size_t>(
-      solver.integer("stall_limit", 0, 100000, static_cast<long>(defaults.stall_limit)));
-  options.stall_tolerance =
-      solver.number("stall_tolerance", "-", closed(0.0, 0.999), defaults.stall_tolerance);
-  options.divergence_factor =
-      solver.number("divergence_factor", "-", above(1.0), defaults.divergence_factor);
+  for (const SolverOption& option : kSolverOptions) {
+    std::visit(
+        [&](auto member) {
+          auto& field = options.*member;
+          using Field = std::remove_reference_t<decltype(field)>;
+          if constexpr (std::is_same_v<Field, bool>) {
+            field = solver.boolean(option.name, field);
+          } else if constexpr (std::is_same_v<Field, double>) {
+            field = solver.number(option.name, option.unit, option.bounds, field);
+          } else {
+            field = static_cast<Field>(
+                solver.integer(option.name, static_cast<long>(option.bounds.lower),
+                               static_cast<long>(option.bounds.upper), static_cast<long>(field)));
+          }
+        },
+        option.member);
+  }
   if (const std::string problem = options.validate(); !problem.empty()) {
     throw InputError(solver.pointer(), problem);
   }

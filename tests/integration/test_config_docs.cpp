@@ -1,0 +1,413 @@
+// docs/config.md against the code: the solver table against kSolverOptions, and every config key
+// that the Wigeon model (configs/wigeon.json) and each discipline's built-in example declare
+// against its section's table (the key is named; its default and range match the declaration).
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/fixed_point.hpp"
+#include "core/problem.hpp"
+#include "core/text.hpp"
+#include "tests/support/run_cli.hpp"
+#include "tests/support/study_fixtures.hpp"
+
+using namespace tandem;
+
+namespace {
+
+// One row of a Markdown table, by the header's column names.
+struct DocRow {
+  std::vector<std::string> keys;  // the backticked names of its first cell
+  std::map<std::string, std::string> cells;
+  int line = 0;
+};
+
+// Each "## `section`" of docs/config.md (its "###" subsections included): its table rows.
+using DocSections = std::map<std::string, std::vector<DocRow>>;
+
+std::string trim(const std::string& text) {
+  const auto begin = text.find_first_not_of(" \t");
+  if (begin == std::string::npos) return "";
+  return text.substr(begin, text.find_last_not_of(" \t") - begin + 1);
+}
+
+// The cells of a table line, split at "|" but not at an escaped "\|".
+std::vector<std::string> split_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    if (line[i] == '|' && line[i - 1] != '\\') {
+      cells.push_back(trim(cell));
+      cell.clear();
+    } else {
+      cell += line[i];
+    }
+  }
+  return cells;
+}
+
+std::vector<std::string> backticked(const std::string& text) {
+  std::vector<std::string> names;
+  for (std::size_t open = text.find('`'); open != std::string::npos;) {
+    const std::size_t close = text.find('`', open + 1);
+    if (close == std::string::npos) break;
+    names.push_back(text.substr(open + 1, close - open - 1));
+    open = text.find('`', close + 1);
+  }
+  return names;
+}
+
+DocSections read_doc_sections(const std::string& text, std::map<std::string, std::string>& prose) {
+  DocSections sections;
+  std::string section;
+  std::vector<std::string> header;
+  std::istringstream lines(text);
+  std::string line;
+  for (int number = 1; std::getline(lines, line); ++number) {
+    if (line.starts_with("## ")) {
+      const auto names = backticked(line);
+      section = line.starts_with("## `") && !names.empty() ? names.front() : "";
+      header.clear();
+      continue;
+    }
+    if (section.empty()) continue;
+    prose[section] += line + "\n";
+    if (!line.starts_with("|")) {
+      header.clear();
+      continue;
+    }
+    const auto cells = split_cells(line);
+    if (header.empty()) {
+      header = cells;
+    } else if (!cells.empty() && !cells.front().starts_with("---")) {
+      DocRow row{.keys = backticked(cells.front()), .cells = {}, .line = number};
+      for (std::size_t i = 0; i < cells.size() && i < header.size(); ++i) {
+        row.cells[header[i]] = cells[i];
+      }
+      if (header.front() == "key") sections[section].push_back(std::move(row));
+    }
+  }
+  return sections;
+}
+
+DocSections& doc_sections(std::map<std::string, std::string>& prose) {
+  static std::map<std::string, std::string> text_of;
+  static DocSections sections = read_doc_sections(
+      tandem::testing::read_file(tandem::testing::source_path("docs/config.md")), text_of);
+  prose = text_of;
+  return sections;
+}
+
+// The leading number of a cell ("0.95", "1.2 (Table 2)", "1e-3", "2 pi"); std::nullopt for text.
+std::optional<double> leading_number(const std::string& cell) {
+  const std::string text = trim(cell);
+  if (text.empty()) return std::nullopt;
+  std::size_t used = 0;
+  try {
+    const double value = std::stod(text, &used);
+    if (text.substr(used) == " pi") return value * std::numbers::pi;
+    const bool ends = used == text.size() || text[used] == ' ' || text[used] == ',' ||
+                      text[used] == ';' || text[used] == '(';
+    if (ends) return value;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+// A range cell's interval: "[0, 1]", "(0, inf)", "(-90, 90)", ">= 0", "> 1", "any", "integer 1 to
+// 8", "each (0, inf)", optionally followed by more text; std::nullopt when it gives none.
+std::optional<Bounds> documented_range(const std::string& cell) {
+  std::string text = trim(cell);
+  for (const char* prefix : {"each ", "optional, ", "y in "}) {
+    if (text.starts_with(prefix)) text = text.substr(std::string(prefix).size());
+  }
+  if (text == "any" || text.starts_with("any;") || text.starts_with("any,") ||
+      text.starts_with("any finite") || text.starts_with("any ")) {
+    return Bounds{};
+  }
+  const auto number = [](const std::string& word) {
+    if (word == "inf") return std::numeric_limits<double>::infinity();
+    if (word == "-inf") return -std::numeric_limits<double>::infinity();
+    return std::stod(word);
+  };
+  try {
+    if (text.starts_with("integer ")) {
+      const auto to = text.find(" to ");
+      if (to == std::string::npos) return std::nullopt;
+      return Bounds{.lower = number(text.substr(8, to - 8)),
+                    .upper = number(text.substr(to + 4, text.find_first_of(" ;,", to + 4)))};
+    }
+    if (text.starts_with(">= ") || text.starts_with("> ")) {
+      const bool open = text[1] == ' ';
+      const std::string rest = text.substr(open ? 2 : 3);
+      return Bounds{.lower = number(rest.substr(0, rest.find_first_of(" ;,"))), .lower_open = open};
+    }
+    if (text.starts_with("[") || text.starts_with("(")) {
+      const auto comma = text.find(',');
+      const auto close = text.find_first_of("])", comma);
+      if (comma == std::string::npos || close == std::string::npos) return std::nullopt;
+      return Bounds{.lower = number(trim(text.substr(1, comma - 1))),
+                    .upper = number(trim(text.substr(comma + 1, close - comma - 1))),
+                    .lower_open = text[0] == '(',
+                    .upper_open = text[close] == ')'};
+    }
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+bool same_number(double a, double b) {
+  return a == b || std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b));
+}
+
+bool same_bounds(const Bounds& a, const Bounds& b) {
+  const auto end_equal = [](double x, bool x_open, double y, bool y_open) {
+    return std::isinf(x) ? x == y : same_number(x, y) && x_open == y_open;
+  };
+  return end_equal(a.lower, a.lower_open, b.lower, b.lower_open) &&
+         end_equal(a.upper, a.upper_open, b.upper, b.upper_open);
+}
+
+const DocRow* find_row(const std::vector<DocRow>& rows, const std::string& key) {
+  for (const auto& row : rows) {
+    for (const auto& name : row.keys) {
+      if (name == key) return &row;
+    }
+  }
+  return nullptr;
+}
+
+std::string cell(const DocRow& row, std::initializer_list<const char*> names) {
+  for (const char* name : names) {
+    if (const auto it = row.cells.find(name); it != row.cells.end()) return it->second;
+  }
+  return "";
+}
+
+// The row of one generated from kSolverOptions, for the message of a mismatch.
+std::string solver_row(const SolverOption& option) {
+  const double value = option.default_value();
+  const std::string default_text =
+      option.is_boolean() ? (value != 0.0 ? "true" : "false") : format_number(value);
+  const std::string range = option.is_boolean() ? "true or false" : option.bounds.describe();
+  return "| `" + std::string(option.name) + "` | " + std::string(option.unit) + " | " +
+         std::string(option.description) + " | " + default_text + " | " + range + " |";
+}
+
+// What differs between one solver option and its row of docs/config.md.
+std::vector<std::string> solver_differences(const SolverOption& option, const DocRow* row) {
+  const std::string name(option.name);
+  if (row == nullptr) return {name + ": no row"};
+  std::vector<std::string> found;
+  const auto expect = [&](bool same, const std::string& what) {
+    if (!same) found.push_back(name + " (line " + std::to_string(row->line) + "): " + what);
+  };
+  expect(row->keys.size() == 1, "the row names more than this option");
+  expect(cell(*row, {"unit"}) == option.unit, "unit");
+  expect(cell(*row, {"meaning", "description"}) == option.description, "description");
+  const std::string default_cell = cell(*row, {"default"});
+  const std::string range_cell = cell(*row, {"allowed", "range"});
+  if (option.is_boolean()) {
+    expect(default_cell == (option.default_value() != 0.0 ? "true" : "false"), "default");
+    expect(range_cell == "true or false", "range");
+  } else {
+    const auto documented_default = leading_number(default_cell);
+    expect(documented_default && same_number(*documented_default, option.default_value()),
+           "default");
+    const auto range = documented_range(range_cell);
+    expect(range && same_bounds(*range, option.bounds), "range");
+  }
+  return found;
+}
+
+}  // namespace
+
+TEST_CASE("docs/config.md's solver table is kSolverOptions", "[docs]") {
+  std::map<std::string, std::string> prose;
+  const auto& rows = doc_sections(prose)["solver"];
+  std::vector<std::string> found;
+  std::set<std::string> declared;
+  std::string expected;
+  for (const auto& option : kSolverOptions) {
+    declared.emplace(option.name);
+    expected += solver_row(option) + "\n";
+    for (auto& difference : solver_differences(option, find_row(rows, std::string(option.name)))) {
+      found.push_back(std::move(difference));
+    }
+  }
+  for (const auto& row : rows) {
+    for (const auto& key : row.keys) {
+      if (!declared.contains(key) && key != "initial_values") {
+        found.push_back(key + " (line " + std::to_string(row.line) + "): no such option");
+      }
+    }
+  }
+  std::string text;
+  for (const auto& difference : found) text += "  " + difference + "\n";
+  INFO("differences:\n" << text << "the rows kSolverOptions gives:\n" << expected);
+  CHECK(found.empty());
+}
+
+namespace {
+
+// The sections whose declarations other work of issue 20 is changing right now: their rows are
+// checked, and their differences listed, but not yet required to be none.
+const std::set<std::string> kSectionsInFlight = {"hover_controllability", "cruise_dynamics",
+                                                 "cruise_control"};
+
+// The tokens of a config key that are no array index, last first ("items/3/mass_kg": `mass_kg`,
+// then `items`).
+std::vector<std::string> key_names(const std::string& config_key) {
+  std::vector<std::string> names;
+  std::istringstream tokens(config_key);
+  for (std::string token; std::getline(tokens, token, '/');) {
+    if (token.find_first_not_of("0123456789") != std::string::npos)
+      names.insert(names.begin(), token);
+  }
+  return names;
+}
+
+// Whether the section's text names `key` in backticks (a key of a list in prose, such as the
+// derivatives of cruise_dynamics, or a shape's dimensions).
+bool prose_names(const std::string& prose, const std::string& key) {
+  for (const auto& quoted : backticked(prose)) {
+    std::istringstream words(quoted);
+    for (std::string word; words >> word;) {
+      if (word == key) return true;
+    }
+  }
+  return false;
+}
+
+// The row that documents a config key: the row of its path or its own name, else of the array it is
+// in
+// (`front_rotors` for "front_rotors/0/y_m"). "Every `front_*` key has a `rear_*` twin": a rear
+// wing's key is documented by the front wing's row.
+const DocRow* documenting_row(const std::vector<DocRow>& rows, const std::string& prose,
+                              const std::string& config_key) {
+  const bool twins = prose.find("Every `front_*` key has a `rear_*` twin") != std::string::npos;
+  // A nested key may be documented by its path ("pitch/kp").
+  if (const DocRow* row = find_row(rows, config_key)) return row;
+  for (const auto& name : key_names(config_key)) {
+    if (const DocRow* row = find_row(rows, name)) return row;
+    if (twins && name.starts_with("rear_")) {
+      if (const DocRow* row = find_row(rows, "front_" + name.substr(5))) return row;
+    }
+  }
+  return nullptr;
+}
+
+// The default a row gives `key`: its default cell, or of a row of several keys with as many
+// defaults ("`front_x`, `rear_x` | ... | -0.5, -4"), the one in the key's place.
+std::string default_of(const DocRow& row, const std::string& key, const std::string& path) {
+  const std::string documented = cell(row, {"default"});
+  std::vector<std::string> parts;
+  std::istringstream list(documented);
+  for (std::string part; std::getline(list, part, ',');) parts.push_back(trim(part));
+  if (row.keys.size() < 2 || parts.size() != row.keys.size()) return documented;
+  auto place = std::find(row.keys.begin(), row.keys.end(), key);
+  if (place == row.keys.end()) place = std::find(row.keys.begin(), row.keys.end(), path);
+  return place == row.keys.end() ? documented
+                                 : parts[static_cast<std::size_t>(place - row.keys.begin())];
+}
+
+// What differs between one declared config input and its documented row.
+std::vector<std::string> differences(const VariableSpec& spec, const std::vector<DocRow>& rows,
+                                     const std::string& prose) {
+  const std::string key = key_names(spec.config_key).front();
+  const DocRow* row = documenting_row(rows, prose, spec.config_key);
+  const std::string what = "`" + key + "` (input " + spec.name + ", config key " + spec.config_key;
+  if (row == nullptr) {
+    if (prose_names(prose, key)) return {};  // named in the text: no default or range to compare
+    return {what + "): neither a row nor the section's text names it"};
+  }
+  const std::string at = what + ", docs/config.md line " + std::to_string(row->line) + "): ";
+  std::vector<std::string> found;
+  if (row->cells.contains("default")) {
+    const std::string documented = default_of(*row, key, spec.config_key);
+    const auto number = leading_number(documented);
+    if (spec.default_value && number && !same_number(*number, *spec.default_value)) {
+      found.push_back(at + "default " + documented + ", declared " +
+                      format_number(*spec.default_value));
+    } else if (spec.default_value && documented.starts_with("required")) {
+      found.push_back(at + "documented as required, declared with default " +
+                      format_number(*spec.default_value));
+    } else if (!spec.default_value && number) {
+      found.push_back(at + "default " + documented + ", declared without one (required)");
+    }
+  }
+  const std::string range_cell = cell(*row, {"allowed", "range"});
+  const auto range = documented_range(range_cell);
+  if (range && !same_bounds(*range, spec.bounds)) {
+    found.push_back(at + "range " + range_cell + ", declared " + spec.bounds.describe());
+  }
+  return found;
+}
+
+// The Wigeon model (configs/wigeon.json) and each discipline's component built from its example.
+struct DocumentedModels {
+  Problem wigeon;
+  std::vector<std::unique_ptr<Component>> examples;
+
+  [[nodiscard]] std::vector<const Component*> components() const {
+    std::vector<const Component*> all;
+    for (const auto& component : wigeon.model->components()) all.push_back(component.get());
+    for (const auto& component : examples) all.push_back(component.get());
+    return all;
+  }
+};
+
+DocumentedModels documented_models() {
+  const Registry& registry = tandem::testing::shared_registry();
+  DocumentedModels models{
+      .wigeon = assemble_problem(
+          registry, ConfigDocument::load(tandem::testing::source_path("configs/wigeon.json"))),
+      .examples = {}};
+  for (const auto& entry : registry.entries()) {
+    const auto example = ConfigDocument::from_json({{entry.name, entry.example}}, "example");
+    models.examples.push_back(entry.make(ConfigNode::root(example).object(entry.name)));
+  }
+  return models;
+}
+
+}  // namespace
+
+TEST_CASE("docs/config.md documents every declared config key with its default and range",
+          "[docs]") {
+  std::map<std::string, std::string> prose;
+  DocSections& sections = doc_sections(prose);
+  std::map<std::string, std::set<std::string>> found;  // by section
+  std::size_t checked = 0;
+  const DocumentedModels models = documented_models();
+  for (const Component* component : models.components()) {
+    {
+      const std::string& section = component->config_section();
+      for (const auto& spec : component->inputs()) {
+        if (spec.config_key.empty()) continue;
+        ++checked;
+        for (auto& difference : differences(spec, sections[section], prose[section])) {
+          found[section].insert(std::move(difference));
+        }
+      }
+    }
+  }
+  CHECK(checked > 100);
+  for (const auto& [section, list] : found) {
+    std::string text;
+    for (const auto& difference : list) text += "  " + difference + "\n";
+    if (kSectionsInFlight.contains(section)) {
+      WARN("section " << section << " (in flight, not yet required):\n" << text);
+    } else {
+      INFO("section " << section << ":\n" << text);
+      CHECK(list.empty());
+    }
+  }
+}
