@@ -41,6 +41,9 @@ inline constexpr std::size_t kMaxJsonDepth = 256;
 // are shown as JSON escapes (backslash, u, four hex digits), so that no message is cut short.
 [[nodiscard]] std::string pointer_token(std::string_view key);
 
+// Whether `key` is free text: "note" or "note_..." (allowed anywhere in a config, never read).
+[[nodiscard]] bool is_note_key(std::string_view key);
+
 // A parsed JSON config that remembers which keys were read, so that every key nobody read can be
 // reported as unknown (with the closest known key), and every error names its JSON pointer.
 // Keys named "note" (or starting with "note_") are free text for the origin of values, allowed

@@ -154,7 +154,7 @@ Problem assemble_problem(const Registry& registry, std::shared_ptr<ConfigDocumen
     if (initial) {
       const auto& coupling = problem.model->coupling();
       for (const auto& [key, value] : initial->json().items()) {
-        if (key == "note") continue;
+        if (is_note_key(key)) continue;
         const auto v = problem.model->find(key);
         if (!v) throw InputError(initial->pointer_of(key), "unknown variable \"" + key + "\"");
         if (std::find(coupling.begin(), coupling.end(), *v) == coupling.end()) {

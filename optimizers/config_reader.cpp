@@ -33,15 +33,13 @@ const std::vector<std::string> kSectionKeys = {"backend",
 const std::vector<std::string> kDesignVariableKeys = {"name", "lower", "upper", "initial"};
 const std::vector<std::string> kConstraintKeys = {"name", "variable", "lower", "upper"};
 
-bool is_note(const std::string& key) { return key == "note" || key.rfind("note_", 0) == 0; }
-
 // The section is read by this driver, not by assemble_problem: check its keys here.
 void check_keys(const ConfigNode& node, const std::vector<std::string>& known) {
   if (!node.json().is_object()) {
     throw InputError(node.pointer(), "expected an object, got " + describe_json_type(node.json()));
   }
   for (const auto& [key, value] : node.json().items()) {
-    if (is_note(key) || std::find(known.begin(), known.end(), key) != known.end()) continue;
+    if (is_note_key(key) || std::find(known.begin(), known.end(), key) != known.end()) continue;
     const std::string suggestion = closest_match(key, known);
     throw InputError(node.pointer_of(key),
                      "unknown key \"" + key + "\"" +

@@ -23,7 +23,7 @@ nlohmann::json without_notes(const nlohmann::json& json) {
   if (json.is_object()) {
     nlohmann::json out = nlohmann::json::object();
     for (const auto& [key, value] : json.items()) {
-      if (key == "note" || key.starts_with("note_") || key == "description") continue;
+      if (is_note_key(key) || key == "description") continue;
       out[key] = without_notes(value);
     }
     return out;
@@ -572,7 +572,7 @@ Study make_study(const Registry& registry, const nlohmann::json& json,
   study.start = problem.start;
   if (const auto fixed = root.optional_object("fixed")) {
     for (const auto& [key, value] : fixed->json().items()) {
-      if (key == "note" || key.starts_with("note_")) continue;
+      if (is_note_key(key)) continue;
       const std::string pointer = fixed->pointer_of(key);
       if (!value.is_number()) {
         throw InputError(pointer, "expected a number, got " + describe_json_type(value));
