@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "core/errors.hpp"
-#include "disciplines/dynamics/derivative_keys.hpp"
+#include "disciplines/common/derivative_keys.hpp"
 #include "disciplines/dynamics/modes.hpp"
 #include "disciplines/dynamics/response.hpp"
 #include "disciplines/dynamics/state_space.hpp"
@@ -16,60 +16,6 @@
 namespace tandem::dynamics {
 
 namespace {
-
-// Reads the derivatives and reference quantities from any source of named numbers.
-template <class Get>
-void read_all(const Get& get, SymmetricDerivatives& s, AsymmetricDerivatives& a,
-              ReferenceQuantities& r) {
-  for (const auto& k : kSymmetricKeys) s.*k.member = get(k.key, true);
-  for (const auto& k : kAsymmetricKeys) a.*k.member = get(k.key, true);
-  for (const auto& k : kReferenceKeys) r.*k.member = get(k.key, false);
-}
-
-void check_invertible(const SymmetricDerivatives& s, const AsymmetricDerivatives& a,
-                      const ReferenceQuantities& r, const std::string& pointer) {
-  if (symmetric_c1_singular(s, r)) {
-    throw InputError(pointer,
-                     "the symmetric C1 matrix (Eq 67) is singular: muc, KY2 and "
-                     "CZadot - 2 muc must be non-zero");
-  }
-  if (asymmetric_c1_singular(a, r)) {
-    throw InputError(pointer,
-                     "the asymmetric C1 matrix (Eq 70) is singular: mub, KX2, KZ2 must "
-                     "be non-zero and KX2 KZ2 > KXZ^2");
-  }
-}
-
-nlohmann::json complex_json(std::complex<double> z) {
-  return nlohmann::json::array({z.real(), z.imag()});
-}
-
-nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-nlohmann::json modes_json(const std::vector<Mode>& modes) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const auto& m : modes) {
-    nlohmann::json mode = {{"name", m.name},
-                           {"eigenvalue", complex_json(m.eigenvalue_per_s)},
-                           {"normalised_eigenvalue", complex_json(m.normalised)},
-                           {"oscillatory", m.oscillatory},
-                           {"natural_frequency_rad_s", m.natural_frequency_rad_s},
-                           {"damping", m.damping_ratio},
-                           {"stable", m.stable}};
-    if (m.oscillatory) mode["period_s"] = m.period_s;
-    mode[m.stable ? "time_to_half_s" : "time_to_double_s"] = m.half_or_double_time_s;
-    list.push_back(mode);
-  }
-  return list;
-}
 
 // Zeros of input -> state (Fig 16): the channel's invariant zeros without the rounding of its
 // infinite ones. A zero beyond 1e4 times the fastest pole (and 1 1/s) is such a rounding: the
@@ -85,29 +31,6 @@ std::vector<std::complex<double>> open_loop_zeros(const StateSpace& ss,
     if (std::abs(z) <= kFarFactor * fastest) zeros.push_back(z);
   }
   return zeros;
-}
-
-nlohmann::json system_json(const StateSpace& ss, Motion motion, double reference_time_s,
-                           const std::vector<std::string>& states,
-                           const std::vector<std::string>& inputs) {
-  const auto roots = eigenvalues(ss.A);
-  nlohmann::json eigen = nlohmann::json::array();
-  for (const auto& z : roots) eigen.push_back(complex_json(z));
-  nlohmann::json zeros = nlohmann::json::array();
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    for (std::size_t j = 0; j < states.size(); ++j) {
-      nlohmann::json list = nlohmann::json::array();
-      for (const auto& z : open_loop_zeros(ss, roots, i, j)) list.push_back(complex_json(z));
-      zeros.push_back({{"input", inputs[i]}, {"output", states[j]}, {"zeros", list}});
-    }
-  }
-  return {{"states", states},
-          {"inputs", inputs},
-          {"A", matrix_json(ss.A)},
-          {"B", matrix_json(ss.B)},
-          {"eigenvalues", eigen},
-          {"modes", modes_json(classify_modes(roots, motion, reference_time_s))},
-          {"zeros", zeros}};
 }
 
 // One state of a response in physical units: speed in m/s, angles in rad, rates in rad/s.
@@ -146,54 +69,27 @@ constexpr std::array<Channel, 12> kZeroChannels = {{{Motion::symmetric, 0, "elev
                                                     {Motion::asymmetric, 1, "rudder", 1, "phi"},
                                                     {Motion::asymmetric, 1, "rudder", 2, "p"},
                                                     {Motion::asymmetric, 1, "rudder", 3, "r"}}};
+// The longest response a section may ask for (each sample is an output of every state).
+constexpr std::size_t kMaxResponseSteps = 100000;
 // A strictly proper channel of a 4-state system has at most 3 finite zeros.
 constexpr std::size_t kMaxZeros = 3;
-
-// Time response table in physical units: time and each state (speed in m/s, angles in rad,
-// rates in rad/s).
-nlohmann::json response_json(const StateSpace& ss, const InputSignal& signal, double dt_s,
-                             std::size_t steps, Motion motion, const ReferenceQuantities& r) {
-  const Eigen::MatrixXd x = simulate(ss.A, ss.B, signal, dt_s, steps);
-  nlohmann::json table = {{"time_s", nlohmann::json::array()}};
-  const auto* columns = motion == Motion::symmetric ? kSymmetricColumns : kAsymmetricColumns;
-  for (Eigen::Index c = 0; c < 4; ++c) table[columns[c]] = nlohmann::json::array();
-  for (Eigen::Index k = 0; k < x.rows(); ++k) {
-    table["time_s"].push_back(static_cast<double>(k) * dt_s);
-    for (Eigen::Index c = 0; c < 4; ++c) {
-      table[columns[c]].push_back(physical_state(x, k, c, motion, r));
-    }
-  }
-  return table;
-}
 
 class DynamicsComponent final : public Component {
  public:
   explicit DynamicsComponent(const ConfigNode& section)
-      : Component("cruise_dynamics", "open-loop cruise eigenmotions from derivatives (paper III.E)",
-                  "cruise_dynamics") {
+      : Component(kName, kDescription, kName, "dynamics.") {
     if (const auto responses = section.optional_object("responses")) declare_responses(*responses);
     for (const auto& k : kSymmetricKeys) symmetric_.push_back(derivative(k.key));
     for (const auto& k : kAsymmetricKeys) asymmetric_.push_back(derivative(k.key));
     for (const auto& k : kReferenceKeys) {
-      reference_.push_back(add_input({.name = std::string("dynamics.") + k.key,
-                                      .unit = k.unit,
-                                      .description = k.description,
-                                      .bounds = k.bounds,
-                                      .config_key = k.key}));
+      reference_.push_back(parameter(k.key, k.unit, k.description, k.bounds));
     }
     min_spiral_double_ =
-        add_input({.name = "dynamics.min_spiral_time_to_double_s",
-                   .unit = "s",
-                   .description = "shortest acceptable time to double of an unstable spiral",
-                   .bounds = positive(),
-                   .config_key = "min_spiral_time_to_double_s",
-                   .default_value = 20.0});
-    min_dutch_damping_ = add_input({.name = "dynamics.min_dutch_roll_damping",
-                                    .unit = "-",
-                                    .description = "smallest acceptable Dutch-roll damping ratio",
-                                    .bounds = closed(-1.0, 1.0),
-                                    .config_key = "min_dutch_roll_damping",
-                                    .default_value = 0.0});
+        parameter("min_spiral_time_to_double_s", "s",
+                  "shortest acceptable time to double of an unstable spiral", positive(), 20.0);
+    min_dutch_damping_ =
+        parameter("min_dutch_roll_damping", "-", "smallest acceptable Dutch-roll damping ratio",
+                  closed(-1.0, 1.0), 0.0);
     const auto out = [&](const char* name, const char* unit, const char* description, bool key,
                          std::size_t size = 1) {
       return add_output(
@@ -233,8 +129,9 @@ class DynamicsComponent final : public Component {
   }
 
  private:
+  // A derivative by its Table 5 name: a stability_derivatives output, or the section's key.
   InputId derivative(const char* key) {
-    return add_input({.name = std::string("derivatives.") + key,
+    return parameter({.name = std::string("derivatives.") + key,
                       .unit = "-",
                       .description = std::string("stability or control derivative ") + key,
                       .config_key = key,
@@ -251,7 +148,16 @@ class DynamicsComponent final : public Component {
       a.*kAsymmetricKeys[i].member = in[asymmetric_[i]];
     for (std::size_t i = 0; i < reference_.size(); ++i)
       r.*kReferenceKeys[i].member = in[reference_[i]];
-    if (symmetric_c1_singular(s, r) || asymmetric_c1_singular(a, r)) fail("C1 is singular");
+    if (symmetric_c1_singular(s, r)) {
+      fail(
+          "the symmetric C1 matrix (Eq 67) is singular: muc, KY2 and CZadot - 2 muc must be "
+          "non-zero");
+    }
+    if (asymmetric_c1_singular(a, r)) {
+      fail(
+          "the asymmetric C1 matrix (Eq 70) is singular: mub, KX2, KZ2 must be non-zero and "
+          "KX2 KZ2 > KXZ^2");
+    }
     const auto sym_ss = symmetric_state_space(s, r);
     const auto asym_ss = asymmetric_state_space(a, r);
     const auto sym = eigenvalues(sym_ss.A);
@@ -267,13 +173,13 @@ class DynamicsComponent final : public Component {
     const auto modes = classify_modes(asym, Motion::asymmetric, r.span_m / r.V0_m_s);
     double spiral = 0.0, roll = 0.0, dutch_damping = 1.0, dutch_frequency = 0.0;
     for (const auto& m : modes) {
-      if (m.name == "spiral") {
+      if (m.kind == ModeKind::spiral) {
         spiral = m.eigenvalue_per_s.real();
         continue;
       }
       worst = std::max(worst, m.eigenvalue_per_s.real());
-      if (m.name == "aperiodic roll") roll = m.eigenvalue_per_s.real();
-      if (m.name.rfind("Dutch roll", 0) == 0 && m.oscillatory) {
+      if (m.kind == ModeKind::aperiodic_roll) roll = m.eigenvalue_per_s.real();
+      if (m.kind == ModeKind::dutch_roll && m.oscillatory) {
         dutch_damping = m.damping_ratio;
         dutch_frequency = m.natural_frequency_rad_s;
       }
@@ -335,12 +241,13 @@ class DynamicsComponent final : public Component {
     dt_s_ = responses.number("dt_s", "s", positive(), 0.1);
     const double duration_s = responses.number("duration_s", "s", positive(), 60.0);
     const double steps = std::ceil(duration_s / dt_s_ - 1e-9);
-    if (steps > 100000) {
-      throw InputError(responses.pointer(), "duration_s / dt_s gives more than 100000 steps");
+    if (steps > static_cast<double>(kMaxResponseSteps)) {
+      throw InputError(responses.pointer(), "duration_s / dt_s gives more than " +
+                                                std::to_string(kMaxResponseSteps) + " steps");
     }
     steps_ = static_cast<std::size_t>(steps);
     const auto amplitude = [&](const char* key, const char* description, double fallback) {
-      return add_input({.name = std::string("dynamics.response.") + key,
+      return parameter({.name = std::string("dynamics.response.") + key,
                         .unit = key[std::string(key).size() - 1] == 's' ? "s" : "rad",
                         .description = description,
                         .bounds = any_value(),
@@ -350,7 +257,7 @@ class DynamicsComponent final : public Component {
     elevator_ = amplitude("elevator_step_rad", "step elevator deflection (Fig 17)", -0.005);
     rudder_ = amplitude("rudder_pulse_rad", "rudder pulse deflection (Fig 18)", 0.025);
     aileron_ = amplitude("aileron_pulse_rad", "aileron pulse deflection (Fig 19)", 0.025);
-    pulse_ = add_input({.name = "dynamics.response.pulse_duration_s",
+    pulse_ = parameter({.name = "dynamics.response.pulse_duration_s",
                         .unit = "s",
                         .description = "duration of the rudder and aileron pulses",
                         .bounds = positive(),
@@ -423,52 +330,13 @@ std::unique_ptr<Component> make_dynamics_component(const ConfigNode& section) {
   return std::make_unique<DynamicsComponent>(section);
 }
 
-nlohmann::json evaluate_dynamics(const ConfigNode& input) {
-  SymmetricDerivatives s;
-  AsymmetricDerivatives a;
-  ReferenceQuantities r;
-  const auto bounds_of = [](const char* key) {
-    for (const auto& k : kReferenceKeys) {
-      if (std::string(k.key) == key) return std::pair{k.unit, k.bounds};
-    }
-    return std::pair{"-", any_value()};
-  };
-  read_all(
-      [&](const char* key, bool optional) {
-        const auto [unit, bounds] = bounds_of(key);
-        return optional ? input.number(key, unit, bounds, 0.0) : input.number(key, unit, bounds);
-      },
-      s, a, r);
-  check_invertible(s, a, r, input.pointer());
-  nlohmann::json result = {
-      {"symmetric",
-       system_json(symmetric_state_space(s, r), Motion::symmetric, r.chord_m / r.V0_m_s,
-                   {"u_hat", "alpha", "theta", "qc/V"}, {"elevator"})},
-      {"asymmetric",
-       system_json(asymmetric_state_space(a, r), Motion::asymmetric, r.span_m / r.V0_m_s,
-                   {"beta", "phi", "pb/2V", "rb/2V"}, {"aileron", "rudder"})}};
-  if (const auto responses = input.optional_object("responses")) {
-    const double dt_s = responses->number("dt_s", "s", positive(), 0.05);
-    const double duration_s = responses->number("duration_s", "s", positive(), 100.0);
-    const auto steps = static_cast<std::size_t>(std::ceil(duration_s / dt_s));
-    if (steps > 1000000) {
-      throw InputError(responses->pointer(), "duration_s / dt_s gives more than 10^6 steps");
-    }
-    // Fig 17: step elevator -0.005 rad; Fig 18: rudder pulse 0.025 rad for 1 s; Fig 19: aileron
-    // pulse 0.025 rad for 1 s.
-    const double elevator = responses->number("elevator_step_rad", "rad", any_value(), -0.005);
-    const double rudder = responses->number("rudder_pulse_rad", "rad", any_value(), 0.025);
-    const double aileron = responses->number("aileron_pulse_rad", "rad", any_value(), 0.025);
-    const double pulse_s = responses->number("pulse_duration_s", "s", positive(), 1.0);
-    result["responses"] = {
-        {"elevator_step", response_json(symmetric_state_space(s, r), {0, elevator, -1.0}, dt_s,
-                                        steps, Motion::symmetric, r)},
-        {"rudder_pulse", response_json(asymmetric_state_space(a, r), {1, rudder, pulse_s}, dt_s,
-                                       steps, Motion::asymmetric, r)},
-        {"aileron_pulse", response_json(asymmetric_state_space(a, r), {0, aileron, pulse_s}, dt_s,
-                                        steps, Motion::asymmetric, r)}};
-  }
-  return result;
+DisciplineEntry discipline() {
+  return {.name = kName,
+          .description = kDescription,
+          .run_position = 130,
+          .make = make_dynamics_component,
+          .post_convergence = true,
+          .example = example_section()};
 }
 
 nlohmann::json example_section() {

@@ -1,21 +1,35 @@
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "core/component.hpp"
 #include "core/config.hpp"
+#include "core/registry.hpp"
 
 namespace tandem::dynamics {
 
+// The discipline's name (also its config section) and its one description.
+inline constexpr const char* kName = "cruise_dynamics";
+inline constexpr const char* kDescription =
+    "open-loop cruise eigenmotions, zeros and responses (paper III.E)";
+
+// Its registry entry: run position 130 (after stability_derivatives, whose outputs it reads),
+// post-convergence.
+[[nodiscard]] DisciplineEntry discipline();
+
 // Open-loop cruise dynamics from given stability and control derivatives (paper III.E): the
-// "cruise_dynamics" section holds the derivatives by their Table 5 names (missing ones are 0) and
-// the reference quantities muc, mub, KX2, KY2, KZ2, KXZ, CL, V0_m_s, chord_m, span_m.
+// "cruise_dynamics" section holds the derivatives by their Table 5 names (missing ones are 0; in
+// a full model stability_derivatives gives them) and the reference quantities muc, mub, KX2, KY2,
+// KZ2, KXZ, CL, V0_m_s, chord_m, span_m. Outputs: eigenvalues of both motions, the asymmetric
+// modes, the zeros of every input -> state channel, and with "responses" the Fig 17-19 time
+// responses. `tandem eval cruise_dynamics` runs this component on such a section.
 [[nodiscard]] std::unique_ptr<Component> make_dynamics_component(const ConfigNode& section);
 
-// `tandem eval cruise_dynamics`: A, B, eigenvalues, modes and channel zeros of both motions, and
-// time responses when the input asks for them ("responses": {"dt_s", "duration_s"}).
-[[nodiscard]] nlohmann::json evaluate_dynamics(const ConfigNode& input);
+// Transitional (issue 20): disciplines/all.cpp still writes `.evaluate = evaluate_dynamics` until
+// it registers discipline(); an empty evaluate, so `tandem eval` runs the component. Goes with it.
+inline constexpr std::nullptr_t evaluate_dynamics = nullptr;
 
 [[nodiscard]] nlohmann::json example_section();
 

@@ -16,11 +16,40 @@ std::vector<std::complex<double>> eigenvalues(const Eigen::Matrix4d& a) {
   return roots;
 }
 
+std::string mode_name(ModeKind kind, int aperiodic_root) {
+  std::string name;
+  switch (kind) {
+    case ModeKind::short_period:
+      name = "short period";
+      break;
+    case ModeKind::phugoid:
+      name = "phugoid";
+      break;
+    case ModeKind::aperiodic_roll:
+      name = "aperiodic roll";
+      break;
+    case ModeKind::dutch_roll:
+      name = "Dutch roll";
+      break;
+    case ModeKind::spiral:
+      name = "spiral";
+      break;
+    case ModeKind::coupled_roll_spiral:
+      name = "coupled roll-spiral";
+      break;
+  }
+  if (aperiodic_root > 0) name += " (aperiodic " + std::to_string(aperiodic_root) + ")";
+  return name;
+}
+
 namespace {
 
-Mode make_mode(std::string name, std::complex<double> root, double reference_time_s) {
+Mode make_mode(ModeKind kind, int aperiodic_root, std::complex<double> root,
+               double reference_time_s) {
   Mode mode;
-  mode.name = std::move(name);
+  mode.kind = kind;
+  mode.aperiodic_root = aperiodic_root;
+  mode.name = mode_name(kind, aperiodic_root);
   const double tolerance = 1e-12 * std::max(1.0, std::abs(root));
   mode.oscillatory = std::abs(root.imag()) > tolerance;
   mode.eigenvalue_per_s = mode.oscillatory
@@ -76,39 +105,40 @@ std::vector<Mode> classify_modes(const std::vector<std::complex<double>>& roots,
   std::vector<Group> pairs, reals;
   for (const auto& g : groups) (g.pair ? pairs : reals).push_back(g);
   std::vector<Mode> modes;
-  const auto add = [&](const std::string& name, const Group& g) {
-    modes.push_back(make_mode(name, g.root, reference_time_s));
+  const auto add = [&](ModeKind kind, const Group& g, int aperiodic_root = 0) {
+    modes.push_back(make_mode(kind, aperiodic_root, g.root, reference_time_s));
   };
+  using enum ModeKind;
   if (motion == Motion::symmetric) {
     if (pairs.size() == 2) {
-      add("short period", pairs[0]);
-      add("phugoid", pairs[1]);
+      add(short_period, pairs[0]);
+      add(phugoid, pairs[1]);
     } else if (pairs.size() == 1) {
       // Two real roots and one pair: the real roots are the short period when they are faster.
       const bool reals_fast = std::abs(reals.back().root) > std::abs(pairs[0].root);
-      const std::string real_name = reals_fast ? "short period (aperiodic " : "phugoid (aperiodic ";
-      add(real_name + "1)", reals[0]);
-      add(real_name + "2)", reals[1]);
-      add(reals_fast ? "phugoid" : "short period", pairs[0]);
+      const ModeKind split = reals_fast ? short_period : phugoid;
+      add(split, reals[0], 1);
+      add(split, reals[1], 2);
+      add(reals_fast ? phugoid : short_period, pairs[0]);
     } else {
-      add("short period (aperiodic 1)", reals[0]);
-      add("short period (aperiodic 2)", reals[1]);
-      add("phugoid (aperiodic 1)", reals[2]);
-      add("phugoid (aperiodic 2)", reals[3]);
+      add(short_period, reals[0], 1);
+      add(short_period, reals[1], 2);
+      add(phugoid, reals[2], 1);
+      add(phugoid, reals[3], 2);
     }
   } else {
     if (pairs.size() == 1) {
-      add("aperiodic roll", reals.front());
-      add("Dutch roll", pairs[0]);
-      add("spiral", reals.back());
+      add(aperiodic_roll, reals.front());
+      add(dutch_roll, pairs[0]);
+      add(spiral, reals.back());
     } else if (pairs.size() == 2) {
-      add("Dutch roll", pairs[0]);
-      add("coupled roll-spiral", pairs[1]);
+      add(dutch_roll, pairs[0]);
+      add(coupled_roll_spiral, pairs[1]);
     } else {
-      add("aperiodic roll", reals[0]);
-      add("Dutch roll (aperiodic 1)", reals[1]);
-      add("Dutch roll (aperiodic 2)", reals[2]);
-      add("spiral", reals[3]);
+      add(aperiodic_roll, reals[0]);
+      add(dutch_roll, reals[1], 1);
+      add(dutch_roll, reals[2], 2);
+      add(spiral, reals[3]);
     }
   }
   return modes;

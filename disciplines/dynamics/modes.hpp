@@ -11,9 +11,23 @@ namespace tandem::dynamics {
 
 enum class Motion { symmetric, asymmetric };
 
+// Which eigenmotion a mode is (paper III.E, Table 8).
+enum class ModeKind {
+  short_period,
+  phugoid,
+  aperiodic_roll,
+  dutch_roll,
+  spiral,
+  coupled_roll_spiral
+};
+
 // One eigenmotion: a real root or a complex pair (eigenvalue with Im >= 0 stands for the pair).
 struct Mode {
-  std::string name;
+  ModeKind kind = ModeKind::short_period;
+  // 0 for a mode of its usual form; 1 or 2 for the two real roots an oscillatory mode (short
+  // period, phugoid, Dutch roll) split into, faster first.
+  int aperiodic_root = 0;
+  std::string name;  // mode_name(kind, aperiodic_root), for reports
   std::complex<double> eigenvalue_per_s;
   // lambda c/V0 (symmetric) or lambda b/V0 (asymmetric), Appendix B.
   std::complex<double> normalised;
@@ -26,6 +40,9 @@ struct Mode {
   double half_or_double_time_s = 0;
   bool stable = false;
 };
+
+// A mode's name as Table 8 writes it: "spiral", "Dutch roll", "short period (aperiodic 1)".
+[[nodiscard]] std::string mode_name(ModeKind kind, int aperiodic_root = 0);
 
 // Eigenvalues of A in 1/s, sorted by real part (ascending), conjugate pairs adjacent.
 [[nodiscard]] std::vector<std::complex<double>> eigenvalues(const Eigen::Matrix4d& a);

@@ -3,11 +3,13 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <span>
+#include <vector>
 
 #include "core/config.hpp"
 #include "core/errors.hpp"
 #include "core/problem.hpp"
-#include "disciplines/dynamics/derivative_keys.hpp"
+#include "disciplines/common/derivative_keys.hpp"
 #include "disciplines/dynamics/dynamics_component.hpp"
 #include "disciplines/dynamics/modes.hpp"
 #include "disciplines/dynamics/response.hpp"
@@ -26,23 +28,62 @@ nlohmann::json wigeon_input() {
       tandem::testing::source_path("configs/eval/cruise_dynamics.json")));
 }
 
-nlohmann::json evaluate(const nlohmann::json& input) {
-  const auto document = ConfigDocument::from_json(input, "test");
-  auto result = evaluate_dynamics(ConfigNode::root(document));
-  document->check_unknown_keys();
-  return result;
-}
-
-const nlohmann::json& mode(const nlohmann::json& system, const std::string& name) {
-  for (const auto& m : system["modes"]) {
-    if (m["name"] == name) return m;
+// cruise_dynamics alone on a section, run once: what `tandem eval cruise_dynamics` computes.
+struct Evaluated {
+  Problem problem;
+  std::vector<double> values;
+  double operator[](const std::string& name) const {
+    return values[problem.model->variable(name).start];
   }
-  FAIL("no mode " << name);
-  return system;
+  std::span<const double> vector(const std::string& name) const {
+    const auto& v = problem.model->variable(name);
+    return std::span<const double>(values).subspan(v.start, v.spec.size);
+  }
+};
+
+Evaluated evaluate(const nlohmann::json& section) {
+  Evaluated e{assemble_single(discipline(), ConfigDocument::from_json(section, "test")), {}};
+  e.values = e.problem.start;
+  e.problem.model->run(e.values);
+  return e;
 }
 
 std::string error_of(const nlohmann::json& input) {
   return tandem::testing::error_of([&] { (void)evaluate(input); });
+}
+
+// The derivatives and reference quantities of a section (missing derivatives 0).
+struct OpenLoop {
+  SymmetricDerivatives s;
+  AsymmetricDerivatives a;
+  ReferenceQuantities r;
+};
+OpenLoop open_loop(const nlohmann::json& input) {
+  OpenLoop o;
+  for (const auto& k : kSymmetricKeys) o.s.*k.member = input.value(k.key, 0.0);
+  for (const auto& k : kAsymmetricKeys) o.a.*k.member = input.value(k.key, 0.0);
+  for (const auto& k : kReferenceKeys) o.r.*k.member = input.at(k.key).get<double>();
+  return o;
+}
+
+// The modes of both motions of a section (paper Table 8).
+struct Motions {
+  std::vector<Mode> symmetric, asymmetric;
+};
+Motions motions_of(const nlohmann::json& input) {
+  const OpenLoop o = open_loop(input);
+  return {classify_modes(eigenvalues(symmetric_state_space(o.s, o.r).A), Motion::symmetric,
+                         o.r.chord_m / o.r.V0_m_s),
+          classify_modes(eigenvalues(asymmetric_state_space(o.a, o.r).A), Motion::asymmetric,
+                         o.r.span_m / o.r.V0_m_s)};
+}
+
+const Mode& mode(const std::vector<Mode>& modes, const std::string& name) {
+  for (const auto& m : modes) {
+    if (m.name == name) return m;
+  }
+  FAIL("no mode " << name);
+  return modes.front();
 }
 
 }  // namespace
@@ -53,53 +94,57 @@ TEST_CASE("Table 8 eigenvalues of the Wigeon from the Table 5 derivatives", "[dy
   // few percent (asymmetric): the paper does not publish its exact mass and inertia inputs, so
   // Table 8 is a loose check. Tolerances: 0.6 % symmetric; asymmetric 0.6 % except the Dutch-roll
   // real part (-0.00736 against -0.00699, 5.3 %: it is the difference of nearly equal terms).
-  const auto r = evaluate(wigeon_input());
-  const auto& sym = r["symmetric"];
-  const auto& asym = r["asymmetric"];
-  CHECK(mode(sym, "short period (aperiodic 1)")["eigenvalue"][0].get<double>() ==
-        Approx(-2.47).epsilon(0.006));
-  CHECK(mode(sym, "short period (aperiodic 2)")["eigenvalue"][0].get<double>() ==
-        Approx(-0.89).epsilon(0.006));
-  CHECK(mode(sym, "phugoid")["eigenvalue"][0].get<double>() == Approx(-0.0226).epsilon(0.006));
-  CHECK(mode(sym, "phugoid")["eigenvalue"][1].get<double>() == Approx(0.0361).epsilon(0.006));
-  CHECK(mode(asym, "aperiodic roll")["eigenvalue"][0].get<double>() ==
-        Approx(-2.52).epsilon(0.006));
-  CHECK(mode(asym, "Dutch roll")["eigenvalue"][0].get<double>() == Approx(-0.00699).epsilon(0.06));
-  CHECK(mode(asym, "Dutch roll")["eigenvalue"][1].get<double>() == Approx(0.97).epsilon(0.006));
-  CHECK(mode(asym, "spiral")["eigenvalue"][0].get<double>() == Approx(0.0125).epsilon(0.006));
+  const Motions r = motions_of(wigeon_input());
+  const auto& sym = r.symmetric;
+  const auto& asym = r.asymmetric;
+  const auto re = [](const Mode& m) { return m.eigenvalue_per_s.real(); };
+  const auto im = [](const Mode& m) { return m.eigenvalue_per_s.imag(); };
+  CHECK(re(mode(sym, "short period (aperiodic 1)")) == Approx(-2.47).epsilon(0.006));
+  CHECK(re(mode(sym, "short period (aperiodic 2)")) == Approx(-0.89).epsilon(0.006));
+  CHECK(re(mode(sym, "phugoid")) == Approx(-0.0226).epsilon(0.006));
+  CHECK(im(mode(sym, "phugoid")) == Approx(0.0361).epsilon(0.006));
+  CHECK(re(mode(asym, "aperiodic roll")) == Approx(-2.52).epsilon(0.006));
+  CHECK(re(mode(asym, "Dutch roll")) == Approx(-0.00699).epsilon(0.06));
+  CHECK(im(mode(asym, "Dutch roll")) == Approx(0.97).epsilon(0.006));
+  CHECK(re(mode(asym, "spiral")) == Approx(0.0125).epsilon(0.006));
   // The tandem's symmetric motion: two real roots and one pair (paper III.E); the spiral is the
   // only unstable mode.
-  CHECK(sym["modes"].size() == 3);
-  CHECK_FALSE(mode(asym, "spiral")["stable"].get<bool>());
-  CHECK(mode(asym, "Dutch roll")["stable"].get<bool>());
+  CHECK(sym.size() == 3);
+  CHECK(mode(sym, "short period (aperiodic 1)").kind == ModeKind::short_period);
+  CHECK(mode(sym, "short period (aperiodic 1)").aperiodic_root == 1);
+  CHECK(mode(asym, "spiral").kind == ModeKind::spiral);
+  CHECK_FALSE(mode(asym, "spiral").stable);
+  CHECK(mode(asym, "Dutch roll").stable);
   // Pinned, ours (full precision), so that a change in the equations shows.
-  CHECK(mode(sym, "short period (aperiodic 1)")["eigenvalue"][0].get<double>() ==
-        Approx(-2.462541265).epsilon(1e-8));
-  CHECK(mode(asym, "Dutch roll")["eigenvalue"][1].get<double>() ==
-        Approx(0.9716949539).epsilon(1e-8));
+  CHECK(re(mode(sym, "short period (aperiodic 1)")) == Approx(-2.462541265).epsilon(1e-8));
+  CHECK(im(mode(asym, "Dutch roll")) == Approx(0.9716949539).epsilon(1e-8));
+  // The component's outputs are the same roots (one eigenvalue code).
+  const Evaluated e = evaluate(wigeon_input());
+  CHECK(e["dynamics.spiral_eigenvalue_per_s"] == re(mode(asym, "spiral")));
+  CHECK(e["dynamics.roll_eigenvalue_per_s"] == re(mode(asym, "aperiodic roll")));
+  CHECK(e["dynamics.dutch_roll_frequency_rad_s"] ==
+        mode(asym, "Dutch roll").natural_frequency_rad_s);
+  CHECK(e.vector("dynamics.symmetric_eigenvalues_re_per_s")[0] ==
+        re(mode(sym, "short period (aperiodic 1)")));
 }
 
 TEST_CASE("Normalised eigenvalues (Appendix B) agree with the dimensional ones", "[dynamics]") {
   // Paper Table 8, numerical model column: lambda_c = lambda c/V0, lambda_b = lambda b/V0.
   const auto input = wigeon_input();
-  const auto r = evaluate(input);
+  const Motions r = motions_of(input);
   const double c_over_v = input["chord_m"].get<double>() / input["V0_m_s"].get<double>();
   const double b_over_v = input["span_m"].get<double>() / input["V0_m_s"].get<double>();
-  for (const auto& m : r["symmetric"]["modes"]) {
-    CHECK(m["normalised_eigenvalue"][0].get<double>() ==
-          Approx(m["eigenvalue"][0].get<double>() * c_over_v).epsilon(1e-12));
+  for (const auto& m : r.symmetric) {
+    CHECK(m.normalised.real() == Approx(m.eigenvalue_per_s.real() * c_over_v).epsilon(1e-12));
   }
-  for (const auto& m : r["asymmetric"]["modes"]) {
-    CHECK(m["normalised_eigenvalue"][1].get<double>() ==
-          Approx(m["eigenvalue"][1].get<double>() * b_over_v).epsilon(1e-12));
+  for (const auto& m : r.asymmetric) {
+    CHECK(m.normalised.imag() == Approx(m.eigenvalue_per_s.imag() * b_over_v).epsilon(1e-12));
   }
   // Against the published normalised values (same loose tolerances as Table 8).
-  CHECK(mode(r["symmetric"], "short period (aperiodic 1)")["normalised_eigenvalue"][0]
-            .get<double>() == Approx(-0.04332).epsilon(0.006));
-  CHECK(mode(r["asymmetric"], "spiral")["normalised_eigenvalue"][0].get<double>() ==
-        Approx(0.0014239).epsilon(0.006));
-  CHECK(mode(r["asymmetric"], "Dutch roll")["normalised_eigenvalue"][1].get<double>() ==
-        Approx(0.1103).epsilon(0.006));
+  CHECK(mode(r.symmetric, "short period (aperiodic 1)").normalised.real() ==
+        Approx(-0.04332).epsilon(0.006));
+  CHECK(mode(r.asymmetric, "spiral").normalised.real() == Approx(0.0014239).epsilon(0.006));
+  CHECK(mode(r.asymmetric, "Dutch roll").normalised.imag() == Approx(0.1103).epsilon(0.006));
 }
 
 TEST_CASE("Eigenvalues of A are the roots of its characteristic polynomial", "[dynamics]") {
@@ -152,6 +197,8 @@ TEST_CASE("Mode properties by hand", "[dynamics]") {
   CHECK(modes[1].period_s == Approx(std::numbers::pi));
   CHECK(modes[1].half_or_double_time_s == Approx(std::log(2.0)));
   CHECK(modes[2].name == "spiral");
+  CHECK(modes[2].kind == ModeKind::spiral);
+  CHECK(mode_name(ModeKind::dutch_roll, 2) == "Dutch roll (aperiodic 2)");
   CHECK_FALSE(modes[2].stable);
   CHECK(modes[2].half_or_double_time_s == Approx(std::log(2.0) / 0.1));
   // A conventional symmetric case: two pairs, the faster is the short period.
@@ -201,14 +248,21 @@ TEST_CASE("Step response by exact discretisation matches the analytic first-orde
 TEST_CASE("Responses are written in physical units when asked for", "[dynamics]") {
   auto input = wigeon_input();
   input["responses"] = {{"dt_s", 0.1}, {"duration_s", 10.0}};
-  const auto r = evaluate(input);
-  const auto& step = r["responses"]["elevator_step"];
-  REQUIRE(step["time_s"].size() == 101);
-  CHECK(step["V_m_s"][0].get<double>() == Approx(72.18676));
+  const Evaluated e = evaluate(input);
+  REQUIRE(e.vector("dynamics.response.time_s").size() == 101);
+  CHECK(e.vector("dynamics.response.elevator_step.V_m_s")[0] == Approx(72.18676));
   // Fig 17: a nose-down (negative) step elevator input pitches the nose up in this sign convention
   // (C_m_de < 0): theta rises.
-  CHECK(step["theta_rad"][100].get<double>() > 0.0);
-  CHECK(r["responses"]["rudder_pulse"]["r_rad_s"].size() == 101);
+  CHECK(e.vector("dynamics.response.elevator_step.theta_rad")[100] > 0.0);
+  CHECK(e.vector("dynamics.response.rudder_pulse.r_rad_s").size() == 101);
+  // Without dt_s and duration_s: the component's one set of defaults, 0.1 s for 60 s.
+  input["responses"] = nlohmann::json::object();
+  const auto time = evaluate(input).vector("dynamics.response.time_s");
+  REQUIRE(time.size() == 601);
+  CHECK(time[600] == Approx(60.0).epsilon(1e-12));
+  // The one limit: 10^5 steps.
+  input["responses"] = {{"dt_s", 1e-4}, {"duration_s", 10.0 + 1e-3}};
+  CHECK_THAT(error_of(input), Catch::Contains("/responses") && Catch::Contains("100000 steps"));
 }
 
 TEST_CASE("Bad dynamics input names the key", "[dynamics][bad_input]") {
@@ -219,7 +273,8 @@ TEST_CASE("Bad dynamics input names the key", "[dynamics][bad_input]") {
   input["KX2"] = 0.01;
   input["KZ2"] = 0.01;
   input["KXZ"] = 0.01;  // KX2 KZ2 = KXZ^2: the asymmetric C1 is singular
-  CHECK_THAT(error_of(input), Catch::Contains("asymmetric C1 matrix (Eq 70) is singular"));
+  CHECK_THROWS_AS(evaluate(input), AnalysisError);
+  CHECK_THROWS_WITH(evaluate(input), Catch::Contains("asymmetric C1 matrix (Eq 70) is singular"));
   input = wigeon_input();
   input["Cma"] = "NaN";
   CHECK_THAT(error_of(input), Catch::Contains("/Cma") && Catch::Contains("not a finite number"));
@@ -231,14 +286,16 @@ TEST_CASE("Bad dynamics input names the key", "[dynamics][bad_input]") {
   CHECK_THAT(error_of(input), Catch::Contains("/span_m: missing required key"));
 }
 
-TEST_CASE("tandem eval cruise_dynamics prints both systems", "[dynamics][cli]") {
+TEST_CASE("tandem eval cruise_dynamics prints the component's outputs", "[dynamics][cli]") {
   const auto run = tandem::testing::run_tandem(
       "eval cruise_dynamics " + tandem::testing::source_path("configs/eval/cruise_dynamics.json"));
   REQUIRE(run.exit_code == 0);
   const auto json = nlohmann::json::parse(run.out);
-  CHECK(json["symmetric"]["A"].size() == 4);
-  CHECK(json["asymmetric"]["B"][0].size() == 2);
-  CHECK(json["asymmetric"]["eigenvalues"].size() == 4);
+  CHECK(json["status"] == "evaluated");
+  CHECK(json["outputs"]["dynamics.symmetric_eigenvalues_re_per_s"].size() == 4);
+  CHECK(json["outputs"]["dynamics.asymmetric_eigenvalues_im_per_s"].size() == 4);
+  CHECK(json["outputs"]["dynamics.zeros.rudder.r.count"].get<double>() >= 1.0);
+  CHECK(json["constraints"].size() == 3);
   const auto bad = tandem::testing::run_tandem("eval cruise_dynamics " +
                                                tandem::testing::write_temp(R"({"muc": -1})"));
   CHECK(bad.exit_code == 2);
@@ -246,9 +303,8 @@ TEST_CASE("tandem eval cruise_dynamics prints both systems", "[dynamics][cli]") 
 }
 
 TEST_CASE("The cruise_dynamics component gives the handling constraints", "[dynamics]") {
-  DisciplineEntry entry{
-      .name = "cruise_dynamics", .description = "", .make = make_dynamics_component};
-  const auto problem = assemble_single(entry, ConfigDocument::from_json(wigeon_input(), "test"));
+  const auto problem =
+      assemble_single(discipline(), ConfigDocument::from_json(wigeon_input(), "test"));
   auto values = problem.start;
   problem.model->run(values);
   const auto value = [&](const char* name) { return values[problem.model->variable(name).start]; };
@@ -265,29 +321,28 @@ TEST_CASE("The cruise_dynamics component gives the handling constraints", "[dyna
 TEST_CASE("Responses of Fig 17-19 as outputs of a converge run", "[dynamics]") {
   auto input = wigeon_input();
   input["responses"] = {{"dt_s", 0.5}, {"duration_s", 10.0}};
-  DisciplineEntry entry{
-      .name = "cruise_dynamics", .description = "", .make = make_dynamics_component};
-  const auto problem = assemble_single(entry, ConfigDocument::from_json(input, "test"));
+  const auto problem = assemble_single(discipline(), ConfigDocument::from_json(input, "test"));
   auto values = problem.start;
   problem.model->run(values);
   const auto& time = problem.model->variable("dynamics.response.time_s");
   REQUIRE(time.spec.size == 21);
   CHECK(values[time.start + 20] == Approx(10.0));
-  // The same numbers as the eval tables (one simulation code).
-  const auto table = evaluate(input)["responses"];
+  // The simulation of response.hpp in physical units: theta as it is, r scaled by 2 V0 / b.
+  const OpenLoop o = open_loop(input);
+  const auto sym = symmetric_state_space(o.s, o.r);
+  const auto asym = asymmetric_state_space(o.a, o.r);
+  const Eigen::MatrixXd step = simulate(sym.A, sym.B, {0, -0.005, -1.0}, 0.5, 20);
+  const Eigen::MatrixXd pulse = simulate(asym.A, asym.B, {1, 0.025, 1.0}, 0.5, 20);
   const auto& theta = problem.model->variable("dynamics.response.elevator_step.theta_rad");
-  CHECK(values[theta.start + 20] ==
-        Approx(table["elevator_step"]["theta_rad"][20].get<double>()).epsilon(1e-12));
+  CHECK(values[theta.start + 20] == Approx(step(20, 2)).epsilon(1e-12));
   const auto& r = problem.model->variable("dynamics.response.rudder_pulse.r_rad_s");
   CHECK(r.spec.unit == "rad/s");
-  CHECK(values[r.start + 4] ==
-        Approx(table["rudder_pulse"]["r_rad_s"][4].get<double>()).epsilon(1e-12));
+  CHECK(values[r.start + 4] == Approx(pulse(4, 3) * 2.0 * o.r.V0_m_s / o.r.span_m).epsilon(1e-12));
 }
 
 TEST_CASE("Zeros of every input-state channel as outputs (Fig 16)", "[dynamics]") {
-  DisciplineEntry entry{
-      .name = "cruise_dynamics", .description = "", .make = make_dynamics_component};
-  const auto problem = assemble_single(entry, ConfigDocument::from_json(wigeon_input(), "test"));
+  const auto problem =
+      assemble_single(discipline(), ConfigDocument::from_json(wigeon_input(), "test"));
   auto values = problem.start;
   problem.model->run(values);
   const auto zeros = [&](const std::string& channel) {
@@ -319,17 +374,11 @@ TEST_CASE("Zeros of every input-state channel as outputs (Fig 16)", "[dynamics]"
     const double scale = gain({0.0, 0.5});
     for (const auto& z : list) CHECK(gain(z) < 1e-8 * scale);
   };
-  auto input = wigeon_input();
-  SymmetricDerivatives s;
-  AsymmetricDerivatives a;
-  ReferenceQuantities r;
-  for (const auto& k : kSymmetricKeys) s.*k.member = input.value(k.key, 0.0);
-  for (const auto& k : kAsymmetricKeys) a.*k.member = input.value(k.key, 0.0);
-  for (const auto& k : kReferenceKeys) r.*k.member = input.at(k.key).get<double>();
-  const auto sym = symmetric_state_space(s, r);
-  const auto asym = asymmetric_state_space(a, r);
+  const OpenLoop o = open_loop(wigeon_input());
+  const auto sym = symmetric_state_space(o.s, o.r);
+  const auto asym = asymmetric_state_space(o.a, o.r);
   // The A-only function (for Eq 65 along the Fig 15 boundaries) is the same matrix.
-  CHECK(asymmetric_system_matrix(a, r).isApprox(asym.A, 1e-15));
+  CHECK(asymmetric_system_matrix(o.a, o.r).isApprox(asym.A, 1e-15));
   // Elevator -> V: C_X_de = 0 makes the channel of relative degree 2; the rounding of its
   // infinite zeros (near +-3e8 1/s) is dropped, one finite zero stays.
   const auto speed = zeros("elevator.V");
@@ -350,9 +399,4 @@ TEST_CASE("Zeros of every input-state channel as outputs (Fig 16)", "[dynamics]"
   check_zeros_of(asym, 0, 1, phi);
   const auto rudder_r = zeros("rudder.r");
   check_zeros_of(asym, 1, 3, rudder_r);
-  // The eval tables list the same zeros.
-  const auto table = evaluate(input)["symmetric"]["zeros"];
-  CHECK(table[0]["output"] == "u_hat");
-  CHECK(table[0]["zeros"].size() == 1);
-  CHECK(table[0]["zeros"][0][0].get<double>() == Approx(speed[0].real()).epsilon(1e-12));
 }
