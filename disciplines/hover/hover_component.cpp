@@ -13,36 +13,16 @@
 #include "core/errors.hpp"
 #include "core/text.hpp"
 #include "disciplines/hover/acai.hpp"
+#include "disciplines/hover/facet_cache.hpp"
 #include "disciplines/hover/hover_model.hpp"
+#include "disciplines/hover/rotor_layout.hpp"
 
 namespace tandem::hover {
 
 namespace {
 
 constexpr double kStandardGravity_m_s2 = 9.80665;
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr long kMaxRotorsPerHalfWing = static_cast<long>(kMaxRotors / 4);
-
-// Spin of a rotor in a config: +1 or -1 (see Rotor).
-int read_spin(const ConfigNode& rotor) {
-  const long spin = rotor.integer("spin", -1, 1);
-  if (spin == 0) {
-    throw InputError(rotor.pointer_of("spin"),
-                     "spin 0 is not a direction: give +1 (counter-clockwise seen from above) or "
-                     "-1 (clockwise)");
-  }
-  return static_cast<int>(spin);
-}
-
-std::vector<ConfigNode> read_rotor_list(const ConfigNode& node) {
-  auto rotors = node.array("rotors", 4);
-  if (rotors.size() > kMaxRotors) {
-    throw InputError(node.pointer_of("rotors"), std::to_string(rotors.size()) +
-                                                    " rotors given; at most " +
-                                                    std::to_string(kMaxRotors) + " are supported");
-  }
-  return rotors;
-}
 
 // The worst (smallest) ACAI of a set of failure cases and where it occurs.
 // An ACAI's rounding is that of the weight and the generators it is computed from, not of its own
@@ -64,107 +44,6 @@ struct WorstCase {
 int lowest_rotor(RotorMask mask) { return std::countr_zero(mask); }
 int highest_rotor(RotorMask mask) { return 31 - std::countl_zero(mask); }
 
-// Columns of Eq 81 at CG (cg_x_m, 0) for rotors of 1 N maximum thrust.
-void unit_columns(std::span<const RotorPlacement> placed, double torque_coefficient_m,
-                  double cg_x_m, std::span<Column> columns) {
-  for (std::size_t i = 0; i < placed.size(); ++i) {
-    const Rotor rotor{.x_m = placed[i].x_m,
-                      .y_m = placed[i].y_m,
-                      .max_thrust_n = 1.0,
-                      .spin = placed[i].spin,
-                      .torque_coefficient_m = torque_coefficient_m,
-                      .efficiency = 1.0};
-    columns[i] = effectiveness_column(rotor, cg_x_m, 0.0);
-  }
-}
-
-// The facets at one CG: a table and the frame of that CG.
-struct CgFacets {
-  const FacetTable* table;
-  const FacetFrame* frame;
-};
-
-// Facet tables kept per thread between evaluations, so that neither a sweep of the CG nor a
-// fixed-point pass that moves it searches the facets again. A table is built at a reference CG x
-// on a grid of kReferenceStep_m and kept with its columns there, which depend on the rotor geometry
-// only: the validity check is that the columns of this evaluation at that reference are the same
-// numbers. Every CG within half a step of its reference is then a shear of the table
-// (shear_facets: sigma_max(S)^4 <= 2.7), and when shear_facets refuses, the facets are searched
-// at the CG itself. The reference depends on the geometry and the CG only, never on what the thread
-// evaluated before, so a result does not depend on the order of the cases or on the thread.
-class FacetCache {
- public:
-  // The facets of `placed` (1 N per rotor) at CG (cg_x_m, 0); `extreme` (0 or 1, one per CG
-  // extreme of an evaluation) owns the frame, and the table stays valid until the next call
-  // for the same extreme.
-  CgFacets at(std::span<const RotorPlacement> placed, double torque_coefficient_m, double cg_x_m,
-              std::size_t extreme) {
-    const double reference_x_m = kReferenceStep_m * std::round(cg_x_m / kReferenceStep_m);
-    std::array<Column, kMaxRotors> storage;
-    const std::span<Column> columns(storage.data(), placed.size());
-    unit_columns(placed, torque_coefficient_m, reference_x_m, columns);
-    Reference& reference = find_or_build(columns);
-    if (shear_facets(reference.table, cg_x_m - reference_x_m, 0.0, frames_[extreme])) {
-      return {&reference.table, &frames_[extreme]};
-    }
-    unit_columns(placed, torque_coefficient_m, cg_x_m, columns);
-    build_facets(columns, unit_thrust(columns.size()), direct_[extreme]);
-    return {&direct_[extreme], &direct_[extreme].frame};
-  }
-
- private:
-  static constexpr double kReferenceStep_m = 1.0;
-
-  struct Reference {
-    std::size_t rotor_count = 0;
-    std::array<Column, kMaxRotors> columns{};
-    FacetTable table;
-  };
-
-  static std::span<const double> unit_thrust(std::size_t count) {
-    static const std::array<double, kMaxRotors> ones = [] {
-      std::array<double, kMaxRotors> a{};
-      a.fill(1.0);
-      return a;
-    }();
-    return std::span<const double>(ones.data(), count);
-  }
-
-  // The table kept for these reference columns, or a new one in place of the table used least
-  // recently (never the one the other CG extreme of this evaluation holds).
-  Reference& find_or_build(std::span<const Column> columns) {
-    for (std::size_t r = 0; r < references_.size(); ++r) {
-      Reference& reference = references_[r];
-      if (reference.rotor_count == columns.size() &&
-          std::equal(columns.begin(), columns.end(), reference.columns.begin())) {
-        last_used_ = r;
-        return reference;
-      }
-    }
-    last_used_ = 1 - last_used_;
-    Reference& reference = references_[last_used_];
-    reference.rotor_count = columns.size();
-    std::copy(columns.begin(), columns.end(), reference.columns.begin());
-    build_facets(columns, unit_thrust(columns.size()), reference.table);
-    return reference;
-  }
-
-  std::array<Reference, 2> references_;
-  std::size_t last_used_ = 0;
-  std::array<FacetFrame, 2> frames_;
-  std::array<FacetTable, 2> direct_;
-};
-
-enum class Layout { tandem_wing, explicit_list };
-
-// One rotor's hub in hover and in cruise (y is the same in both).
-struct RotorStation {
-  double hover_x_m;
-  double y_m;
-  double hover_z_m;
-  double cruise_x_m;
-  double cruise_z_m;
-};
 // The layout outputs: the five vectors, and the five scalars of each rotor (same order).
 struct StationOutputs {
   std::array<OutputId, 5> all;
@@ -174,18 +53,13 @@ struct StationOutputs {
 class HoverComponent final : public Component {
  public:
   explicit HoverComponent(const ConfigNode& section)
-      : Component("hover_controllability",
-                  "hover controllability: ACAI with rotor failures, thrust-to-weight sizing "
-                  "(paper IV, Du et al. 2015)",
-                  "hover_controllability") {
-    layout_ = section.choice("layout", {"tandem_wing", "explicit"}) == "tandem_wing"
-                  ? Layout::tandem_wing
-                  : Layout::explicit_list;
-    if (layout_ == Layout::tandem_wing) {
-      read_tandem_layout(section);
-    } else {
-      read_explicit_layout(section);
-    }
+      : Component(kName, kDescription, kName, "hover."),
+        layout_(section,
+                [this](VariableSpec spec) {
+                  return spec.config_key.empty() ? add_input(std::move(spec))
+                                                 : parameter(std::move(spec));
+                }),
+        rotor_count_(layout_.rotor_count()) {
     pairs_ =
         section.choice("failures", {"single", "single_and_pairs"}, "single") == "single_and_pairs";
     declare_inputs();
@@ -198,176 +72,35 @@ class HoverComponent final : public Component {
   }
 
  private:
-  void read_tandem_layout(const ConfigNode& section) {
-    front_per_half_wing_ = static_cast<std::size_t>(
-        section.integer("front_rotors_per_half_wing", 1, kMaxRotorsPerHalfWing));
-    rear_per_half_wing_ = static_cast<std::size_t>(
-        section.integer("rear_rotors_per_half_wing", 1, kMaxRotorsPerHalfWing));
-    spin_ = section.choice("spin", {"inboard", "outboard"}, "inboard") == "inboard"
-                ? SpinDirection::inboard
-                : SpinDirection::outboard;
-    rotor_count_ = 2 * (front_per_half_wing_ + rear_per_half_wing_);
-    front_x_ = add_input({.name = "wing.front_x_ac_m",
-                          .unit = "m",
-                          .description = "x of the front wing's rotors (its aerodynamic centre, "
-                                         "paper IV)"});
-    rear_x_ = add_input({.name = "wing.rear_x_ac_m",
-                         .unit = "m",
-                         .description = "x of the rear wing's rotors (its aerodynamic centre, "
-                                        "paper IV)"});
-    front_span_ = add_input({.name = "wing.front_span_m",
-                             .unit = "m",
-                             .description = "front wing span; the outermost rotor follows it",
-                             .bounds = positive()});
-    rear_span_ = add_input({.name = "wing.rear_span_m",
-                            .unit = "m",
-                            .description = "rear wing span; the outermost rotor follows it",
-                            .bounds = positive()});
-    inner_y_ = add_input({.name = "hover.inner_y_m",
-                          .unit = "m",
-                          .description = "|y| of the innermost rotor on each half wing",
-                          .bounds = non_negative(),
-                          .config_key = "inner_y_m"});
-    tip_inset_ = add_input({.name = "hover.tip_inset_m",
-                            .unit = "m",
-                            .description = "distance from the wing tip in to the outermost rotor",
-                            .bounds = non_negative(),
-                            .config_key = "tip_inset_m"});
-    // The heights place the layout's z only (the ACAI does not depend on them): 0 when a
-    // stand-alone evaluation leaves them out.
-    const auto wing_input = [&](std::string name, std::string unit, std::string description) {
-      return add_input({.name = std::move(name),
-                        .unit = std::move(unit),
-                        .description = std::move(description),
-                        .default_value = 0.0});
-    };
-    front_z_ = wing_input("wing.front_z_m", "m", "z of the front wing: its rotors' pivot height");
-    rear_z_ = wing_input("wing.rear_z_m", "m", "z of the rear wing: its rotors' pivot height");
-    front_dihedral_ = wing_input("wing.front_dihedral_deg", "deg",
-                                 "front wing dihedral: the pivot line rises |y| tan(Gamma)");
-    rear_dihedral_ = wing_input("wing.rear_dihedral_deg", "deg",
-                                "rear wing dihedral: the pivot line rises |y| tan(Gamma)");
-    forward_offset_ = add_input({.name = "hover.rotor_forward_offset_m",
-                                 .unit = "m",
-                                 .description = "cruise: rotor hub ahead of the wing's pivot (its "
-                                                "aerodynamic centre) along the chord line",
-                                 .config_key = "rotor_forward_offset_m",
-                                 .default_value = 0.0});
-    up_offset_ = add_input({.name = "hover.rotor_up_offset_m",
-                            .unit = "m",
-                            .description = "cruise: rotor hub above the wing's chord line",
-                            .config_key = "rotor_up_offset_m",
-                            .default_value = 0.0});
-    tilt_ = add_input({.name = "hover.tilt_deg",
-                       .unit = "deg",
-                       .description = "nose-up rotation of the wings and rotors from cruise to "
-                                      "hover about the pivot (90: tilt wing; 0: fixed rotors)",
-                       .bounds = closed(0.0, 90.0),
-                       .config_key = "tilt_deg",
-                       .default_value = 90.0});
-  }
-
-  void read_explicit_layout(const ConfigNode& section) {
-    const auto rotors = read_rotor_list(section);
-    rotor_count_ = rotors.size();
-    for (std::size_t i = 0; i < rotors.size(); ++i) {
-      const std::string base = "hover.rotors." + std::to_string(i) + ".";
-      const std::string key = "rotors/" + std::to_string(i) + "/";
-      spins_.push_back(read_spin(rotors[i]));
-      labels_.push_back(rotors[i].string("name", "rotor_" + std::to_string(i)));
-      const auto optional_position = [&](const std::string& quantity,
-                                         const std::string& what) -> std::optional<InputId> {
-        if (!rotors[i].has(quantity)) return std::nullopt;
-        return add_input({.name = base + quantity,
-                          .unit = "m",
-                          .description = what + " of rotor " + std::to_string(i),
-                          .config_key = key + quantity});
-      };
-      rotor_z_.push_back(optional_position("z_m", "hover z"));
-      rotor_cruise_x_.push_back(optional_position("cruise_x_m", "cruise x (default: hover x)"));
-      rotor_cruise_z_.push_back(optional_position("cruise_z_m", "cruise z (default: hover z)"));
-      rotor_x_.push_back(add_input({.name = base + "x_m",
-                                    .unit = "m",
-                                    .description = "hover x of rotor " + std::to_string(i),
-                                    .config_key = key + "x_m"}));
-      rotor_y_.push_back(add_input({.name = base + "y_m",
-                                    .unit = "m",
-                                    .description = "y of rotor " + std::to_string(i),
-                                    .config_key = key + "y_m"}));
-    }
-  }
-
   void declare_inputs() {
-    mtom_ = add_input({.name = "mass.mtom_kg",
-                       .unit = "kg",
-                       .description = "hover mass (MTOM)",
-                       .bounds = positive()});
+    mtom_ = coupled("mass.mtom_kg", "kg", "hover mass (MTOM)", positive());
     // The CG envelope with the hover positions (rotors up): a tilt wing's hover CG lies aft of
     // its cruise CG.
-    cg_fwd_ = add_input({.name = "cg.hover_x_fwd_m",
-                         .unit = "m",
-                         .description = "forward end of the CG envelope in hover"});
-    cg_aft_ = add_input({.name = "cg.hover_x_aft_m",
-                         .unit = "m",
-                         .description = "aft end of the CG envelope in hover"});
-    gravity_ = add_input({.name = "flight.gravity_m_s2",
-                          .unit = "m/s2",
-                          .description = "gravitational acceleration",
-                          .bounds = positive(),
-                          .default_value = kStandardGravity_m_s2});
-    ixx_ = add_input({.name = "mass.ixx_kg_m2",
-                      .unit = "kg m2",
-                      .description = "roll inertia (hover model, Eq 79)",
-                      .bounds = positive()});
-    iyy_ = add_input({.name = "mass.iyy_kg_m2",
-                      .unit = "kg m2",
-                      .description = "pitch inertia (hover model, Eq 79)",
-                      .bounds = positive()});
-    izz_ = add_input({.name = "mass.izz_kg_m2",
-                      .unit = "kg m2",
-                      .description = "yaw inertia (hover model, Eq 79)",
-                      .bounds = positive()});
-    torque_coefficient_ = add_input({.name = "hover.torque_coefficient_m",
-                                     .unit = "m",
-                                     .description = "k_mu: rotor reaction torque per newton of "
-                                                    "thrust (paper Table 6)",
-                                     .bounds = non_negative(),
-                                     .config_key = "torque_coefficient_m"});
-    threshold_ = add_input({.name = "hover.acai_threshold",
-                            .unit = "N",
-                            .description = "smallest acceptable ACAI after a rotor failure",
-                            .bounds = positive(),
-                            .config_key = "acai_threshold"});
-    min_tw_ = add_input({.name = "hover.min_thrust_to_weight",
-                         .unit = "-",
-                         .description = "thrust-to-weight floor (other requirements); sizing "
-                                        "raises it until the failures are controllable",
-                         .bounds = non_negative(),
-                         .config_key = "min_thrust_to_weight",
-                         .default_value = 0.0});
-    max_tw_ = add_input({.name = "hover.max_thrust_to_weight",
-                         .unit = "-",
-                         .description = "thrust-to-weight ceiling of the sizing",
-                         .bounds = positive(),
-                         .config_key = "max_thrust_to_weight",
-                         .default_value = 4.0});
-    reference_mass_ = add_input({.name = "hover.rotor_group_reference_mass_kg",
-                                 .unit = "kg",
-                                 .description = "mass of one rotor + nacelle group at the "
-                                                "reference thrust",
-                                 .bounds = non_negative(),
-                                 .config_key = "rotor_group_reference_mass_kg"});
-    reference_thrust_ = add_input({.name = "hover.rotor_group_reference_thrust_n",
-                                   .unit = "N",
-                                   .description = "maximum thrust of the reference rotor group",
-                                   .bounds = positive(),
-                                   .config_key = "rotor_group_reference_thrust_n"});
-    mass_exponent_ = add_input({.name = "hover.rotor_group_mass_exponent",
-                                .unit = "-",
-                                .description = "rotor group mass ~ (max thrust)^exponent",
-                                .bounds = non_negative(),
-                                .config_key = "rotor_group_mass_exponent",
-                                .default_value = 1.0});
+    cg_fwd_ = coupled("cg.hover_x_fwd_m", "m", "forward end of the CG envelope in hover");
+    cg_aft_ = coupled("cg.hover_x_aft_m", "m", "aft end of the CG envelope in hover");
+    gravity_ = coupled("flight.gravity_m_s2", "m/s2", "gravitational acceleration", positive(),
+                       kStandardGravity_m_s2);
+    ixx_ = coupled("mass.ixx_kg_m2", "kg m2", "roll inertia (hover model, Eq 79)", positive());
+    iyy_ = coupled("mass.iyy_kg_m2", "kg m2", "pitch inertia (hover model, Eq 79)", positive());
+    izz_ = coupled("mass.izz_kg_m2", "kg m2", "yaw inertia (hover model, Eq 79)", positive());
+    torque_coefficient_ = parameter(
+        "torque_coefficient_m", "m",
+        "k_mu: rotor reaction torque per newton of thrust (paper Table 6)", non_negative());
+    threshold_ = parameter("acai_threshold", "N", "smallest acceptable ACAI after a rotor failure",
+                           positive());
+    min_tw_ = parameter("min_thrust_to_weight", "-",
+                        "thrust-to-weight floor (other requirements); sizing raises it until the "
+                        "failures are controllable",
+                        non_negative(), 0.0);
+    max_tw_ = parameter("max_thrust_to_weight", "-", "thrust-to-weight ceiling of the sizing",
+                        positive(), 4.0);
+    reference_mass_ =
+        parameter("rotor_group_reference_mass_kg", "kg",
+                  "mass of one rotor + nacelle group at the reference thrust", non_negative());
+    reference_thrust_ = parameter("rotor_group_reference_thrust_n", "N",
+                                  "maximum thrust of the reference rotor group", positive());
+    mass_exponent_ = parameter("rotor_group_mass_exponent", "-",
+                               "rotor group mass ~ (max thrust)^exponent", non_negative(), 1.0);
   }
 
   void declare_outputs() {
@@ -395,9 +128,12 @@ class HoverComponent final : public Component {
       worst_pair_rotors_ = output("hover.worst_pair_failure_rotors", "-",
                                   "indices of the worst failed pair", false, 2);
     }
-    rank_ = output("hover.controllability_rank", "-", "rank of C(A, B), Eq 82 (8: controllable)");
-    controllable_ = output("hover.controllable", "-",
-                           "1 when rank = 8 and the nominal ACAI > 0 at both CG extremes, else 0");
+    const std::string full_rank = std::to_string(kControllableRank);
+    rank_ = output("hover.controllability_rank", "-",
+                   "rank of C(A, B), Eq 82 (" + full_rank + ": controllable)");
+    controllable_ = output(
+        "hover.controllable", "-",
+        "1 when rank = " + full_rank + " and the nominal ACAI > 0 at both CG extremes, else 0");
     front_rotor_mass_ = output("hover.front_rotor_mass_kg", "kg",
                                "mass of one rotor + nacelle group on the front wing");
     rear_rotor_mass_ = output("hover.rear_rotor_mass_kg", "kg",
@@ -411,59 +147,13 @@ class HoverComponent final : public Component {
     station_outputs_.all = {layout("x_m", "hover x"), layout("y_m", "y"), layout("z_m", "hover z"),
                             layout("cruise_x_m", "cruise x"), layout("cruise_z_m", "cruise z")};
     for (std::size_t i = 0; i < rotor_count_; ++i) {
-      const std::string base = "hover.rotor." + rotor_label(i) + ".";
-      const std::string of = " of rotor " + rotor_label(i);
+      const std::string base = "hover.rotor." + layout_.rotor_label(i) + ".";
+      const std::string of = " of rotor " + layout_.rotor_label(i);
       station_outputs_.each.push_back({output(base + "x_m", "m", "hover x" + of),
                                        output(base + "y_m", "m", "y" + of),
                                        output(base + "z_m", "m", "hover z" + of),
                                        output(base + "cruise_x_m", "m", "cruise x" + of),
                                        output(base + "cruise_z_m", "m", "cruise z" + of)});
-    }
-  }
-
-  // tandem_wing: front_port_1 ... front_port_n (1 innermost), front_starboard_1 ..., then rear;
-  // explicit: the rotor's "name", or rotor_<i>.
-  std::string rotor_label(std::size_t i) const {
-    if (layout_ == Layout::explicit_list) return labels_[i];
-    const std::size_t front_count = 2 * front_per_half_wing_;
-    const bool front = i < front_count;
-    const std::size_t n = front ? front_per_half_wing_ : rear_per_half_wing_;
-    const std::size_t j = front ? i : i - front_count;
-    const bool port = j < n;
-    const std::size_t from_inboard = port ? n - j : j - n + 1;
-    return std::string(front ? "front_" : "rear_") + (port ? "port_" : "starboard_") +
-           std::to_string(from_inboard);
-  }
-
-  // Hover and cruise positions of every rotor: the tilt-wing stations of the tandem layout, or
-  // the explicit list.
-  void place_stations(const Inputs& in, std::span<const RotorPlacement> placed,
-                      std::span<RotorStation> stations) const {
-    if (layout_ == Layout::explicit_list) {
-      for (std::size_t i = 0; i < rotor_count_; ++i) {
-        const double z = rotor_z_[i] ? in[*rotor_z_[i]] : 0.0;
-        stations[i] = {.hover_x_m = placed[i].x_m,
-                       .y_m = placed[i].y_m,
-                       .hover_z_m = z,
-                       .cruise_x_m = rotor_cruise_x_[i] ? in[*rotor_cruise_x_[i]] : placed[i].x_m,
-                       .cruise_z_m = rotor_cruise_z_[i] ? in[*rotor_cruise_z_[i]] : z};
-      }
-      return;
-    }
-    const std::size_t front_count = 2 * front_per_half_wing_;
-    for (std::size_t i = 0; i < rotor_count_; ++i) {
-      const bool front = i < front_count;
-      const double dihedral_rad = in[front ? front_dihedral_ : rear_dihedral_] * kRadPerDeg;
-      // The pivot of the wing's aerodynamic centre, at the rotor's station on the dihedral line.
-      const double pivot_z_m =
-          in[front ? front_z_ : rear_z_] + std::abs(placed[i].y_m) * std::tan(dihedral_rad);
-      const TiltedRotorStation t = tilted_rotor_station(
-          placed[i].x_m, pivot_z_m, in[forward_offset_], in[up_offset_], in[tilt_] * kRadPerDeg);
-      stations[i] = {.hover_x_m = t.hover_x_m,
-                     .y_m = placed[i].y_m,
-                     .hover_z_m = t.hover_z_m,
-                     .cruise_x_m = t.cruise_x_m,
-                     .cruise_z_m = t.cruise_z_m};
     }
   }
 
@@ -479,36 +169,13 @@ class HoverComponent final : public Component {
     }
   }
 
-  // The rotor positions and spins of this evaluation (no thrust yet).
-  void place_rotors(const Inputs& in, std::span<RotorPlacement> placed) const {
-    if (layout_ == Layout::explicit_list) {
-      for (std::size_t i = 0; i < rotor_count_; ++i) {
-        placed[i] = {.x_m = in[rotor_x_[i]], .y_m = in[rotor_y_[i]], .spin = spins_[i]};
-      }
-      return;
-    }
-    const std::size_t front_count = 2 * front_per_half_wing_;
-    const auto wing = [&](const char* which, InputId x, InputId span,
-                          std::span<RotorPlacement> out) {
-      const double outer_y_m = outer_rotor_y_m(in[span], in[tip_inset_]);
-      if (outer_y_m < in[inner_y_]) {
-        fail(std::string("the ") + which + " wing's outermost rotor (half span " +
-             format_number(0.5 * in[span]) + " m less tip inset " + format_number(in[tip_inset_]) +
-             " m) would lie inboard of inner_y_m = " + format_number(in[inner_y_]) + " m");
-      }
-      place_wing_rotors(in[x], in[inner_y_], outer_y_m, spin_, out);
-    };
-    wing("front", front_x_, front_span_, placed.first(front_count));
-    wing("rear", rear_x_, rear_span_, placed.subspan(front_count, 2 * rear_per_half_wing_));
-  }
-
   void do_compute(const Inputs& in, Outputs& out) const override {
     std::array<RotorPlacement, kMaxRotors> storage;
     const std::span<RotorPlacement> placed(storage.data(), rotor_count_);
-    place_rotors(in, placed);
+    layout_.place_rotors(in, placed, name());
     std::array<RotorStation, kMaxRotors> station_storage;
     const std::span<RotorStation> stations(station_storage.data(), rotor_count_);
-    place_stations(in, placed, stations);
+    layout_.place_stations(in, placed, stations);
     // The ACAI sees the rotors where they are in hover.
     for (std::size_t i = 0; i < rotor_count_; ++i) placed[i].x_m = stations[i].hover_x_m;
     write_layout(stations, out);
@@ -588,7 +255,7 @@ class HoverComponent final : public Component {
       out.vector(worst_pair_rotors_)[1] = highest_rotor(pair.rotors);
     }
     out[rank_] = rank;
-    out[controllable_] = rank == 8 && nominal > 0.0 ? 1.0 : 0.0;
+    out[controllable_] = rank == kControllableRank && nominal > 0.0 ? 1.0 : 0.0;
     const double group_kg = rotor_group_mass_kg(thrust_n, in[reference_mass_],
                                                 in[reference_thrust_], in[mass_exponent_]);
     out[front_rotor_mass_] = group_kg;
@@ -605,19 +272,9 @@ class HoverComponent final : public Component {
     }
   }
 
-  Layout layout_ = Layout::tandem_wing;
-  bool pairs_ = false;
+  RotorLayout layout_;
   std::size_t rotor_count_ = 0;
-  // tandem_wing layout
-  std::size_t front_per_half_wing_ = 0, rear_per_half_wing_ = 0;
-  SpinDirection spin_ = SpinDirection::inboard;
-  InputId front_x_, rear_x_, front_span_, rear_span_, inner_y_, tip_inset_;
-  InputId front_z_, rear_z_, front_dihedral_, rear_dihedral_, forward_offset_, up_offset_, tilt_;
-  // explicit layout
-  std::vector<int> spins_;
-  std::vector<std::string> labels_;
-  std::vector<InputId> rotor_x_, rotor_y_;
-  std::vector<std::optional<InputId>> rotor_z_, rotor_cruise_x_, rotor_cruise_z_;
+  bool pairs_ = false;
 
   StationOutputs station_outputs_;
 
@@ -634,73 +291,12 @@ std::unique_ptr<Component> make_hover_component(const ConfigNode& section) {
   return std::make_unique<HoverComponent>(section);
 }
 
-nlohmann::json evaluate_hover(const ConfigNode& input) {
-  const double mass_kg = input.number("mass_kg", "kg", positive());
-  const double gravity_m_s2 =
-      input.number("gravity_m_s2", "m/s2", positive(), kStandardGravity_m_s2);
-  const double cg_x_m = input.number("cg_x_m", "m", any_value());
-  const double cg_y_m = input.number("cg_y_m", "m", any_value());
-  // The rank (Eq 82) only needs non-zero inertias; 1 kg m2 stands in when none are given.
-  const double ixx = input.number("ixx_kg_m2", "kg m2", positive(), 1.0);
-  const double iyy = input.number("iyy_kg_m2", "kg m2", positive(), 1.0);
-  const double izz = input.number("izz_kg_m2", "kg m2", positive(), 1.0);
-  const bool pairs = input.boolean("pair_failures", false);
-  const auto nodes = read_rotor_list(input);
-
-  const std::size_t n = nodes.size();
-  std::vector<Column> columns(n);
-  std::vector<double> max_thrust_n(n);
-  double installed_n = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const ConfigNode& node = nodes[i];
-    const Rotor rotor{
-        .x_m = node.number("x_m", "m", any_value()),
-        .y_m = node.number("y_m", "m", any_value()),
-        .max_thrust_n = node.number("max_thrust_n", "N", non_negative()),
-        .spin = read_spin(node),
-        .torque_coefficient_m = node.number("torque_coefficient_m", "m", non_negative()),
-        .efficiency = node.number("efficiency", "-", unit_interval(), 1.0)};
-    columns[i] = effectiveness_column(rotor, cg_x_m, cg_y_m);
-    max_thrust_n[i] = rotor.max_thrust_n;
-    installed_n += rotor.efficiency * rotor.max_thrust_n;
-  }
-  FacetTable table;
-  build_facets(columns, max_thrust_n, table);
-  const double weight_n = mass_kg * gravity_m_s2;
-
-  const double nominal = acai(table, weight_n);
-  std::vector<double> singles(n);
-  single_failure_acai(table, weight_n, 1.0, singles);
-  const auto worst = std::min_element(singles.begin(), singles.end());
-  nlohmann::json single_list = nlohmann::json::array();
-  for (std::size_t i = 0; i < n; ++i) single_list.push_back({{"rotor", i}, {"acai", singles[i]}});
-  const int rank = controllability_rank(hover_state_space(mass_kg, ixx, iyy, izz));
-
-  nlohmann::json result = {{"discipline", "hover_controllability"},
-                           {"acai", nominal},
-                           {"controllable", rank == 8 && nominal > 0.0},
-                           {"controllability_rank", rank},
-                           {"thrust_to_weight", installed_n / weight_n},
-                           {"single_failures", single_list},
-                           {"worst_single_failure_acai", *worst},
-                           {"worst_single_failure_rotor", worst - singles.begin()}};
-  if (pairs) {
-    nlohmann::json pair_list = nlohmann::json::array();
-    WorstCase worst_pair;
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = i + 1; j < n; ++j) {
-        const RotorMask failed = (RotorMask{1} << i) | (RotorMask{1} << j);
-        const double value = acai(table, weight_n, 1.0, failed);
-        worst_pair.update(value, failed, cg_x_m, weight_n);
-        pair_list.push_back({{"rotors", {i, j}}, {"acai", value}});
-      }
-    }
-    result["pair_failures"] = pair_list;
-    result["worst_pair_failure_acai"] = worst_pair.acai;
-    result["worst_pair_failure_rotors"] = {lowest_rotor(worst_pair.rotors),
-                                           highest_rotor(worst_pair.rotors)};
-  }
-  return result;
+DisciplineEntry discipline() {
+  return {.name = kName,
+          .description = kDescription,
+          .run_position = 40,
+          .make = make_hover_component,
+          .example = example_section()};
 }
 
 nlohmann::json example_section() {

@@ -1,12 +1,23 @@
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "core/component.hpp"
 #include "core/config.hpp"
+#include "core/registry.hpp"
 
 namespace tandem::hover {
+
+// The discipline's name (also its config section) and its one description.
+inline constexpr const char* kName = "hover_controllability";
+inline constexpr const char* kDescription =
+    "hover ACAI with rotor failures, thrust-to-weight sizing (paper IV)";
+
+// Its registry entry: name, description, run position (40: after the wing placement, before the
+// mass build-up, paper VII step 2), factory and example.
+[[nodiscard]] DisciplineEntry discipline();
 
 // Hover controllability (paper section IV and step 2 of section VII), built from the
 // "hover_controllability" section: ACAI of the rotor layout at both CG extremes, with every
@@ -14,10 +25,9 @@ namespace tandem::hover {
 // keeps the worst failure's ACAI above a threshold; the rotor mass items follow the sized thrust.
 [[nodiscard]] std::unique_ptr<Component> make_hover_component(const ConfigNode& section);
 
-// `tandem eval hover_controllability INPUT.json`: the ACAI of one explicit rotor set at one CG,
-// its controllability rank and every single failure (keys: mass_kg, gravity_m_s2, cg_x_m, cg_y_m,
-// rotors, optional pair_failures and inertias). Throws InputError naming the key.
-[[nodiscard]] nlohmann::json evaluate_hover(const ConfigNode& input);
+// Transitional (issue 20): disciplines/all.cpp still writes `.evaluate = evaluate_hover` until it
+// registers discipline(); an empty evaluate, so `tandem eval` runs the component. Goes with it.
+inline constexpr std::nullptr_t evaluate_hover = nullptr;
 
 // A small valid section (the Wigeon's structure) for `tandem list`.
 [[nodiscard]] nlohmann::json example_section();

@@ -21,12 +21,12 @@ HoverStateSpace hover_state_space(double mass_kg, double ixx_kg_m2, double iyy_k
 int controllability_rank(const HoverStateSpace& model) {
   // Once a block A^k B is zero every later one is too and adds nothing to the rank (nor to the
   // pivots of the LU), so the matrix stops there: [B AB] for the hover model, whose A^2 = 0.
-  constexpr int kStates = 8;
-  Eigen::Matrix<double, kStates, Eigen::Dynamic, 0, kStates, 4 * kStates> c(kStates, 0);
-  Eigen::Matrix<double, kStates, 4> power = model.b;
+  constexpr int kStates = kHoverStates, kInputs = kHoverInputs;
+  Eigen::Matrix<double, kStates, Eigen::Dynamic, 0, kStates, kInputs * kStates> c(kStates, 0);
+  Eigen::Matrix<double, kStates, kInputs> power = model.b;
   for (int k = 0; k < kStates && !power.isZero(0.0); ++k) {
-    c.conservativeResize(Eigen::NoChange, 4 * (k + 1));
-    c.rightCols<4>() = power;
+    c.conservativeResize(Eigen::NoChange, kInputs * (k + 1));
+    c.rightCols<kInputs>() = power;
     power = model.a.lazyProduct(power);
   }
   if (c.cols() == 0) return 0;

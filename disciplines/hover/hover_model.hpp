@@ -11,17 +11,21 @@ namespace tandem::hover {
 // [h, phi, theta, psi, v_h, p, q, r], inputs [T, L, M, N] minus the weight. A = [0 I; 0 0],
 // B = [0; diag(1/m, 1/Ixx, 1/Iyy, 1/Izz)] (h positive up, so thrust enters with +1/m; the sign
 // does not change the rank). Mass and inertias must be non-zero.
+inline constexpr int kHoverStates = 8;
+inline constexpr int kHoverInputs = 4;
 struct HoverStateSpace {
-  Eigen::Matrix<double, 8, 8> a;
-  Eigen::Matrix<double, 8, 4> b;
+  Eigen::Matrix<double, kHoverStates, kHoverStates> a;
+  Eigen::Matrix<double, kHoverStates, kHoverInputs> b;
 };
 [[nodiscard]] HoverStateSpace hover_state_space(double mass_kg, double ixx_kg_m2, double iyy_kg_m2,
                                                 double izz_kg_m2);
 
 // Eq 82: rank of the controllability matrix C(A, B) = [B AB A^2B ... A^7B]. Condition 1 of
-// Du et al.: 8 for the hover model whenever mass and inertias are non-zero. The blocks after the
+// Du et al.: kControllableRank (full rank, every state) for the hover model whenever mass and
+// inertias are non-zero. The blocks after the
 // first zero one are left out (they are zero and change neither the rank nor the pivots).
 [[nodiscard]] int controllability_rank(const HoverStateSpace& model);
+inline constexpr int kControllableRank = kHoverStates;
 
 // Which way the rotors of the generated layout turn. inboard (paper IV): port rotors
 // counter-clockwise (spin +1), starboard clockwise (-1), as reference section 1 states it;

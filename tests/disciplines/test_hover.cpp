@@ -576,40 +576,59 @@ TEST_CASE("Hover component rejects bad sections", "[hover][component][errors]") 
 
 namespace {
 
-std::string hexacopter_input() {
+// The Du et al. hexacopter as a section of the component: an explicit layout at one CG, the
+// thrust fixed to 6.125 N per rotor by a thrust-to-weight floor equal to its ceiling.
+nlohmann::json hexacopter_section(double thrust_to_weight = 6.0 * 6.125 /
+                                                            (kDuMassKg * kDuGravity)) {
   nlohmann::json rotors = nlohmann::json::array();
   for (const Rotor& r : du_hexacopter()) {
-    rotors.push_back({{"x_m", r.x_m},
-                      {"y_m", r.y_m},
-                      {"max_thrust_n", r.max_thrust_n},
-                      {"spin", r.spin},
-                      {"torque_coefficient_m", r.torque_coefficient_m}});
+    rotors.push_back({{"x_m", r.x_m}, {"y_m", r.y_m}, {"spin", r.spin}});
   }
-  return nlohmann::json{{"mass_kg", kDuMassKg},
-                        {"gravity_m_s2", kDuGravity},
-                        {"cg_x_m", 0.0},
-                        {"cg_y_m", 0.0},
-                        {"rotors", rotors}}
-      .dump();
+  return {{"layout", "explicit"},
+          {"rotors", rotors},
+          {"failures", "single"},
+          {"torque_coefficient_m", 0.1},
+          {"acai_threshold", 1e-3},
+          {"min_thrust_to_weight", thrust_to_weight},
+          {"max_thrust_to_weight", thrust_to_weight},
+          {"rotor_group_reference_mass_kg", 0.05},
+          {"rotor_group_reference_thrust_n", 6.125},
+          {"coupled",
+           {{"mass.mtom_kg", kDuMassKg},
+            {"flight.gravity_m_s2", kDuGravity},
+            {"cg.hover_x_fwd_m", 0.0},
+            {"cg.hover_x_aft_m", 0.0},
+            {"mass.ixx_kg_m2", 1.0},
+            {"mass.iyy_kg_m2", 1.0},
+            {"mass.izz_kg_m2", 1.0}}}};
 }
 
-nlohmann::json evaluate_text(const std::string& text) {
-  return evaluate_hover(ConfigNode::root(ConfigDocument::parse(text, "test")));
+// tandem's exit code for an evaluation with a violated constraint (architecture.md).
+constexpr int kExitConstraintViolated = 4;
+
+nlohmann::json eval_cli(const nlohmann::json& section, int expected_exit = 0) {
+  const auto result = tandem::testing::run_tandem("eval hover_controllability " +
+                                                  tandem::testing::write_temp(section.dump()));
+  INFO(result.err);
+  REQUIRE(result.exit_code == expected_exit);
+  return nlohmann::json::parse(result.out)["outputs"];
 }
 
 }  // namespace
 
-TEST_CASE("evaluate_hover reports the ACAI, rank and every single failure", "[hover][eval]") {
-  const nlohmann::json r = evaluate_text(hexacopter_input());
-  CHECK(r["acai"].get<double>() == Approx(1.4861).margin(5e-5));  // Du et al. 2015
-  CHECK(r["controllable"] == true);
-  CHECK(r["controllability_rank"] == 8);
-  REQUIRE(r["single_failures"].size() == 6);
-  for (std::size_t k = 0; k < 6; ++k) {
-    CHECK(r["single_failures"][k]["rotor"] == k);
-    CHECK(r["single_failures"][k]["acai"].get<double>() == 0.0);
-  }
-  CHECK(r["worst_single_failure_acai"].get<double>() == 0.0);
+TEST_CASE("The component reports the hexacopter's ACAI, rank and every single failure",
+          "[hover][eval]") {
+  const Evaluated e = evaluate_section(hexacopter_section());
+  CHECK(e["hover.max_thrust_per_rotor_n"] == Approx(6.125).epsilon(1e-14));
+  CHECK(e["hover.acai_nominal"] == Approx(1.4861).margin(5e-5));  // Du et al. 2015
+  CHECK(e["hover.controllable"] == 1.0);
+  CHECK(e["hover.controllability_rank"] == kControllableRank);
+  const auto& singles = e.problem.model->variable("hover.single_failure_acai");
+  REQUIRE(singles.spec.size == 6);
+  // Du et al.: the hexacopter is not controllable after any single failure (ACAI 0).
+  for (std::size_t k = 0; k < 6; ++k)
+    CHECK(e.values[singles.start + k] == Approx(0.0).margin(1e-12));
+  CHECK(e["hover.worst_single_failure_acai"] == Approx(0.0).margin(1e-12));
 }
 
 TEST_CASE("tandem eval hover_controllability runs the Wigeon example", "[hover][cli]") {
@@ -619,44 +638,39 @@ TEST_CASE("tandem eval hover_controllability runs the Wigeon example", "[hover][
   INFO(result.err);
   REQUIRE(result.exit_code == 0);
   const auto json = nlohmann::json::parse(result.out);
-  CHECK(json["acai"].get<double>() == Approx(714.0087486670302).epsilon(1e-10));
-  CHECK(json["controllable"] == true);
-  CHECK(json["single_failures"].size() == 12);
-  CHECK(json["worst_single_failure_acai"].get<double>() > 0.0);
+  CHECK(json["status"] == "evaluated");
+  const auto& out = json["outputs"];
+  // wigeon.md section 2: about 714 at x_cg = 2.604 m; ours to full precision (the thrust is
+  // 3745 N per rotor to the last bits of the thrust-to-weight ratio that fixes it).
+  CHECK(out["hover.acai_nominal"].get<double>() == Approx(714.0087486670302).epsilon(1e-10));
+  CHECK(out["hover.max_thrust_per_rotor_n"].get<double>() == Approx(3745.0).epsilon(1e-14));
+  CHECK(out["hover.controllable"] == 1.0);
+  CHECK(out["hover.single_failure_acai"].size() == 12);
+  CHECK(out["hover.worst_single_failure_acai"].get<double>() > 0.0);
 }
 
 TEST_CASE("tandem eval hover_controllability: k_mu = 0 and too heavy are not controllable",
           "[hover][cli]") {
   SECTION("k_mu = 0") {
-    auto input = nlohmann::json::parse(hexacopter_input());
-    for (auto& rotor : input["rotors"]) rotor["torque_coefficient_m"] = 0.0;
-    const auto result = tandem::testing::run_tandem("eval hover_controllability " +
-                                                    tandem::testing::write_temp(input.dump()));
-    REQUIRE(result.exit_code == 0);
-    const auto json = nlohmann::json::parse(result.out);
-    CHECK(json["acai"].get<double>() <= 0.0);
-    CHECK(json["controllable"] == false);
+    auto section = hexacopter_section();
+    section["torque_coefficient_m"] = 0.0;
+    const auto out = eval_cli(section, kExitConstraintViolated);
+    CHECK(out["hover.acai_nominal"].get<double>() <= 0.0);
+    CHECK(out["hover.controllable"] == 0.0);
   }
   SECTION("weight above the total thrust") {
-    auto input = nlohmann::json::parse(hexacopter_input());
-    input["mass_kg"] = 4.0;  // 39.2 N against 36.75 N
-    const auto result = tandem::testing::run_tandem("eval hover_controllability " +
-                                                    tandem::testing::write_temp(input.dump()));
-    REQUIRE(result.exit_code == 0);
-    const auto json = nlohmann::json::parse(result.out);
-    CHECK(json["acai"].get<double>() < 0.0);
-    CHECK(json["controllable"] == false);
+    // 36.75 N of thrust against the weight of 4 kg, 39.2 N.
+    const auto out = eval_cli(hexacopter_section(36.75 / 39.2), kExitConstraintViolated);
+    CHECK(out["hover.acai_nominal"].get<double>() < 0.0);
+    CHECK(out["hover.controllable"] == 0.0);
   }
 }
 
 TEST_CASE("tandem eval hover_controllability rejects bad input with exit 2", "[hover][cli]") {
-  const auto run = [](nlohmann::json input) {
-    return tandem::testing::run_tandem("eval hover_controllability " +
-                                       tandem::testing::write_temp(input.dump()));
-  };
-  const auto base = nlohmann::json::parse(hexacopter_input());
-  const auto expect = [&](nlohmann::json input, const std::string& key) {
-    const auto result = run(std::move(input));
+  const auto base = hexacopter_section();
+  const auto expect = [&](const nlohmann::json& input, const std::string& key) {
+    const auto result = tandem::testing::run_tandem("eval hover_controllability " +
+                                                    tandem::testing::write_temp(input.dump()));
     INFO(result.err);
     CHECK(result.exit_code == 2);
     CHECK_THAT(result.err, Catch::Contains(key));
@@ -673,15 +687,10 @@ TEST_CASE("tandem eval hover_controllability rejects bad input with exit 2", "[h
     input["rotors"].erase(1);
     expect(input, "at least 4");
   }
-  SECTION("negative thrust") {
+  SECTION("negative torque coefficient") {
     auto input = base;
-    input["rotors"][1]["max_thrust_n"] = -1.0;
-    expect(input, "/rotors/1/max_thrust_n");
-  }
-  SECTION("efficiency above 1") {
-    auto input = base;
-    input["rotors"][4]["efficiency"] = 1.5;
-    expect(input, "/rotors/4/efficiency");
+    input["torque_coefficient_m"] = -0.1;
+    expect(input, "/torque_coefficient_m");
   }
   SECTION("spin 2") {
     auto input = base;
@@ -690,8 +699,8 @@ TEST_CASE("tandem eval hover_controllability rejects bad input with exit 2", "[h
   }
   SECTION("NaN mass") {
     auto input = base;
-    input["mass_kg"] = "NaN";
-    expect(input, "/mass_kg");
+    input["coupled"]["mass.mtom_kg"] = "NaN";
+    expect(input, "/coupled/mass.mtom_kg");
   }
   SECTION("unknown key") {
     auto input = base;
@@ -700,8 +709,8 @@ TEST_CASE("tandem eval hover_controllability rejects bad input with exit 2", "[h
   }
   SECTION("missing CG") {
     auto input = base;
-    input.erase("cg_x_m");
-    expect(input, "/cg_x_m");
+    input["coupled"].erase("cg.hover_x_fwd_m");
+    expect(input, "cg.hover_x_fwd_m");
   }
 }
 
