@@ -1,22 +1,34 @@
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "core/component.hpp"
 #include "core/config.hpp"
+#include "core/registry.hpp"
 
 namespace tandem::control {
+
+// The discipline's name (also its config section) and its one description.
+inline constexpr const char* kName = "cruise_control";
+inline constexpr const char* kDescription =
+    "cruise pitch-attitude and heading controllers: tuning, margins, closed-loop poles and step "
+    "responses (paper III.F)";
+
+// Its registry entry: run position 140 (after cruise_dynamics), post-convergence.
+[[nodiscard]] DisciplineEntry discipline();
 
 // Cruise flight control (paper III.F): pitch-attitude and heading controllers closed around the
 // open-loop A, B built from the derivatives and reference quantities of cruise_dynamics, gains from
 // the config or tuned, margins, closed-loop poles and step-response figures as outputs with
-// constraints. Built from the "cruise_control" section.
+// constraints. Built from the "cruise_control" section; `tandem eval cruise_control` runs it on a
+// section whose "coupled" object gives the derivatives and reference quantities by name.
 [[nodiscard]] std::unique_ptr<Component> make_control_component(const ConfigNode& section);
 
-// `tandem eval cruise_control`: the same analysis on given open-loop matrices ("open_loop") or on
-// the derivative keys of cruise_dynamics, with poles, zeros, margins, Bode and step tables.
-[[nodiscard]] nlohmann::json evaluate_control(const ConfigNode& input);
+// Transitional (issue 20): disciplines/all.cpp still writes `.evaluate = evaluate_control` until it
+// registers discipline(); an empty evaluate, so `tandem eval` runs the component. Goes with it.
+inline constexpr std::nullptr_t evaluate_control = nullptr;
 
 [[nodiscard]] nlohmann::json example_section();
 

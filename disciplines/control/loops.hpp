@@ -16,6 +16,14 @@ struct Plant {
   Eigen::Matrix4d A;
   Eigen::MatrixXd B;
 };
+// The rates the surfaces drive (states of Plant) and the surfaces (its inputs, and the actuator
+// channels of the loops below).
+inline constexpr Eigen::Index kSymmetricQ = 3;
+inline constexpr Eigen::Index kAsymmetricP = 2;
+inline constexpr Eigen::Index kAsymmetricR = 3;
+inline constexpr Eigen::Index kElevon = 0;   // the symmetric plant's input
+inline constexpr Eigen::Index kAileron = 0;  // the asymmetric plant's inputs
+inline constexpr Eigen::Index kRudder = 1;
 
 // Converts the AE3202 states [u/V0, alpha, theta, q c/V0] (Eq 66-69): x_phys = T x with
 // T = diag(V0, 1, 1, V0/c); A_phys = T A T^-1, B_phys = T B.

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cmath>
+
 #include "disciplines/control/linear_system.hpp"
 
 // Gain and phase margins of a loop transfer function L(s) (paper III.F, Fig 21 and 23), with the
@@ -30,6 +32,20 @@ struct Margins {
 // Margins of the SISO channel (input 0, output 0) of `loop`, taken as the open-loop transfer of a
 // negative-feedback loop (closed loop L / (1 + L)).
 [[nodiscard]] Margins stability_margins(const LinearSystem& loop, const MarginGrid& grid = {});
+
+// A model output must be finite (Component::compute): an infinite margin (no crossover) is
+// reported as kInfiniteMargin, in dB for a gain margin and in degrees for a phase margin, and the
+// frequency of a crossover that does not exist as 0. Every discipline that writes a margin uses
+// these (docs/config.md, cruise_control). 999 lies beyond every finite phase margin (|PM| <= 180
+// deg) and beyond any gain margin of practical meaning (999 dB is a factor of 1e50).
+inline constexpr double kInfiniteMargin = 999.0;
+inline constexpr double kNoCrossover_rad_s = 0.0;
+[[nodiscard]] inline double finite_margin(double margin) {
+  return std::isfinite(margin) ? margin : kInfiniteMargin;
+}
+[[nodiscard]] inline double finite_frequency(double frequency_rad_s) {
+  return std::isfinite(frequency_rad_s) ? frequency_rad_s : kNoCrossover_rad_s;
+}
 
 // Wraps an angle in degrees into [-180, 180).
 [[nodiscard]] double wrap_degrees(double angle_deg);

@@ -7,6 +7,8 @@
 #include <exception>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 namespace tandem::control {
 
@@ -14,6 +16,9 @@ namespace {
 
 constexpr double kViolationWeight = 1e3;
 constexpr double kUnstableCost = 1e6;
+// What an evaluation that failed (an exception, or a cost that is not finite) costs the tuner: a
+// cost penalty above that of any unstable loop, not a margin.
+constexpr double kFailedEvaluationCost = 1e12;
 
 std::string format(double value) {
   std::ostringstream text;
@@ -44,11 +49,20 @@ double objective(unsigned n, const double* x, double* /*gradient*/, void* data) 
   try {
     for (unsigned i = 0; i < n; ++i) o->gains[i] = std::pow(10.0, x[i]);
     const double cost = tuning_cost((*o->analyse)(o->gains, true), *o->requirements);
-    return std::isfinite(cost) ? cost : 1e12;
+    return std::isfinite(cost) ? cost : kFailedEvaluationCost;
   } catch (...) {
     o->error = std::current_exception();
     nlopt_force_stop(o->opt);
-    return 1e12;
+    return kFailedEvaluationCost;
+  }
+}
+
+// A setter that refuses its argument is a programming error here (the bounds and the budget are
+// validated when the config is read): it throws with NLopt's status.
+void check(nlopt_result status, const char* setter) {
+  if (status < 0) {
+    throw std::logic_error(std::string("controller tuning: NLopt ") + setter + " failed (" +
+                           nlopt_result_to_string(status) + ")");
   }
 }
 
@@ -111,18 +125,23 @@ TuningResult tune_gains(const Analyse& analyse, std::vector<double> start,
     x[i] = std::clamp(std::log10(std::max(start[i], settings.min_gain)), lower, upper);
   }
   Objective data{&analyse, &requirements, opt.get(), start, 0, nullptr};
-  nlopt_set_lower_bounds1(opt.get(), lower);
-  nlopt_set_upper_bounds1(opt.get(), upper);
-  nlopt_set_min_objective(opt.get(), objective, &data);
-  nlopt_set_maxeval(opt.get(), settings.max_evaluations);
-  nlopt_set_xtol_abs1(opt.get(), 1e-3);  // a thousandth of a decade
-  nlopt_set_ftol_rel(opt.get(), 1e-6);
-  nlopt_set_initial_step1(opt.get(), 0.25);
+  if (!opt) throw std::runtime_error("controller tuning: nlopt_create(NLOPT_LN_SBPLX) failed");
+  check(nlopt_set_lower_bounds1(opt.get(), lower), "set_lower_bounds");
+  check(nlopt_set_upper_bounds1(opt.get(), upper), "set_upper_bounds");
+  check(nlopt_set_min_objective(opt.get(), objective, &data), "set_min_objective");
+  check(nlopt_set_maxeval(opt.get(), settings.max_evaluations), "set_maxeval");
+  check(nlopt_set_xtol_abs1(opt.get(), 1e-3), "set_xtol_abs");  // a thousandth of a decade
+  check(nlopt_set_ftol_rel(opt.get(), 1e-6), "set_ftol_rel");
+  check(nlopt_set_initial_step1(opt.get(), 0.25), "set_initial_step");
   double cost = 0.0;
-  // Every outcome (including roundoff_limited or maxeval) leaves the best point in x; only a
-  // stored exception is an error.
-  (void)nlopt_optimize(opt.get(), x.data(), &cost);
+  // Every other outcome (roundoff_limited, maxeval, forced_stop after a stored exception) leaves
+  // the best point in x; invalid arguments or no memory leave none.
+  const nlopt_result status = nlopt_optimize(opt.get(), x.data(), &cost);
   if (data.error) std::rethrow_exception(data.error);
+  if (status == NLOPT_INVALID_ARGS || status == NLOPT_OUT_OF_MEMORY) {
+    throw std::runtime_error(std::string("controller tuning: nlopt_optimize failed (") +
+                             nlopt_result_to_string(status) + ")");
+  }
   TuningResult result;
   result.evaluations = data.evaluations;
   for (unsigned i = 0; i < n; ++i) result.gains.push_back(std::pow(10.0, x[i]));

@@ -9,14 +9,17 @@
 #include "core/errors.hpp"
 #include "core/problem.hpp"
 #include "core/registry.hpp"
+#include "disciplines/common/derivative_keys.hpp"
 #include "disciplines/control/analysis.hpp"
 #include "disciplines/control/control_component.hpp"
+#include "disciplines/control/design.hpp"
 #include "disciplines/control/linear_system.hpp"
 #include "disciplines/control/loops.hpp"
 #include "disciplines/control/margins.hpp"
 #include "disciplines/control/tuning.hpp"
 #include "disciplines/dynamics/dynamics_component.hpp"
 #include "disciplines/dynamics/state_space.hpp"
+#include "disciplines/dynamics/zeros.hpp"
 #include "tests/support/input_error.hpp"
 #include "tests/support/run_cli.hpp"
 
@@ -31,27 +34,71 @@ nlohmann::json wigeon_input() {
       tandem::testing::read_file(tandem::testing::source_path("configs/eval/cruise_control.json")));
 }
 
-nlohmann::json evaluate(const nlohmann::json& input) {
-  const auto document = ConfigDocument::from_json(input, "test");
-  auto result = evaluate_control(ConfigNode::root(document));
-  document->check_unknown_keys();
-  return result;
+// cruise_control alone on a section, run once: what `tandem eval cruise_control` computes.
+struct Evaluated {
+  Problem problem;
+  std::vector<double> values;
+  double operator[](const char* name) const { return values[problem.model->variable(name).start]; }
+};
+
+Evaluated evaluate(const nlohmann::json& section) {
+  Evaluated e{assemble_single(discipline(), ConfigDocument::from_json(section, "test")), {}};
+  e.values = e.problem.start;
+  e.problem.model->run(e.values);
+  return e;
 }
 
 // The Wigeon with the configured gains (no tuning), fast.
-nlohmann::json untuned(nlohmann::json input = wigeon_input()) {
+Evaluated untuned(nlohmann::json input = wigeon_input()) {
   input["tune"] = false;
   return evaluate(input);
 }
 
 // The tuned Wigeon, evaluated once for the tests that read it.
-const nlohmann::json& tuned_wigeon() {
-  static const nlohmann::json result = evaluate(wigeon_input());
+const Evaluated& tuned_wigeon() {
+  static const Evaluated result = evaluate(wigeon_input());
   return result;
 }
 
 std::string error_of(const nlohmann::json& input) {
   return tandem::testing::error_of([&] { (void)evaluate(input); });
+}
+
+// The design the component computes on a section, by the design functions themselves: for what
+// the outputs do not carry (poles, zeros, the tuner's evaluation count, crossover frequencies).
+Design design_of(const nlohmann::json& input) {
+  const nlohmann::json& open = input["coupled"];
+  dynamics::SymmetricDerivatives sd;
+  dynamics::AsymmetricDerivatives ad;
+  dynamics::ReferenceQuantities rq;
+  const auto value = [&](const std::string& name) { return open.value(name, 0.0); };
+  for (const auto& k : dynamics::kSymmetricKeys)
+    sd.*k.member = value(std::string("derivatives.") + k.key);
+  for (const auto& k : dynamics::kAsymmetricKeys)
+    ad.*k.member = value(std::string("derivatives.") + k.key);
+  for (const auto& k : dynamics::kReferenceKeys)
+    rq.*k.member = value(std::string("dynamics.") + k.key);
+  const Plants plants = make_plants(
+      physical_symmetric(dynamics::symmetric_state_space(sd, rq), rq.V0_m_s, rq.chord_m),
+      physical_asymmetric(dynamics::asymmetric_state_space(ad, rq), rq.V0_m_s, rq.span_m));
+  Settings s{};
+  for (const auto& k : kSettings) s.*k.member = input[k.loop].value(k.key, k.default_value);
+  const Structure structure =
+      read_structure(ConfigNode::root(ConfigDocument::from_json(input, "test")));
+  return design_controllers(plants, s, structure, MarginGrid{});
+}
+
+// Zeros of reference -> state `output` of a closed loop in the right half-plane: |Re| below
+// 1e-6 counts as on the axis (the zero at the origin of psi -> r), and a zero beyond 1e4 times the
+// fastest pole is the rounding of an infinite one.
+std::vector<Complex> right_half_plane_zeros(const LinearSystem& closed, Eigen::Index output) {
+  double fastest = 1.0;
+  for (const auto& p : poles(closed.A)) fastest = std::max(fastest, std::abs(p));
+  std::vector<Complex> rhp;
+  for (const auto& z : dynamics::channel_zeros(closed.A, closed.B.col(0), output)) {
+    if (std::abs(z) <= 1e4 * fastest && z.real() > 1e-6) rhp.push_back(z);
+  }
+  return rhp;
 }
 
 Complex poly(const std::vector<double>& c, Complex s) {
@@ -340,55 +387,52 @@ TEST_CASE("Integral action trims out a constant moment; proportional action cann
 }
 
 TEST_CASE("The tuned Wigeon pitch loop is stable and settles (Fig 22)", "[control][wigeon]") {
-  const auto& pitch = tuned_wigeon()["pitch"];
-  CHECK(pitch["tuned"].get<bool>());
-  CHECK(pitch["stable"].get<bool>());
-  CHECK(pitch["unmet_requirements"].empty());
-  CHECK(pitch["tuning_evaluations"].get<int>() <= 200);
-  CHECK(pitch["step"]["settled"].get<bool>());
-  CHECK(pitch["step"]["overshoot_percent"].get<double>() <= 5.0 + 1e-9);
-  const auto& at = pitch["margins_at_actuator"]["elevon"];
-  CHECK(at["gain_margin_db"].get<double>() >= 6.0);
-  CHECK(at["phase_margin_deg"].get<double>() >= 45.0);
+  const Evaluated& w = tuned_wigeon();
+  CHECK(w["control.pitch_max_pole_real_per_s"] < 0.0);
+  CHECK(w["control.pitch_unmet_requirements"] == 0.0);
+  CHECK(w["control.pitch_settling_time_s"] < 20.0);  // settled within the simulated 20 s
+  CHECK(w["control.pitch_overshoot_percent"] <= 5.0 + 1e-9);
+  CHECK(w["control.pitch_gain_margin_db"] >= 6.0);
+  CHECK(w["control.pitch_phase_margin_deg"] >= 45.0);
   // The elevon pitches the nose down (Cm_de < 0): the applied gains are negative.
-  CHECK(pitch["gains"]["kp"].get<double>() < 0.0);
-  CHECK(pitch["gains"]["ki_per_s"].get<double>() < 0.0);
+  CHECK(w["control.pitch_kp_applied"] < 0.0);
+  CHECK(w["control.pitch_ki_applied_per_s"] < 0.0);
   // Margins read off the closed-loop transfer T = L/(1 + L) (what the paper's 22.3 dB / 147 deg
   // are): at a phase crossover of L, L = -1/GM_L is real, so T = -1/(GM_L - 1) and
   // GM_T = GM_L - 1 at the same frequency.
-  const auto& closed = pitch["closed_loop_transfer_margins"];
-  CHECK(closed["gain_margin"].get<double>() ==
-        Approx(at["gain_margin"].get<double>() - 1.0).epsilon(1e-6));
-  CHECK(closed["phase_crossover_rad_s"].get<double>() ==
-        Approx(at["phase_crossover_rad_s"].get<double>()).epsilon(1e-6));
+  const auto ratio = [](double db) { return std::pow(10.0, db / 20.0); };
+  CHECK(ratio(w["control.pitch_closed_loop_gain_margin_db"]) ==
+        Approx(ratio(w["control.pitch_gain_margin_db"]) - 1.0).epsilon(1e-6));
+  const Design d = design_of(wigeon_input());
+  REQUIRE(d.pitch_tuning.has_value());
+  CHECK(d.pitch_tuning->evaluations <= 200);
+  CHECK(d.pitch.closed_transfer_margins.phase_crossover_rad_s ==
+        Approx(d.pitch.actuator_margins[0].phase_crossover_rad_s).epsilon(1e-6));
+  // The design functions give the component's numbers (one design code).
+  CHECK(d.pitch.closed_transfer_margins.gain_margin_db ==
+        w["control.pitch_closed_loop_gain_margin_db"]);
   // Ours, pinned (deterministic Sbplx from the configured start): a change in the loop, the
   // margins or the tuner shows here. The closed-loop transfer margins land near the paper's
   // 22.3 dB / 147 deg, but the paper's gains are not published: not a reproduction.
-  CHECK(closed["gain_margin_db"].get<double>() == Approx(22.2004023479).epsilon(1e-4));
-  CHECK(closed["phase_margin_deg"].get<double>() == Approx(142.6823758093).epsilon(1e-4));
+  CHECK(w["control.pitch_closed_loop_gain_margin_db"] == Approx(22.2004023479).epsilon(1e-4));
+  CHECK(w["control.pitch_closed_loop_phase_margin_deg"] == Approx(142.6823758093).epsilon(1e-4));
 }
 
 TEST_CASE("The tuned Wigeon heading loop meets its requirements (Fig 24, 25)",
           "[control][wigeon]") {
-  const auto& heading = tuned_wigeon()["heading"];
-  CHECK(heading["stable"].get<bool>());
-  CHECK(heading["unmet_requirements"].empty());
-  CHECK(heading["min_damping"].get<double>() >= 0.3 - 1e-9);
-  CHECK(heading["step"]["overshoot_percent"].get<double>() <= 10.0 + 1e-9);
-  CHECK(heading["step"]["settled"].get<bool>());
-  // Right-half-plane zeros are listed apart, and only those with Re > 0.
-  int rhp = 0;
-  for (const auto& [name, channel] : heading["zeros"].items()) {
-    for (const auto& z : channel["right_half_plane"]) {
-      CHECK(z[0].get<double>() > 0.0);
-      ++rhp;
-    }
-  }
-  CHECK(rhp >= 1);
+  const Evaluated& w = tuned_wigeon();
+  CHECK(w["control.heading_max_pole_real_per_s"] < 0.0);
+  CHECK(w["control.heading_unmet_requirements"] == 0.0);
+  CHECK(w["control.heading_closed_loop_damping"] >= 0.3 - 1e-9);
+  CHECK(w["control.heading_overshoot_percent"] <= 10.0 + 1e-9);
+  CHECK(w["control.heading_settling_time_s"] < 60.0);  // settled within the simulated 60 s
   // Paper III.F, Fig 25: the closed lateral loop has two zeros in the right half-plane, seen as
   // the initial reversal of r in Fig 24. Ours: two in psi_target -> r (at 1.2 and 8.4 rad/s with
   // the tuned gains); the zero at the origin of psi -> r (r = s psi) is not counted.
-  CHECK(heading["zeros"]["r_rad_s"]["right_half_plane"].size() == 2);
+  const Design d = design_of(wigeon_input());
+  const auto rhp = right_half_plane_zeros(d.heading.closed, 3);  // state r
+  REQUIRE(rhp.size() == 2);
+  for (const auto& z : rhp) CHECK(z.real() > 0.0);
 }
 
 TEST_CASE("The yaw damper damps the Dutch roll", "[control][wigeon]") {
@@ -399,8 +443,7 @@ TEST_CASE("The yaw damper damps the Dutch roll", "[control][wigeon]") {
     for (const char* k : {"k_heading", "kp_bank_per_s", "ki_bank_per_s2", "k_roll_rate_s"})
       input["heading"][k] = 0.0;
     input["heading"]["k_yaw_damper_s"] = k_yaw;
-    const auto result = untuned(input);
-    return result["heading"]["min_damping"].get<double>();
+    return untuned(input)["control.heading_closed_loop_damping"];
   };
   const double off = smallest_damping(0.0);
   CHECK(off == Approx(0.00736 / 0.97).epsilon(0.01));
@@ -411,74 +454,20 @@ TEST_CASE("The yaw damper damps the Dutch roll", "[control][wigeon]") {
   CHECK(smallest_damping(1.0) < smallest_damping(0.2));
 }
 
-TEST_CASE("Given open-loop matrices give the same loops as the derivatives", "[control]") {
-  auto input = wigeon_input();
-  const auto from_derivatives = untuned(input);
-  // The physical A, B of the Wigeon built here, written as the "open_loop" input.
-  dynamics::SymmetricDerivatives sd;
-  dynamics::AsymmetricDerivatives ad;
-  dynamics::ReferenceQuantities r;
-  sd.CXu = input["CXu"], sd.CXa = input["CXa"], sd.CZu = input["CZu"], sd.CZa = input["CZa"];
-  sd.CZadot = input["CZadot"], sd.CZq = input["CZq"], sd.CZ0 = input["CZ0"];
-  sd.Cmu = input["Cmu"], sd.Cma = input["Cma"], sd.Cmadot = input["Cmadot"];
-  sd.Cmq = input["Cmq"], sd.Cmde = input["Cmde"];
-  ad.CYb = input["CYb"], ad.CYp = input["CYp"], ad.CYr = input["CYr"], ad.CYdr = input["CYdr"];
-  ad.Clb = input["Clb"], ad.Clp = input["Clp"], ad.Clr = input["Clr"], ad.Clda = input["Clda"];
-  ad.Cldr = input["Cldr"], ad.Cnb = input["Cnb"], ad.Cnp = input["Cnp"], ad.Cnr = input["Cnr"];
-  ad.Cnda = input["Cnda"], ad.Cndr = input["Cndr"];
-  r.muc = input["muc"], r.mub = input["mub"], r.KX2 = input["KX2"], r.KY2 = input["KY2"];
-  r.KZ2 = input["KZ2"], r.KXZ = input["KXZ"], r.CL = input["CL"], r.V0_m_s = input["V0_m_s"];
-  r.chord_m = input["chord_m"], r.span_m = input["span_m"];
-  const auto sym = physical_symmetric(dynamics::symmetric_state_space(sd, r), r.V0_m_s, r.chord_m);
-  const auto asym =
-      physical_asymmetric(dynamics::asymmetric_state_space(ad, r), r.V0_m_s, r.span_m);
-  const auto rows = [](const Eigen::MatrixXd& m) {
-    nlohmann::json out = nlohmann::json::array();
-    for (Eigen::Index i = 0; i < m.rows(); ++i) {
-      nlohmann::json row = nlohmann::json::array();
-      for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
-      out.push_back(row);
-    }
-    return out;
-  };
-  nlohmann::json matrices = {{"tune", false},
-                             {"pitch", input["pitch"]},
-                             {"heading", input["heading"]},
-                             {"open_loop",
-                              {{"symmetric", {{"A", rows(sym.A)}, {"B", rows(sym.B)}}},
-                               {"asymmetric", {{"A", rows(asym.A)}, {"B", rows(asym.B)}}}}}};
-  const auto from_matrices = evaluate(matrices);
-  for (const char* loop : {"pitch", "heading"}) {
-    const auto& a = from_derivatives[loop]["poles"];
-    const auto& b = from_matrices[loop]["poles"];
-    REQUIRE(a.size() == b.size());
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      CHECK(b[i][0].get<double>() == Approx(a[i][0].get<double>()).epsilon(1e-9));
-    }
-  }
-  // The Wigeon's open-loop q per elevon is negative, its r per rudder too (Table 5 signs).
-  CHECK(sym.B(3, 0) < 0.0);
-  CHECK(asym.B(3, 1) < 0.0);
-  // The wrong shape names the key.
-  matrices["open_loop"]["asymmetric"]["B"] = rows(asym.A);
-  CHECK_THAT(error_of(matrices),
-             Catch::Contains("/open_loop/asymmetric/B/0") && Catch::Contains("4 x 2"));
-  matrices["open_loop"]["asymmetric"]["B"] = rows(asym.B);
-  matrices["open_loop"]["symmetric"]["A"] = rows(sym.A.topRows(3));
-  CHECK_THAT(error_of(matrices),
-             Catch::Contains("/open_loop/symmetric/A") && Catch::Contains("4 x 4"));
-}
-
-TEST_CASE("Infinite margins are written as \"inf\" with a null frequency", "[control]") {
+TEST_CASE("An infinite margin is written as kInfiniteMargin", "[control]") {
   // Yaw damper off: the loop broken at the rudder is L = 0, no crossover at all.
   auto input = wigeon_input();
+  input["tune"] = false;
   input["heading"]["k_yaw_damper_s"] = 0.0;
-  const auto result = untuned(input);
-  const auto& rudder = result["heading"]["margins_at_actuator"]["rudder"];
-  CHECK(rudder["gain_margin"] == "inf");
-  CHECK(rudder["phase_margin_deg"] == "inf");
-  CHECK(rudder["phase_crossover_rad_s"].is_null());
-  CHECK(rudder["gain_crossover_rad_s"].is_null());
+  const Design d = design_of(input);
+  const Margins& rudder = d.heading.actuator_margins[static_cast<std::size_t>(kRudder)];
+  CHECK(std::isinf(rudder.gain_margin_db));
+  CHECK(std::isinf(rudder.phase_margin_deg));
+  CHECK(std::isnan(rudder.phase_crossover_rad_s));
+  const Evaluated e = evaluate(input);
+  CHECK(e["control.heading_rudder_gain_margin_db"] == kInfiniteMargin);
+  CHECK(e["control.heading_rudder_phase_margin_deg"] == kInfiniteMargin);
+  CHECK(finite_frequency(rudder.phase_crossover_rad_s) == kNoCrossover_rad_s);
 }
 
 TEST_CASE("Bad controller input gives a clear message", "[control][errors]") {
@@ -505,8 +494,8 @@ TEST_CASE("Bad controller input gives a clear message", "[control][errors]") {
   CHECK_THAT(error_of(input), Catch::Contains("unknown key \"kpp\"; did you mean \"kp\"?"));
   input = wigeon_input();
   input["tune"] = false;
-  input["Cmde"] = 0.0;
-  CHECK_THAT(error_of(input), Catch::Contains("the elevon does not move q"));
+  input["coupled"]["derivatives.Cmde"] = 0.0;
+  CHECK_THROWS_WITH(evaluate(input), Catch::Contains("the elevon does not move q"));
 }
 
 TEST_CASE("A tuning that cannot meet a requirement says which", "[control][tuning]") {
@@ -515,33 +504,26 @@ TEST_CASE("A tuning that cannot meet a requirement says which", "[control][tunin
   input["heading"]["tuning_max_evaluations"] = 1;
   input["pitch"]["tuning_max_evaluations"] = 40;
   input["pitch"]["min_phase_margin_deg"] = 170.0;
-  const auto pitch = evaluate(input)["pitch"];
-  REQUIRE(pitch["unmet_requirements"].size() == 1);
-  CHECK_THAT(pitch["unmet_requirements"][0].get<std::string>(),
+  CHECK(evaluate(input)["control.pitch_unmet_requirements"] == 1.0);
+  const Design d = design_of(input);
+  REQUIRE(d.pitch_unmet.size() == 1);
+  CHECK_THAT(d.pitch_unmet[0],
              Catch::Contains("phase margin") && Catch::Contains("below the minimum 170 deg"));
-  CHECK(pitch["tuning_evaluations"].get<int>() <= 40);
+  CHECK(d.pitch_tuning->evaluations <= 40);
 }
 
 TEST_CASE("The cruise_control component consumes cruise_dynamics' names", "[control]") {
+  // The open loop of the eval config as cruise_dynamics' section, by its keys.
   auto section = wigeon_input();
   nlohmann::json dynamics_section = nlohmann::json::object();
-  nlohmann::json control_section = {{"tune", false}};
-  for (const auto& [key, value] : section.items()) {
-    if (key == "pitch" || key == "heading") {
-      control_section[key] = value;
-    } else if (key != "tune" && key.rfind("note", 0) != 0) {
-      dynamics_section[key] = value;
-    }
+  for (const auto& [name, value] : section["coupled"].items()) {
+    if (name.rfind("note", 0) != 0) dynamics_section[name.substr(name.find('.') + 1)] = value;
   }
+  nlohmann::json control_section = {
+      {"tune", false}, {"pitch", section["pitch"]}, {"heading", section["heading"]}};
   Registry registry;
-  registry.add({.name = "cruise_dynamics",
-                .description = "",
-                .make = dynamics::make_dynamics_component,
-                .post_convergence = true});
-  registry.add({.name = "cruise_control",
-                .description = "",
-                .make = make_control_component,
-                .post_convergence = true});
+  registry.add(dynamics::discipline());
+  registry.add(discipline());
   const auto document = ConfigDocument::from_json(
       {{"cruise_dynamics", dynamics_section}, {"cruise_control", control_section}}, "test");
   const auto problem = assemble_problem(registry, document);
@@ -551,12 +533,12 @@ TEST_CASE("The cruise_control component consumes cruise_dynamics' names", "[cont
   const auto value = [&](const char* name) { return values[problem.model->variable(name).start]; };
   const auto reference = untuned(wigeon_input());
   CHECK(value("control.pitch_max_pole_real_per_s") ==
-        Approx(reference["pitch"]["max_pole_real_per_s"].get<double>()).epsilon(1e-12));
+        Approx(reference["control.pitch_max_pole_real_per_s"]).epsilon(1e-12));
   CHECK(value("control.pitch_kp_applied") == Approx(-0.1));               // Cm_de < 0
   CHECK(value("control.heading_k_roll_rate_applied_s") == Approx(-1.0));  // Cl_da < 0
   CHECK(value("control.heading_k_heading_applied") == Approx(0.5));
   CHECK(value("control.heading_overshoot_percent") ==
-        Approx(reference["heading"]["step"]["overshoot_percent"].get<double>()).epsilon(1e-12));
+        Approx(reference["control.heading_overshoot_percent"]).epsilon(1e-12));
   const auto constraints = problem.model->evaluate_constraints(values);
   int ours = 0;
   for (const auto& c : constraints) {
@@ -565,15 +547,20 @@ TEST_CASE("The cruise_control component consumes cruise_dynamics' names", "[cont
   CHECK(ours == 12);
 }
 
-TEST_CASE("tandem eval cruise_control prints the analysis", "[control][cli]") {
+TEST_CASE("tandem eval cruise_control prints the component's outputs", "[control][cli]") {
   auto input = wigeon_input();
   input["tune"] = false;
   const auto run = tandem::testing::run_tandem("eval cruise_control " +
                                                tandem::testing::write_temp(input.dump()));
-  REQUIRE(run.exit_code == 0);
   const auto json = nlohmann::json::parse(run.out);
-  CHECK(json["pitch"].contains("bode_closed_loop"));
-  CHECK(json["heading"]["step"]["table"]["psi_rad"].size() > 100);
+  CHECK(json["status"] == "evaluated");
+  CHECK(json["outputs"]["control.pitch_kp_applied"].get<double>() == Approx(-0.1));
+  REQUIRE(json["constraints"].size() == 12);
+  // The configured (untuned) gains miss a requirement: exit 4, as for converge.
+  bool all_hold = true;
+  for (const auto& c : json["constraints"]) all_hold = all_hold && c["holds"].get<bool>();
+  CHECK_FALSE(all_hold);
+  CHECK(run.exit_code == 4);
   input["heading"]["aileron_time_constant_s"] = 0.0;
   const auto bad = tandem::testing::run_tandem("eval cruise_control " +
                                                tandem::testing::write_temp(input.dump()));
