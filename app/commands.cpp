@@ -104,12 +104,6 @@ int eval_command(const std::string& discipline, const std::string& input_path) {
                              " (tandem list shows them all)");
   }
   const auto document = ConfigDocument::load(input_path);
-  if (entry->evaluate) {
-    const nlohmann::json result = entry->evaluate(ConfigNode::root(document));
-    document->check_unknown_keys();
-    std::cout << result.dump(2) << "\n";
-    return kExitOk;
-  }
   const Problem problem = assemble_single(*entry, document);
   std::vector<double> values = problem.start;
   try {

@@ -1,6 +1,6 @@
 // libFuzzer target: `tandem eval DISCIPLINE INPUT.json`, as app/commands.cpp's eval_command runs
-// it: the discipline's own evaluate function where it has one, else assemble_single, one run of
-// the component and its constraints; the result JSON is serialised as eval prints it.
+// it: assemble_single, one run of the component and its constraints; the result JSON is
+// serialised as eval prints it.
 //
 // Input format: the first line names the discipline, the rest is the JSON input. The discipline
 // is the longest registered name that starts the first line, so a seed's first line may be the
@@ -64,12 +64,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   return fuzz::run_expecting_refusals([&] {
     auto document = ConfigDocument::parse(text.substr(end_of_line + 1), source);
     if (entry->name == "cruise_control") document = with_capped_tuning(document);
-    if (entry->evaluate) {
-      const nlohmann::json result = entry->evaluate(ConfigNode::root(document));
-      document->check_unknown_keys();
-      (void)result.dump(2);
-      return;
-    }
     const Problem problem = assemble_single(*entry, document);
     std::vector<double> values = problem.start;
     problem.model->run(values);
