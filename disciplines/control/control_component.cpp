@@ -192,7 +192,7 @@ class ControlComponent final : public Component {
       o[heading_gains_out_[i]] = applied[i];
     write_loop(o, pitch_, d.pitch, d.pitch_unmet.size());
     write_loop(o, heading_, d.heading, d.heading_unmet.size());
-    const Margins& rudder = d.heading.actuator_margins[static_cast<std::size_t>(kRudder)];
+    const Margins& rudder = d.heading.actuator_margins[static_cast<std::size_t>(kRudderChannel)];
     o[rudder_gm_] = finite_margin(rudder.gain_margin_db);
     o[rudder_pm_] = finite_margin(rudder.phase_margin_deg);
   }

@@ -4,9 +4,9 @@ namespace tandem::control {
 
 Plants make_plants(Plant symmetric, Plant asymmetric) {
   Plants p{std::move(symmetric), std::move(asymmetric)};
-  p.elevon_sign = effectiveness_sign(p.symmetric, kSymmetricQ, kElevon);
-  p.aileron_sign = effectiveness_sign(p.asymmetric, kAsymmetricP, kAileron);
-  p.rudder_sign = effectiveness_sign(p.asymmetric, kAsymmetricR, kRudder);
+  p.elevon_sign = effectiveness_sign(p.symmetric, kSymmetricQ, kElevonChannel);
+  p.aileron_sign = effectiveness_sign(p.asymmetric, kAsymmetricP, kAileronChannel);
+  p.rudder_sign = effectiveness_sign(p.asymmetric, kAsymmetricR, kRudderChannel);
   return p;
 }
 
@@ -34,8 +34,8 @@ Design design_controllers(const Plants& p, const Settings& s, const Structure& s
   // A constant moment at the primary surface: the elevon, and the aileron.
   // The tuner simulates it only when its requirement is checked (a residual never exceeds 1);
   // the final analysis always reports it.
-  const DisturbanceTest pitch_disturbance{kElevon, s.pitch_rejection_time_s};
-  const DisturbanceTest heading_disturbance{kAileron, s.heading_rejection_time_s};
+  const DisturbanceTest pitch_disturbance{kElevonChannel, s.pitch_rejection_time_s};
+  const DisturbanceTest heading_disturbance{kAileronChannel, s.heading_rejection_time_s};
   const auto test = [](const DisturbanceTest& t, double max_residual, bool for_tuning) {
     return for_tuning && max_residual >= 1.0 ? nullptr : &t;
   };

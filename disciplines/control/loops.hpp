@@ -21,9 +21,9 @@ struct Plant {
 inline constexpr Eigen::Index kSymmetricQ = 3;
 inline constexpr Eigen::Index kAsymmetricP = 2;
 inline constexpr Eigen::Index kAsymmetricR = 3;
-inline constexpr Eigen::Index kElevon = 0;   // the symmetric plant's input
-inline constexpr Eigen::Index kAileron = 0;  // the asymmetric plant's inputs
-inline constexpr Eigen::Index kRudder = 1;
+inline constexpr Eigen::Index kElevonChannel = 0;   // the symmetric plant's input
+inline constexpr Eigen::Index kAileronChannel = 0;  // the asymmetric plant's inputs
+inline constexpr Eigen::Index kRudderChannel = 1;
 
 // Converts the AE3202 states [u/V0, alpha, theta, q c/V0] (Eq 66-69): x_phys = T x with
 // T = diag(V0, 1, 1, V0/c); A_phys = T A T^-1, B_phys = T B.

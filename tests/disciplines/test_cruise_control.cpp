@@ -460,7 +460,7 @@ TEST_CASE("An infinite margin is written as kInfiniteMargin", "[control]") {
   input["tune"] = false;
   input["heading"]["k_yaw_damper_s"] = 0.0;
   const Design d = design_of(input);
-  const Margins& rudder = d.heading.actuator_margins[static_cast<std::size_t>(kRudder)];
+  const Margins& rudder = d.heading.actuator_margins[static_cast<std::size_t>(kRudderChannel)];
   CHECK(std::isinf(rudder.gain_margin_db));
   CHECK(std::isinf(rudder.phase_margin_deg));
   CHECK(std::isnan(rudder.phase_crossover_rad_s));
