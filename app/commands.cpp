@@ -6,8 +6,10 @@
 
 #include "app/json_file.hpp"
 #include "core/errors.hpp"
+#include "core/parameters.hpp"
 #include "core/problem.hpp"
 #include "core/result.hpp"
+#include "core/summary.hpp"
 #include "core/text.hpp"
 #include "disciplines/all.hpp"
 
@@ -46,6 +48,27 @@ void warn_if_other_config(const nlohmann::json& warm, const std::string& path,
   }
 }
 
+// The parameters that the config's optimization section names as design variables (by name or
+// by the JSON pointer of their config value), for the summary. tandem optimize validates the
+// section; a converge run leaves it alone and skips what it does not recognise.
+std::vector<std::string> optimization_design_variables(const Problem& problem) {
+  const nlohmann::json& config = problem.document->json();
+  const auto section = config.find("optimization");
+  if (section == config.end() || !section->is_object()) return {};
+  const auto list = section->find("design_variables");
+  if (list == section->end() || !list->is_array()) return {};
+  std::vector<std::string> names;
+  for (const auto& element : *list) {
+    const auto name = element.find("name");  // end() when the element is no object
+    if (name == element.end() || !name->is_string()) continue;
+    const std::string text = name->get<std::string>();
+    names.push_back(text.starts_with("/")
+                        ? parameter_name_at(*problem.model, text, SectionLayout::nested)
+                        : text);
+  }
+  return names;
+}
+
 int exit_code(const RunResult& run) {
   if (!run.solve.converged()) return kExitNotConverged;
   return run.all_constraints_hold() ? kExitOk : kExitConstraintViolated;
@@ -82,16 +105,10 @@ int converge_command(const ConvergeOptions& options) {
     write_json_file(result_json(problem, run), *output);
     if (!output->is_standard_output()) spdlog::info("result written to {}", output->describe());
   }
-  report << summary_text(problem, run);
-  const int code = exit_code(run);
-  if (code == kExitConstraintViolated) {
-    std::string names;
-    for (const auto& c : run.constraints) {
-      if (!c.holds) names += (names.empty() ? "" : ", ") + c.name;
-    }
-    report << "\nviolated: " << names << "\n";
-  }
-  return code;
+  // The summary's status lines name the violated constraints.
+  report << summary_text(problem, run, options.all ? SummaryDetail::full : SummaryDetail::brief,
+                         optimization_design_variables(problem));
+  return exit_code(run);
 }
 
 int eval_command(const std::string& discipline, const std::string& input_path) {

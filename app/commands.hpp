@@ -15,6 +15,8 @@ struct ConvergeOptions {
   std::string config_path;
   std::optional<std::string> output_path;
   std::optional<std::string> warm_start_path;
+  // --all: the summary lists every constraint and every output, not one screen.
+  bool all = false;
 };
 
 // Each returns the process exit code; InputError propagates to main (exit 2).

@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   converge_cmd->add_option("-o,--output", converge.output_path, "write the result as JSON here");
   converge_cmd->add_option("--warm-start", converge.warm_start_path,
                            "start from the outputs of a previous result JSON");
+  converge_cmd->add_flag("--all", converge.all,
+                         "print every constraint and every output, not one screen");
 
   std::string discipline, input_path;
   auto* eval_cmd = app.add_subcommand("eval", "evaluate one discipline on its own");

@@ -21,8 +21,4 @@ namespace tandem {
 // ("all_constraints_hold" is null when the constraints could not be evaluated).
 [[nodiscard]] nlohmann::json result_json(const Problem& problem, const RunResult& run);
 
-// One screen for a person: status, iterations, key outputs, constraints with margins, and on
-// failure the diagnosis with a hint.
-[[nodiscard]] std::string summary_text(const Problem& problem, const RunResult& run);
-
 }  // namespace tandem

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/result.hpp"
+#include "core/summary.hpp"
 #include "core/text.hpp"
 
 namespace tandem {
@@ -127,7 +128,9 @@ std::string optimization_summary(const Problem& problem, const OptimizationSpec&
     }
   }
   text += "\nConverged result at the returned design\n";
-  text += summary_text(problem, result.run);
+  std::vector<std::string> names;
+  for (const DesignVariable& dv : spec.design_variables) names.push_back(dv.name);
+  text += summary_text(problem, result.run, SummaryDetail::brief, names);
   return text;
 }
 

@@ -12,6 +12,7 @@
 
 #include "core/problem.hpp"
 #include "core/result.hpp"
+#include "core/summary.hpp"
 #include "disciplines/all.hpp"
 #include "disciplines/weights/tail_mass.hpp"
 #include "disciplines/weights/wing_mass.hpp"
@@ -338,7 +339,7 @@ TEST_CASE("A requirement that sized the part is reported active by sizing",
     for (const auto& j : constraints_json(c.run.constraints)) {
       CHECK(j["active_by_sizing"] == by_name.at(j["name"].get<std::string>()).active_by_sizing);
     }
-    CHECK_THAT(summary_text(c.problem, c.run), Catch::Contains("  size tail."));
+    CHECK_THAT(summary_text(c.problem, c.run), Catch::Contains("  sized    tail."));
   }
   // The rule itself: sized, holding and on its bound to 1e-9 of the value.
   const ConstraintSpec sized{.name = "x", .variable = "x", .sized = true};

@@ -168,7 +168,7 @@ TEST_CASE("A static margin the geometry cannot reach: exit 4 naming the constrai
       tandem::testing::run_tandem("converge " + tandem::testing::write_temp(config.dump()));
   CHECK(run.exit_code == 4);
   CHECK_THAT(run.out,
-             Catch::Contains("FAIL") && Catch::Contains("violated: wing.static_stability"));
+             Catch::Contains("VIOLATED") && Catch::Contains("violated: wing.static_stability"));
 }
 
 TEST_CASE("The design-code positions do not close: the forward CG is ahead of the limit",
