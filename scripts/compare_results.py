@@ -110,6 +110,9 @@ def compare(base, new):
     failures = 0
     for a in sorted(base.iterdir()):
         b = new / a.name
+        if not b.exists() and a.stem.removeprefix("sweep_") in SLOW_STUDIES:
+            print(f"skipped {a.name} (not captured: --skip-slow)")
+            continue
         if not b.exists():
             print(f"MISSING {a.name}")
             failures += 1

@@ -1,7 +1,6 @@
 #include "disciplines/derivatives/derivatives_component.hpp"
 
-#include <numbers>
-
+#include "core/units.hpp"
 #include "disciplines/derivatives/lateral_criteria.hpp"
 #include "disciplines/derivatives/stability_axes.hpp"
 #include "disciplines/derivatives/stability_derivatives.hpp"
@@ -11,29 +10,20 @@ namespace tandem::derivatives {
 
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
+constexpr const char* kName = "stability_derivatives";
+constexpr const char* kDescription =
+    "stability and control derivatives of Table 5, lateral criteria (paper III.D, Eq 39-65)";
 
 class DerivativesComponent final : public Component {
  public:
   explicit DerivativesComponent(const ConfigNode& section)
-      : Component("stability_derivatives",
-                  "stability and control derivatives of Table 5 (paper III.D, Eq 39-65)",
-                  "stability_derivatives") {
+      : Component(kName, kDescription, kName, "derivatives.") {
     cg_ = section.choice("cg", {"mtom", "aft", "forward", "given"}, "mtom");
     inertia_given_ = section.choice("inertia", {"mass_model", "given"}, "mass_model") == "given";
     front_exposed_ = section.choice("front_roll_damping", {"exposed_span", "full_span"},
                                     "exposed_span") == "exposed_span";
     declare_wing("front", front_);
     declare_wing("rear", rear_);
-    const auto config = [&](const std::string& name, const char* unit, const char* description,
-                            Bounds bounds, const char* key, std::optional<double> fallback) {
-      return add_input({.name = name,
-                        .unit = unit,
-                        .description = description,
-                        .bounds = bounds,
-                        .config_key = key,
-                        .default_value = fallback});
-    };
     downwash_ = coupled("wing.downwash_gradient", "-", "d(eps)/d(alpha) at the rear wing");
     rear_velocity_ratio_ = coupled("wing.rear_velocity_ratio", "-", "V_r / V");
     mach_ = coupled("flight.mach", "-", "cruise Mach number");
@@ -54,8 +44,8 @@ class DerivativesComponent final : public Component {
     aileron_outer_ = coupled("aileron.outer_edge_fraction", "-", "aileron outer edge b2 / (b/2)");
     mass_ = coupled("mass.mtom_kg", "kg", "mass the derivatives are taken at (MTOM)");
     if (cg_ == "given") {
-      x_cg_ = config("derivatives.x_cg_m", "m", "x of the CG", any_value(), "x_cg_m", std::nullopt);
-      z_cg_ = config("derivatives.z_cg_m", "m", "z of the CG", any_value(), "z_cg_m", std::nullopt);
+      x_cg_ = parameter("x_cg_m", "m", "x of the CG", any_value());
+      z_cg_ = parameter("z_cg_m", "m", "z of the CG", any_value());
     } else {
       x_cg_ = coupled(cg_ == "mtom" ? "cg.x_mtom_m"
                                     : "cg.x_" + std::string(cg_ == "aft" ? "aft" : "fwd") + "_m",
@@ -67,11 +57,7 @@ class DerivativesComponent final : public Component {
       const Bounds bounds = std::string(axis) == "ixz" ? any_value() : positive();
       inertia_.push_back(
           inertia_given_
-              ? add_input({.name = "derivatives." + key,
-                           .unit = "kg m2",
-                           .description = "given moment of inertia about the CG",
-                           .bounds = bounds,
-                           .config_key = key})
+              ? parameter(key, "kg m2", "given moment of inertia about the CG", bounds)
               : add_input({.name = "mass." + key,
                            .unit = "kg m2",
                            .description = "moment of inertia about the MTOM CG (mass model)",
@@ -111,19 +97,19 @@ class DerivativesComponent final : public Component {
                            .config_key = "tail_dynamic_pressure_ratio",
                            .owner = "tail.dynamic_pressure_ratio"},
                           given_tail_q);
-    theta0_ = config("derivatives.theta0_deg", "deg", "initial pitch angle (Eq 75-76)",
-                     open(-90.0, 90.0), "theta0_deg", 0.0);
+    theta0_ =
+        parameter("theta0_deg", "deg", "initial pitch angle (Eq 75-76)", open(-90.0, 90.0), 0.0);
     // Paper III.D.10: the front wing no lower than about -0.5 deg (ground clearance in hover),
     // the rear no lower than -4 deg (propeller efficacy and yaw control).
-    front_limit_ = config("derivatives.front_dihedral_limit_deg", "deg",
-                          "most negative front dihedral the dihedral search may use",
-                          closed(-20.0, 0.0), "front_dihedral_limit_deg", -0.5);
-    rear_limit_ = config("derivatives.rear_dihedral_limit_deg", "deg",
-                         "most negative rear dihedral the dihedral search may use",
-                         closed(-20.0, 0.0), "rear_dihedral_limit_deg", -4.0);
-    dihedral_damping_ = config("derivatives.dihedral_min_dutch_roll_damping", "-",
-                               "Dutch-roll damping the dihedral search must reach",
-                               closed(-1.0, 1.0), "dihedral_min_dutch_roll_damping", 0.0);
+    front_limit_ = parameter("front_dihedral_limit_deg", "deg",
+                             "most negative front dihedral the dihedral search may use",
+                             closed(-20.0, 0.0), -0.5);
+    rear_limit_ = parameter("rear_dihedral_limit_deg", "deg",
+                            "most negative rear dihedral the dihedral search may use",
+                            closed(-20.0, 0.0), -4.0);
+    dihedral_damping_ =
+        parameter("dihedral_min_dutch_roll_damping", "-",
+                  "Dutch-roll damping the dihedral search must reach", closed(-1.0, 1.0), 0.0);
     declare_outputs();
     if (const auto fig15 = section.optional_object("fig15")) declare_boundaries(*fig15);
   }
@@ -261,7 +247,7 @@ class DerivativesComponent final : public Component {
   PlaneInertia inertia(const Inputs& in) const {
     const PlaneInertia given{in[inertia_[0]], in[inertia_[2]], in[inertia_[3]]};
     if (!trim_alpha_) return given;
-    return stability_axis_inertia(given, in[*trim_alpha_] * kDegree);
+    return stability_axis_inertia(given, in[*trim_alpha_] * kRadPerDeg);
   }
 
   WingControls controls(const Inputs& in, const WingInputs& w) const {
@@ -301,7 +287,7 @@ class DerivativesComponent final : public Component {
     const double mass_kg = in[mass_];
     const double q_pa = 0.5 * in[density_] * in[speed_] * in[speed_];
     const double weight_n = mass_kg * in[gravity_];
-    const double theta0 = in[theta0_] * kDegree;
+    const double theta0 = in[theta0_] * kRadPerDeg;
     sym.CX0 = dynamics::cx0(weight_n, q_pa, ref.area_m2, theta0);  // Eq 75
     sym.CZ0 = dynamics::cz0(weight_n, q_pa, ref.area_m2, theta0);  // Eq 76
     const double b = ref.span_m, c = ref.mac_m;
@@ -330,9 +316,9 @@ class DerivativesComponent final : public Component {
     out[spiral_] = criteria.spiral_e;
     out[routh_] = criteria.routh_discriminant;
     const DihedralChoice dihedral = dihedral_for_dutch_roll(
-        a, r, in[front_limit_] * kDegree, in[rear_limit_] * kDegree, in[dihedral_damping_]);
-    out[dihedral_front_] = dihedral.front_rad / kDegree;
-    out[dihedral_rear_] = dihedral.rear_rad / kDegree;
+        a, r, in[front_limit_] * kRadPerDeg, in[rear_limit_] * kRadPerDeg, in[dihedral_damping_]);
+    out[dihedral_front_] = dihedral.front_rad / kRadPerDeg;
+    out[dihedral_rear_] = dihedral.rear_rad / kRadPerDeg;
     out[dihedral_reached_] = dihedral.dutch_roll_damping;
     out[dihedral_feasible_] = dihedral.feasible ? 1.0 : 0.0;
     out[dihedral_limit_damping_] = dihedral.limit_damping;
@@ -370,6 +356,15 @@ class DerivativesComponent final : public Component {
 
 std::unique_ptr<Component> make_derivatives_component(const ConfigNode& section) {
   return std::make_unique<DerivativesComponent>(section);
+}
+
+DisciplineEntry discipline() {
+  return {.name = kName,
+          .description = kDescription,
+          .run_position = 120,
+          .make = make_derivatives_component,
+          .post_convergence = true,
+          .example = example_section()};
 }
 
 nlohmann::json example_section() { return {{"cruise_drag_coefficient", 0.05}}; }

@@ -5,6 +5,7 @@
 
 #include "core/component.hpp"
 #include "core/config.hpp"
+#include "core/registry.hpp"
 
 namespace tandem::derivatives {
 
@@ -14,5 +15,8 @@ namespace tandem::derivatives {
 [[nodiscard]] std::unique_ptr<Component> make_derivatives_component(const ConfigNode& section);
 
 [[nodiscard]] nlohmann::json example_section();
+
+// The "stability_derivatives" discipline: its name, description, run position (120) and factory.
+[[nodiscard]] DisciplineEntry discipline();
 
 }  // namespace tandem::derivatives

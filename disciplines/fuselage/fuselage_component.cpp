@@ -9,49 +9,40 @@ namespace tandem::fuselage {
 
 namespace {
 
+constexpr const char* kName = "fuselage";
+constexpr const char* kDescription =
+    "fuselage geometry (the one owner of its dimensions) and class-II mass at the MTOM of the "
+    "iterate (reference section 5.2)";
+
 class FuselageComponent final : public Component {
  public:
   explicit FuselageComponent(const ConfigNode& section)
-      : Component("fuselage",
-                  "fuselage geometry and mass: Roskam's class-II law at the MTOM of the iterate "
-                  "(shared/reference/wigeon.md section 5.2)",
-                  "fuselage") {
+      : Component(kName, kDescription, kName, "fuselage.") {
     length_ = geometry("length_m", "fuselage length l_f (nose to tail end)");
     width_ = geometry("width_m", "fuselage maximum width");
     height_ = geometry("height_m", "fuselage height (the tail root sits on top)");
-    bottom_ = add_input({.name = "fuselage.bottom_z_m",
-                         .unit = "m",
-                         .description = "z of the fuselage bottom (the reference of every z)",
-                         .config_key = "bottom_z_m",
-                         .default_value = 0.0});
-    cg_fraction_ = add_input({.name = "fuselage.cg_length_fraction",
-                              .unit = "-",
-                              .description = "x of the fuselage mass centre over l_f (the design "
-                                             "code's 0.4)",
-                              .bounds = unit_interval(),
-                              .config_key = "cg_length_fraction",
-                              .default_value = 0.4});
+    bottom_ = parameter("bottom_z_m", "m", "z of the fuselage bottom (the reference of every z)",
+                        any_value(), 0.0);
+    cg_fraction_ = parameter("cg_length_fraction", "-",
+                             "x of the fuselage mass centre over l_f (the design "
+                             "code's 0.4)",
+                             unit_interval(), 0.4);
     given_mass_ =
         section.choice("mass_law", {"roskam_cessna", "given"}, "roskam_cessna") == "given";
     if (given_mass_) {
-      mass_ = add_input({.name = "fuselage.given_mass_kg",
+      mass_ = parameter({.name = "fuselage.given_mass_kg",
                          .unit = "kg",
                          .description = "given fuselage mass (mass_law given)",
                          .bounds = non_negative(),
                          .config_key = "mass_kg"});
     } else {
-      occupants_ = add_input({.name = "fuselage.occupants",
-                              .unit = "-",
-                              .description = "N_pax of the mass law, the pilot included",
-                              .bounds = positive(),
-                              .config_key = "occupants"});
+      occupants_ =
+          parameter("occupants", "-", "N_pax of the mass law, the pilot included", positive());
       if (section.has("max_perimeter_m")) {
-        perimeter_ = add_input({.name = "fuselage.max_perimeter_m",
-                                .unit = "m",
-                                .description = "p_max of the mass law, given (the design code's "
-                                               "17 m is the top-view perimeter)",
-                                .bounds = positive(),
-                                .config_key = "max_perimeter_m"});
+        perimeter_ = parameter("max_perimeter_m", "m",
+                               "p_max of the mass law, given (the design code's "
+                               "17 m is the top-view perimeter)",
+                               positive());
       }
       mtom_ = add_input({.name = "mass.mtom_kg",
                          .unit = "kg",
@@ -67,11 +58,7 @@ class FuselageComponent final : public Component {
 
  private:
   InputId geometry(const std::string& key, const std::string& description) {
-    return add_input({.name = "fuselage." + key,
-                      .unit = "m",
-                      .description = description,
-                      .bounds = positive(),
-                      .config_key = key});
+    return parameter(key, "m", description, positive());
   }
 
   void do_compute(const Inputs& in, Outputs& out) const override {
@@ -98,6 +85,14 @@ class FuselageComponent final : public Component {
 
 std::unique_ptr<Component> make_fuselage_component(const ConfigNode& section) {
   return std::make_unique<FuselageComponent>(section);
+}
+
+DisciplineEntry discipline() {
+  return {.name = kName,
+          .description = kDescription,
+          .run_position = 20,
+          .make = make_fuselage_component,
+          .example = example_section()};
 }
 
 nlohmann::json example_section() {

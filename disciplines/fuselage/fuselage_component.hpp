@@ -5,6 +5,7 @@
 
 #include "core/component.hpp"
 #include "core/config.hpp"
+#include "core/registry.hpp"
 
 namespace tandem::fuselage {
 
@@ -15,5 +16,8 @@ namespace tandem::fuselage {
 
 // A small valid "fuselage" section (the Wigeon's), for `tandem list`.
 [[nodiscard]] nlohmann::json example_section();
+
+// The "fuselage" discipline: its name, description, run position (20) and factory.
+[[nodiscard]] DisciplineEntry discipline();
 
 }  // namespace tandem::fuselage

@@ -1,27 +1,24 @@
 #include "disciplines/gear/gear_component.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/config_checks.hpp"
 #include "core/errors.hpp"
 #include "core/text.hpp"
+#include "core/units.hpp"
 #include "disciplines/gear/gear_placement.hpp"
 
 namespace tandem::gear {
 
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-
-// A number the section gives at `key` (not marked as read: the engine binds it later), or none
-// when absent or not a number (the binder then reports the type).
-std::optional<double> given_number(const nlohmann::json& object, const std::string& key) {
-  if (!object.is_object() || !object.contains(key) || !object[key].is_number()) return std::nullopt;
-  return object[key].get<double>();
-}
+constexpr const char* kName = "landing_gear";
+constexpr const char* kDescription =
+    "landing-gear placement: height and track width from turn-over (Eq 83), wing clearance (Eq "
+    "84), rotor clearance, tip-back and nose-wheel load (paper VI, Fig 28)";
 
 std::string metres(double value) { return format_number(value) + " m"; }
 
@@ -80,11 +77,7 @@ const Bounds kAngleDeg = open(0.0, 90.0);
 class LandingGearComponent final : public Component {
  public:
   explicit LandingGearComponent(const ConfigNode& section)
-      : Component("landing_gear",
-                  "landing-gear placement: height and track width from turn-over (Eq 83), "
-                  "wing clearance (Eq 84), rotor clearance, tip-back and nose-wheel load "
-                  "(paper VI, Fig 28)",
-                  "landing_gear") {
+      : Component(kName, kDescription, kName, "gear.") {
     check_given_relations(section);
     // The rotor discs come from the layout (hover_controllability owns it); given lists of
     // stations are for one-discipline evals that reproduce the paper's case.
@@ -101,26 +94,16 @@ class LandingGearComponent final : public Component {
   }
 
  private:
-  InputId config(const std::string& quantity, std::string unit, std::string description,
-                 Bounds bounds, std::optional<double> fallback = std::nullopt) {
-    return add_input({.name = "gear." + quantity,
-                      .unit = std::move(unit),
-                      .description = std::move(description),
-                      .bounds = bounds,
-                      .config_key = quantity,
-                      .default_value = fallback});
-  }
-
   void declare_wheels(const ConfigNode& section) {
-    nose_x_ = config("nose_wheel_x_m", "m", "x of the two nose (steering) wheels", any_value());
-    main_x_ = config("main_wheel_x_m", "m", "x of the two main wheels", any_value());
-    track_ratio_ = config("nose_track_ratio", "-",
-                          "nose track width / main track width (1: one track width, paper VI; "
-                          "0: a single nose wheel)",
-                          non_negative(), 1.0);
-    max_track_ = config("max_track_width_m", "m",
-                        "widest track width allowed (nose or main); beyond it no placement exists",
-                        positive());
+    nose_x_ = parameter("nose_wheel_x_m", "m", "x of the two nose (steering) wheels", any_value());
+    main_x_ = parameter("main_wheel_x_m", "m", "x of the two main wheels", any_value());
+    track_ratio_ = parameter("nose_track_ratio", "-",
+                             "nose track width / main track width (1: one track width, paper VI; "
+                             "0: a single nose wheel)",
+                             non_negative(), 1.0);
+    max_track_ = parameter(
+        "max_track_width_m", "m",
+        "widest track width allowed (nose or main); beyond it no placement exists", positive());
     // The fuselage section owns these; an eval of the gear alone may give them.
     fuselage_width_ = owned_input({.name = "fuselage.width_m",
                                    .unit = "m",
@@ -138,48 +121,52 @@ class LandingGearComponent final : public Component {
   }
 
   void declare_criteria() {
-    max_turnover_ =
-        config("max_turnover_angle_deg", "deg", "largest turn-over angle (Eq 83)", kAngleDeg, 55.0);
-    min_nose_load_ =
-        config("min_nose_load_fraction", "-",
-               "smallest share of the weight on the steering (nose) wheels", unit_interval(), 0.08);
-    min_main_load_ = config("min_main_load_fraction", "-",
-                            "smallest share of the weight on the main wheels (at the forward CG)",
-                            unit_interval(), 0.08);
-    wing_angle_ =
-        config("min_wing_clearance_angle_deg", "deg",
-               "clearance angle phi_cl of the front wing rotated vertical (Eq 84)", kAngleDeg, 5.0);
-    wing_extra_ = config("wing_extra_clearance_m", "m",
-                         "extra clearance of the rotated wing (z_f decreased by it, Eq 84)",
-                         non_negative(), 0.1);
-    rotor_angle_ = config("min_rotor_clearance_angle_deg", "deg",
-                          "roll angle about the tipping line the rotor discs must clear, wings "
-                          "horizontal",
-                          kAngleDeg, 5.0);
-    rotor_ground_ = config("rotor_ground_clearance_m", "m",
-                           "distance the rotor discs keep from the ground at that roll angle",
-                           non_negative(), 0.0);
-    tail_z_ = config("tail_strike_z_m", "m",
-                     "height of the fuselage end above the fuselage bottom (the tail-strike point)",
-                     any_value(), 0.0);
-    min_tip_back_ = config("min_tip_back_angle_deg", "deg",
-                           "smallest tip-back angle (nose-up pitch about the main wheels before "
-                           "the tail strikes) and smallest CG angle from the vertical there",
-                           kAngleDeg, 15.0);
+    max_turnover_ = parameter("max_turnover_angle_deg", "deg", "largest turn-over angle (Eq 83)",
+                              kAngleDeg, 55.0);
+    min_nose_load_ = parameter("min_nose_load_fraction", "-",
+                               "smallest share of the weight on the steering (nose) wheels",
+                               unit_interval(), 0.08);
+    min_main_load_ =
+        parameter("min_main_load_fraction", "-",
+                  "smallest share of the weight on the main wheels (at the forward CG)",
+                  unit_interval(), 0.08);
+    wing_angle_ = parameter("min_wing_clearance_angle_deg", "deg",
+                            "clearance angle phi_cl of the front wing rotated vertical (Eq 84)",
+                            kAngleDeg, 5.0);
+    wing_extra_ = parameter("wing_extra_clearance_m", "m",
+                            "extra clearance of the rotated wing (z_f decreased by it, Eq 84)",
+                            non_negative(), 0.1);
+    rotor_angle_ = parameter("min_rotor_clearance_angle_deg", "deg",
+                             "roll angle about the tipping line the rotor discs must clear, wings "
+                             "horizontal",
+                             kAngleDeg, 5.0);
+    rotor_ground_ = parameter("rotor_ground_clearance_m", "m",
+                              "distance the rotor discs keep from the ground at that roll angle",
+                              non_negative(), 0.0);
+    tail_z_ =
+        parameter("tail_strike_z_m", "m",
+                  "height of the fuselage end above the fuselage bottom (the tail-strike point)",
+                  any_value(), 0.0);
+    min_tip_back_ = parameter("min_tip_back_angle_deg", "deg",
+                              "smallest tip-back angle (nose-up pitch about the main wheels before "
+                              "the tail strikes) and smallest CG angle from the vertical there",
+                              kAngleDeg, 15.0);
   }
 
   void declare_bodies(const ConfigNode& section, std::size_t front_rotors,
                       std::size_t rear_rotors) {
     // Default: the pivot fittings at the fuselage sides, y = fuselage width / 2.
     if (section.has("wing_pivot_y_m")) {
-      pivot_y_ = config("wing_pivot_y_m", "m",
-                        "spanwise station y_rot of the front wing's pivot (Eq 84)", non_negative());
+      pivot_y_ =
+          parameter("wing_pivot_y_m", "m",
+                    "spanwise station y_rot of the front wing's pivot (Eq 84)", non_negative());
     }
-    chord_behind_ = config("wing_chord_behind_pivot_fraction", "-",
-                           "share of the root chord behind the pivot: r_rot / root chord, how far "
-                           "the vertical wing reaches below its pivot line (Eq 84)",
-                           unit_interval());
-    rotor_radius_ = add_input({.name = "rotor.radius_m",
+    chord_behind_ =
+        parameter("wing_chord_behind_pivot_fraction", "-",
+                  "share of the root chord behind the pivot: r_rot / root chord, how far "
+                  "the vertical wing reaches below its pivot line (Eq 84)",
+                  unit_interval());
+    rotor_radius_ = parameter({.name = "rotor.radius_m",
                                .unit = "m",
                                .description = "rotor radius",
                                .bounds = positive(),
@@ -214,10 +201,10 @@ class LandingGearComponent final : public Component {
   }
 
   void declare_mass() {
-    mtom_fraction_ = config("mtom_fraction", "-", "gear mass as a fraction of MTOM",
-                            {.lower = 0.0, .upper = 1.0, .upper_open = true});
-    nose_mass_fraction_ = config("nose_mass_fraction", "-",
-                                 "share of the gear mass in the nose gears", unit_interval());
+    mtom_fraction_ = parameter("mtom_fraction", "-", "gear mass as a fraction of MTOM",
+                               {.lower = 0.0, .upper = 1.0, .upper_open = true});
+    nose_mass_fraction_ = parameter("nose_mass_fraction", "-",
+                                    "share of the gear mass in the nose gears", unit_interval());
   }
 
   void declare_coupled() {
@@ -473,6 +460,14 @@ class LandingGearComponent final : public Component {
 
 std::unique_ptr<Component> make_landing_gear_component(const ConfigNode& section) {
   return std::make_unique<LandingGearComponent>(section);
+}
+
+DisciplineEntry discipline() {
+  return {.name = kName,
+          .description = kDescription,
+          .run_position = 70,
+          .make = make_landing_gear_component,
+          .example = example_section()};
 }
 
 nlohmann::json example_section() {

@@ -5,6 +5,7 @@
 
 #include "core/component.hpp"
 #include "core/config.hpp"
+#include "core/registry.hpp"
 
 namespace tandem::gear {
 
@@ -14,5 +15,8 @@ namespace tandem::gear {
 
 // A small valid "landing_gear" section (the Wigeon's) for listings.
 [[nodiscard]] nlohmann::json example_section();
+
+// The "landing_gear" discipline: its name, description, run position (70) and factory.
+[[nodiscard]] DisciplineEntry discipline();
 
 }  // namespace tandem::gear

@@ -15,6 +15,11 @@ namespace tandem::mass {
 
 namespace {
 
+constexpr const char* kName = "cg_excursion";
+constexpr const char* kDescription =
+    "CG excursion: loading diagram of each boarding order, CG envelope and its loading states, CG "
+    "at OEM and MTOM, cruise and hover (paper II, Fig 2)";
+
 // Loading steps that name a category: every luggage item, every pilot item, every passenger row
 // (one step per row, in the boarding order).
 const std::vector<std::string> kCategorySteps = {"luggage", "pilot", "passengers"};
@@ -28,10 +33,7 @@ bool is_base(Category category) {
 class CgExcursionComponent final : public Component {
  public:
   explicit CgExcursionComponent(const ConfigNode& section)
-      : Component("cg_excursion",
-                  "CG excursion: loading diagram, CG envelope and its loading states, CG at OEM "
-                  "and MTOM, cruise and hover (paper II, Fig 2)",
-                  "cg_excursion") {
+      : Component(kName, kDescription, kName, "cg.") {
     const ConfigNode root = ConfigNode::root(section.document());
     const bool own_items = section.has("items");
     const bool in_model = !section.pointer().empty() && root.has("mass");
@@ -55,7 +57,7 @@ class CgExcursionComponent final : public Component {
                        "no item has category empty, so the OEM is undefined");
     }
     read_loading(section);
-    margin_ = add_input({.name = "cg.margin_m",
+    margin_ = parameter({.name = "cg.margin_m",
                          .unit = "m",
                          .description = "widening of the CG envelope fore and aft",
                          .bounds = non_negative(),
@@ -74,13 +76,13 @@ class CgExcursionComponent final : public Component {
       const std::string key = "items/" + std::to_string(i) + "/";
       const std::string label = " of " + kinds_[i].name;
       OwnItem item;
-      item.mass = add_input({.name = base + "mass_kg",
+      item.mass = parameter({.name = base + "mass_kg",
                              .unit = "kg",
                              .description = "mass" + label,
                              .bounds = non_negative(),
                              .config_key = key + "mass_kg"});
       for (std::size_t a = 0; a < 3; ++a) {
-        item.position[a] = add_input({.name = base + kAxes[a] + "_m",
+        item.position[a] = parameter({.name = base + kAxes[a] + "_m",
                                       .unit = "m",
                                       .description = kAxes[a] + " position" + label,
                                       .config_key = key + kAxes[a] + "_m"});
@@ -386,6 +388,14 @@ class CgExcursionComponent final : public Component {
 
 std::unique_ptr<Component> make_cg_excursion_component(const ConfigNode& section) {
   return std::make_unique<CgExcursionComponent>(section);
+}
+
+DisciplineEntry cg_excursion_discipline() {
+  return {.name = kName,
+          .description = kDescription,
+          .run_position = 60,
+          .make = make_cg_excursion_component,
+          .example = cg_excursion_example()};
 }
 
 nlohmann::json cg_excursion_example() {

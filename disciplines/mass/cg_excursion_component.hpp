@@ -5,6 +5,7 @@
 
 #include "core/component.hpp"
 #include "core/config.hpp"
+#include "core/registry.hpp"
 
 namespace tandem::mass {
 
@@ -18,5 +19,8 @@ namespace tandem::mass {
 
 // A small valid stand-alone "cg_excursion" section (its own items) for listings.
 [[nodiscard]] nlohmann::json cg_excursion_example();
+
+// The "cg_excursion" discipline: its name, description, run position (60) and factory.
+[[nodiscard]] DisciplineEntry cg_excursion_discipline();
 
 }  // namespace tandem::mass

@@ -13,6 +13,10 @@ namespace tandem::mass {
 
 namespace {
 
+constexpr const char* kName = "mass";
+constexpr const char* kDescription =
+    "mass build-up: OEM, MTOM, inertia, the items with their hover and cruise positions (paper II)";
+
 // The keys the combined mass-and-CG component used to read; they now belong to "cg_excursion".
 const std::vector<std::string> kMovedKeys = {"loading_order", "boarding_orders", "cg_margin_m"};
 
@@ -49,10 +53,7 @@ struct Item {
 class MassComponent final : public Component {
  public:
   explicit MassComponent(const ConfigNode& section)
-      : Component("mass",
-                  "mass build-up: OEM, MTOM, inertia and the item list with its hover and cruise "
-                  "positions (paper II)",
-                  "mass") {
+      : Component(kName, kDescription, kName, "mass.") {
     for (const auto& key : kMovedKeys) {
       if (section.has(key)) {
         throw InputError(section.pointer_of(key),
@@ -81,7 +82,7 @@ class MassComponent final : public Component {
       throw InputError(node.pointer(), "give exactly one of mass_kg, mass_from and mtom_fraction");
     }
     if (node.has("mtom_fraction")) {
-      item.mtom_fraction = add_input({.name = base + "mtom_fraction",
+      item.mtom_fraction = parameter({.name = base + "mtom_fraction",
                                       .unit = "-",
                                       .description = "mass " + label + " as a fraction of MTOM",
                                       .bounds = {.lower = 0.0, .upper = 1.0, .upper_open = true},
@@ -92,7 +93,7 @@ class MassComponent final : public Component {
                              .description = "mass " + label + ", from its sizing discipline",
                              .bounds = non_negative()});
       if (node.has("baseline_mass_kg")) {
-        item.baseline = add_input({.name = base + "baseline_mass_kg",
+        item.baseline = parameter({.name = base + "baseline_mass_kg",
                                    .unit = "kg",
                                    .description = "mass " + label +
                                                   " already counted in another item; only the "
@@ -101,7 +102,7 @@ class MassComponent final : public Component {
                                    .config_key = key + "baseline_mass_kg"});
       }
     } else {
-      item.mass = add_input({.name = base + "mass_kg",
+      item.mass = parameter({.name = base + "mass_kg",
                              .unit = "kg",
                              .description = "mass " + label,
                              .bounds = non_negative(),
@@ -119,7 +120,7 @@ class MassComponent final : public Component {
                           .description = description + ", from its discipline",
                           .bounds = bounds});
       }
-      return add_input({.name = base + (sub.empty() ? "" : "shape.") + name,
+      return parameter({.name = base + (sub.empty() ? "" : "shape.") + name,
                         .unit = "m",
                         .description = description,
                         .bounds = bounds,
@@ -140,7 +141,7 @@ class MassComponent final : public Component {
     const auto own_inertia = [&](const std::string& axis) -> std::optional<InputId> {
       const std::string name = "i" + axis + "_kg_m2";
       if (!node.has(name)) return std::nullopt;
-      return add_input({.name = base + name,
+      return parameter({.name = base + name,
                         .unit = "kg m2",
                         .description = "own moment of inertia I" + axis + " " + label,
                         .bounds = axis == "xz" ? any_value() : non_negative(),
@@ -300,6 +301,14 @@ class MassComponent final : public Component {
 
 std::unique_ptr<Component> make_mass_component(const ConfigNode& section) {
   return std::make_unique<MassComponent>(section);
+}
+
+DisciplineEntry mass_discipline() {
+  return {.name = kName,
+          .description = kDescription,
+          .run_position = 50,
+          .make = make_mass_component,
+          .example = example_section()};
 }
 
 nlohmann::json example_section() {

@@ -5,6 +5,7 @@
 
 #include "core/component.hpp"
 #include "core/config.hpp"
+#include "core/registry.hpp"
 
 namespace tandem::mass {
 
@@ -18,5 +19,8 @@ namespace tandem::mass {
 
 // A small valid "mass" section (one empty item, a pilot, a passenger row, luggage) for listings.
 [[nodiscard]] nlohmann::json example_section();
+
+// The "mass" discipline: its name, description, run position (50) and factory.
+[[nodiscard]] DisciplineEntry mass_discipline();
 
 }  // namespace tandem::mass

@@ -13,6 +13,11 @@ namespace tandem::tail {
 
 namespace {
 
+constexpr const char* kName = "aileron";
+constexpr const char* kDescription =
+    "aileron sizing inside the elevon: inner edge and area ratio for 60 deg of bank in 1.3 s at "
+    "V_MC (paper III.C.3, Eq 32-38)";
+
 // How S_a/S_i is found (config key `sizing`).
 enum class AileronSizing {
   // Eq 38 with the design code's tapered elevon meets Eq 33 (reference section 5.5): the paper's
@@ -49,10 +54,7 @@ struct AileronPoint {
 class AileronComponent final : public Component {
  public:
   explicit AileronComponent(const ConfigNode& section)
-      : Component("aileron",
-                  "ailerons inside the elevons: inner edge and area ratio for 60 deg of bank in "
-                  "1.3 s at V_MC (Eq 32-38)",
-                  "aileron") {
+      : Component(kName, kDescription, kName, "aileron.") {
     const std::string sizing = section.choice(
         "sizing",
         {"tapered_elevon_intersection", "constant_chord_intersection", "given_area_ratio"},
@@ -64,23 +66,30 @@ class AileronComponent final : public Component {
     exposed_front_ = section.choice("front_roll_damping", {"exposed_span", "full_span"},
                                     "exposed_span") == "exposed_span";
     if (given_area_) {
-      area_ratio_ = config("aileron.given_area_ratio", "-", "aileron area ratio S_a / S_i (given)",
-                           open_unit_interval(), "area_ratio", std::nullopt);
+      area_ratio_ = parameter({.name = "aileron.given_area_ratio",
+                               .unit = "-",
+                               .description = "aileron area ratio S_a / S_i (given)",
+                               .bounds = open_unit_interval(),
+                               .config_key = "area_ratio",
+                               .default_value = std::nullopt});
     }
     if (section.has("inner_edge_fraction")) {
-      inner_edge_given_ = config("aileron.given_inner_edge_fraction", "-",
-                                 "inner edge b1 over the half span, given instead of solved from "
-                                 "Eq 33 (paper Fig 12's axis)",
-                                 open_unit_interval(), "inner_edge_fraction", std::nullopt);
+      inner_edge_given_ = parameter(
+          {.name = "aileron.given_inner_edge_fraction",
+           .unit = "-",
+           .description = "inner edge b1 over the half span, given instead of solved from "
+                          "Eq 33 (paper Fig 12's axis)",
+           .bounds = open_unit_interval(),
+           .config_key = "inner_edge_fraction",
+           .default_value = std::nullopt});
     }
-    max_deflection_ = config("aileron.max_deflection_deg", "deg",
-                             "maximum aileron deflection (30 deg, paper III.C.3)", open(0.0, 90.0),
-                             "max_deflection_deg", 30.0);
-    bank_angle_ = config(
-        "aileron.bank_angle_deg", "deg", "bank angle of the roll requirement (60 deg, Eq 33)",
-        {.lower = 0.0, .upper = 180.0, .lower_open = true}, "bank_angle_deg", 60.0);
-    bank_time_ = config("aileron.bank_time_s", "s", "time to reach it (1.3 s, Eq 33)", positive(),
-                        "bank_time_s", 1.3);
+    max_deflection_ =
+        parameter("max_deflection_deg", "deg", "maximum aileron deflection (30 deg, paper III.C.3)",
+                  open(0.0, 90.0), 30.0);
+    bank_angle_ =
+        parameter("bank_angle_deg", "deg", "bank angle of the roll requirement (60 deg, Eq 33)",
+                  {.lower = 0.0, .upper = 180.0, .lower_open = true}, 60.0);
+    bank_time_ = parameter("bank_time_s", "s", "time to reach it (1.3 s, Eq 33)", positive(), 1.3);
     front_ = declare_wing("front");
     rear_ = declare_wing("rear");
     velocity_ratio_ =
@@ -101,16 +110,6 @@ class AileronComponent final : public Component {
   }
 
  private:
-  InputId config(std::string name, std::string unit, std::string description, Bounds bounds,
-                 std::string key, std::optional<double> fallback) {
-    return add_input({.name = std::move(name),
-                      .unit = std::move(unit),
-                      .description = std::move(description),
-                      .bounds = bounds,
-                      .config_key = std::move(key),
-                      .default_value = fallback});
-  }
-
   AileronWing declare_wing(const std::string& side) {
     const std::string p = "wing." + side + "_";
     const std::string of = " of the " + side + " wing";
@@ -123,8 +122,12 @@ class AileronComponent final : public Component {
     w.lift_slope = coupled(p + "cl_alpha_per_rad", "1/rad", "lift slope (Eq 10)" + of, positive());
     w.airfoil_lift_slope = coupled(p + "airfoil_cl_alpha_per_rad", "1/rad",
                                    "aerofoil lift slope (Eq 35)" + of, positive());
-    w.airfoil_cd0 = config(p + "airfoil_cd0", "-", "aerofoil zero-lift drag (Eq 35)" + of,
-                           non_negative(), side + "_airfoil_cd0", std::nullopt);
+    w.airfoil_cd0 = parameter({.name = p + "airfoil_cd0",
+                               .unit = "-",
+                               .description = "aerofoil zero-lift drag (Eq 35)" + of,
+                               .bounds = non_negative(),
+                               .config_key = side + "_airfoil_cd0",
+                               .default_value = std::nullopt});
     w.elevon_chord =
         coupled("elevon." + side + "_chord_m", "m",
                 "elevon chord" + of + ": the aileron is part of the elevon", positive());
@@ -314,6 +317,14 @@ class AileronComponent final : public Component {
 
 std::unique_ptr<Component> make_aileron_component(const ConfigNode& section) {
   return std::make_unique<AileronComponent>(section);
+}
+
+DisciplineEntry aileron_discipline() {
+  return {.name = kName,
+          .description = kDescription,
+          .run_position = 110,
+          .make = make_aileron_component,
+          .example = aileron_example_section()};
 }
 
 nlohmann::json aileron_example_section() {

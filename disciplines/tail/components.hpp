@@ -2,15 +2,13 @@
 
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <numbers>
 
 #include "core/component.hpp"
 #include "core/config.hpp"
+#include "core/registry.hpp"
+#include "core/units.hpp"
 
 namespace tandem::tail {
-
-// The configs give the surfaces' angles in degrees.
-inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // Vertical tail and rudder sizing (paper III.C.1, Eq 11-28), from the "vertical_tail" section:
 // the tail area is the larger of the stability (C_n_beta target, Eq 21) and the engine-out
@@ -30,5 +28,14 @@ inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 [[nodiscard]] nlohmann::json vertical_tail_example_section();
 [[nodiscard]] nlohmann::json elevon_example_section();
 [[nodiscard]] nlohmann::json aileron_example_section();
+
+// The "vertical_tail" discipline: its name, description, run position (80) and factory.
+[[nodiscard]] DisciplineEntry vertical_tail_discipline();
+
+// The "elevon" discipline: its name, description, run position (90) and factory.
+[[nodiscard]] DisciplineEntry elevon_discipline();
+
+// The "aileron" discipline: its name, description, run position (110) and factory.
+[[nodiscard]] DisciplineEntry aileron_discipline();
 
 }  // namespace tandem::tail

@@ -11,6 +11,11 @@ namespace tandem::tail {
 
 namespace {
 
+constexpr const char* kName = "elevon";
+constexpr const char* kDescription =
+    "elevon sizing: the smallest chord ratio that pitches the aircraft up at stall at the forward "
+    "CG (paper III.C.2, Eq 29-31, 37, 1)";
+
 // The wing inputs and the elevon outputs of one wing ("front" or "rear").
 struct ElevonWing : wing::WingInputIds {
   InputId cl_max;
@@ -30,36 +35,33 @@ struct ElevonOnWing {
 class ElevonComponent final : public Component {
  public:
   explicit ElevonComponent(const ConfigNode& section)
-      : Component("elevon",
-                  "elevons on both wings: the smallest chord ratio that pitches the aircraft up at "
-                  "stall at the forward CG (Eq 29-31, 37, 1)",
-                  "elevon") {
+      : Component(kName, kDescription, kName, "elevon.") {
     fixed_ = section.choice("sizing", {"smallest_chord_ratio", "fixed_chord_ratio"},
                             "smallest_chord_ratio") == "fixed_chord_ratio";
     if (fixed_) {
-      chord_ratio_ = add_input({.name = "elevon.selected_chord_ratio",
+      chord_ratio_ = parameter({.name = "elevon.selected_chord_ratio",
                                 .unit = "-",
                                 .description = "elevon chord over the wing MAC, c_e / c-bar "
                                                "(0.25, paper III.C.2)",
                                 .bounds = open_unit_interval(),
                                 .config_key = "chord_ratio"});
     } else {
-      chord_ratio_ = config("max_chord_ratio", "-",
-                            "largest chord ratio the wing box leaves (paper III.C.2: 0.25)",
-                            open_unit_interval(), 0.25);
+      chord_ratio_ = parameter("max_chord_ratio", "-",
+                               "largest chord ratio the wing box leaves (paper III.C.2: 0.25)",
+                               open_unit_interval(), 0.25);
     }
     max_deflection_ =
-        config("max_deflection_deg", "deg", "maximum elevon deflection (10 deg, paper III.C.2)",
-               open(0.0, 90.0), 10.0);
-    outer_edge_ = config("outer_edge_fraction", "-",
-                         "outer edge of the elevon over the half span (0.99, paper III.C.2)",
-                         {.lower = 0.0, .upper = 1.0, .lower_open = true}, 0.99);
-    clearance_ = config("fuselage_clearance_m", "m",
-                        "inner edge of the elevon from the plane of symmetry (0.5 m, III.C.2)",
-                        non_negative(), 0.5);
-    required_cm_ = config("required_stall_cm", "-",
-                          "least C_m at stall, forward CG, full elevon (Eq 1; 0: trim limit)",
-                          any_value(), 0.0);
+        parameter("max_deflection_deg", "deg", "maximum elevon deflection (10 deg, paper III.C.2)",
+                  open(0.0, 90.0), 10.0);
+    outer_edge_ = parameter("outer_edge_fraction", "-",
+                            "outer edge of the elevon over the half span (0.99, paper III.C.2)",
+                            {.lower = 0.0, .upper = 1.0, .lower_open = true}, 0.99);
+    clearance_ = parameter("fuselage_clearance_m", "m",
+                           "inner edge of the elevon from the plane of symmetry (0.5 m, III.C.2)",
+                           non_negative(), 0.5);
+    required_cm_ = parameter("required_stall_cm", "-",
+                             "least C_m at stall, forward CG, full elevon (Eq 1; 0: trim limit)",
+                             any_value(), 0.0);
     front_ = declare_wing("front");
     rear_ = declare_wing("rear");
     velocity_ratio_ =
@@ -90,16 +92,6 @@ class ElevonComponent final : public Component {
   }
 
  private:
-  InputId config(std::string quantity, std::string unit, std::string description, Bounds bounds,
-                 std::optional<double> fallback) {
-    return add_input({.name = "elevon." + quantity,
-                      .unit = std::move(unit),
-                      .description = std::move(description),
-                      .bounds = bounds,
-                      .config_key = quantity,
-                      .default_value = fallback});
-  }
-
   ElevonWing declare_wing(const std::string& side) {
     ElevonWing w{};
     static_cast<wing::WingInputIds&>(w) = wing::declare_wing_inputs(
@@ -219,6 +211,14 @@ class ElevonComponent final : public Component {
 
 std::unique_ptr<Component> make_elevon_component(const ConfigNode& section) {
   return std::make_unique<ElevonComponent>(section);
+}
+
+DisciplineEntry elevon_discipline() {
+  return {.name = kName,
+          .description = kDescription,
+          .run_position = 90,
+          .make = make_elevon_component,
+          .example = elevon_example_section()};
 }
 
 nlohmann::json elevon_example_section() { return nlohmann::json::object(); }

@@ -12,13 +12,15 @@ namespace tandem::tail {
 
 namespace {
 
+constexpr const char* kName = "vertical_tail";
+constexpr const char* kDescription =
+    "vertical tail and rudder sizing: C_n_beta target (Eq 17-21) and engine-out yaw trim (Eq "
+    "22-28), with the arm of the sized tail (Eq 11-16) (paper III.C.1)";
+
 class VerticalTailComponent final : public Component {
  public:
   explicit VerticalTailComponent(const ConfigNode& section)
-      : Component("vertical_tail",
-                  "vertical tail and rudder: stability (Eq 17-21) and engine-out control "
-                  "(Eq 22-28) sizing with the arm of the sized tail (Eq 11-16)",
-                  "vertical_tail") {
+      : Component(kName, kDescription, kName, "tail.") {
     class_one_arm_ = section.choice("arm", {"solved", "class_one"}, "solved") == "class_one";
     arm_chord_ = section.choice("arm_chord", {"mac", "mean_chord"}, "mac") == "mac"
                      ? ArmChord::mac
@@ -41,47 +43,37 @@ class VerticalTailComponent final : public Component {
   }
 
  private:
-  InputId config(std::string quantity, std::string unit, std::string description, Bounds bounds,
-                 std::optional<double> fallback, std::size_t size = 1) {
-    return add_input({.name = "tail." + quantity,
-                      .unit = std::move(unit),
-                      .description = std::move(description),
-                      .size = size,
-                      .bounds = bounds,
-                      .config_key = quantity,
-                      .default_value = fallback});
-  }
-
   void declare_shape(const ConfigNode& section) {
     volume_coefficient_ =
-        config("volume_coefficient", "-", "class-I vertical tail volume coefficient (Eq 11)",
-               positive(), 0.04);
-    aspect_ratio_ = config("aspect_ratio", "-", "AR_v = b_v^2 / S_v of the tail (a half wing)",
-                           positive(), 1.4);
-    taper_ = config("taper", "-", "tail taper ratio c_t / c_r",
-                    {.lower = 0.0, .upper = 1.0, .lower_open = true}, 0.4);
-    sweep_te_ = config("sweep_trailing_edge_deg", "deg", "tail trailing-edge sweep",
-                       open(-90.0, 90.0), 25.0);
+        parameter("volume_coefficient", "-", "class-I vertical tail volume coefficient (Eq 11)",
+                  positive(), 0.04);
+    aspect_ratio_ = parameter("aspect_ratio", "-", "AR_v = b_v^2 / S_v of the tail (a half wing)",
+                              positive(), 1.4);
+    taper_ = parameter("taper", "-", "tail taper ratio c_t / c_r",
+                       {.lower = 0.0, .upper = 1.0, .lower_open = true}, 0.4);
+    sweep_te_ = parameter("sweep_trailing_edge_deg", "deg", "tail trailing-edge sweep",
+                          open(-90.0, 90.0), 25.0);
     if (section.has("sweep_conversion_taper")) {
       sweep_conversion_taper_ =
-          config("sweep_conversion_taper", "-",
-                 "taper used to convert the trailing-edge sweep instead of the tail's own (the "
-                 "design code's 0.45, reference section 4 item 7)",
-                 {.lower = 0.0, .upper = 1.0, .lower_open = true}, std::nullopt);
+          parameter("sweep_conversion_taper", "-",
+                    "taper used to convert the trailing-edge sweep instead of the tail's own (the "
+                    "design code's 0.45, reference section 4 item 7)",
+                    {.lower = 0.0, .upper = 1.0, .lower_open = true}, std::nullopt);
     }
-    airfoil_slope_ = config("airfoil_lift_slope_per_rad", "1/rad",
-                            "tail aerofoil lift slope in Eq 10 (2 pi, reference section 4 item 4)",
-                            positive(), 2.0 * std::numbers::pi);
-    efficiency_ = config("lift_slope_efficiency", "-", "aerofoil efficiency eta of Eq 10",
-                         {.lower = 0.0, .upper = 1.0, .lower_open = true}, 0.95);
+    airfoil_slope_ =
+        parameter("airfoil_lift_slope_per_rad", "1/rad",
+                  "tail aerofoil lift slope in Eq 10 (2 pi, reference section 4 item 4)",
+                  positive(), 2.0 * std::numbers::pi);
+    efficiency_ = parameter("lift_slope_efficiency", "-", "aerofoil efficiency eta of Eq 10",
+                            {.lower = 0.0, .upper = 1.0, .lower_open = true}, 0.95);
     if (areal_mass_) {
       mass_per_area_ =
-          config("mass_per_area_kg_m2", "kg/m2", "tail mass per m2 of tail area (mass_law areal)",
-                 non_negative(), std::nullopt);
+          parameter("mass_per_area_kg_m2", "kg/m2",
+                    "tail mass per m2 of tail area (mass_law areal)", non_negative(), std::nullopt);
     } else {
-      root_thickness_ = config("root_thickness_to_chord", "-",
-                               "thickness-to-chord ratio at the tail root (Roskam mass law)",
-                               open(0.0, 1.0), 0.12);
+      root_thickness_ = parameter("root_thickness_to_chord", "-",
+                                  "thickness-to-chord ratio at the tail root (Roskam mass law)",
+                                  open(0.0, 1.0), 0.12);
       mtom_ = add_input({.name = "mass.mtom_kg",
                          .unit = "kg",
                          .description = "take-off mass of the current iterate (Roskam mass law)",
@@ -90,17 +82,18 @@ class VerticalTailComponent final : public Component {
   }
 
   void declare_requirements() {
-    sidewash_ = config("sidewash_gradient", "-", "sidewash gradient d(sigma)/d(beta) of Eq 20",
-                       {.upper = 1.0, .upper_open = true}, 0.0);
-    velocity_ratio_ = config("velocity_ratio", "-", "V_v / V at the tail (Eq 20)", positive(), 1.0);
-    target_ =
-        config("cn_beta_target_per_rad", "1/rad", "required C_n_beta (Eq 21)", positive(), 0.0571);
-    rudder_span_ratio_ = config("rudder_span_ratio", "-", "b_r / b_v (Table 2)",
-                                {.lower = 0.0, .upper = 1.0, .lower_open = true}, 1.0);
+    sidewash_ = parameter("sidewash_gradient", "-", "sidewash gradient d(sigma)/d(beta) of Eq 20",
+                          {.upper = 1.0, .upper_open = true}, 0.0);
+    velocity_ratio_ =
+        parameter("velocity_ratio", "-", "V_v / V at the tail (Eq 20)", positive(), 1.0);
+    target_ = parameter("cn_beta_target_per_rad", "1/rad", "required C_n_beta (Eq 21)", positive(),
+                        0.0571);
+    rudder_span_ratio_ = parameter("rudder_span_ratio", "-", "b_r / b_v (Table 2)",
+                                   {.lower = 0.0, .upper = 1.0, .lower_open = true}, 1.0);
     rudder_chord_ratio_ =
-        config("rudder_chord_ratio", "-", "c_r / c_v (Table 2)", open_unit_interval(), 0.24);
-    rudder_deflection_ = config("max_rudder_deflection_deg", "deg",
-                                "maximum rudder deflection (Table 2)", open(0.0, 90.0), 25.0);
+        parameter("rudder_chord_ratio", "-", "c_r / c_v (Table 2)", open_unit_interval(), 0.24);
+    rudder_deflection_ = parameter("max_rudder_deflection_deg", "deg",
+                                   "maximum rudder deflection (Table 2)", open(0.0, 90.0), 25.0);
     if (given_engines_) {
       engine_y_ = add_input({.name = "tail.failed_engine_y_m",
                              .unit = "m",
@@ -127,8 +120,8 @@ class VerticalTailComponent final : public Component {
          .config_key = "failed_engine_thrust_n",
          .owner = "trim.thrust_per_engine_n"},
         given_thrust_);
-    drag_factor_ = config("engine_drag_moment_factor", "-",
-                          "N_D / N_E of the failed engines (Eq 24)", non_negative(), 0.25);
+    drag_factor_ = parameter("engine_drag_moment_factor", "-",
+                             "N_D / N_E of the failed engines (Eq 24)", non_negative(), 0.25);
   }
 
   void declare_coupled() {
@@ -354,6 +347,14 @@ class VerticalTailComponent final : public Component {
 
 std::unique_ptr<Component> make_vertical_tail_component(const ConfigNode& section) {
   return std::make_unique<VerticalTailComponent>(section);
+}
+
+DisciplineEntry vertical_tail_discipline() {
+  return {.name = kName,
+          .description = kDescription,
+          .run_position = 80,
+          .make = make_vertical_tail_component,
+          .example = vertical_tail_example_section()};
 }
 
 nlohmann::json vertical_tail_example_section() {

@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "core/errors.hpp"
 #include "core/text.hpp"
+#include "core/units.hpp"
 #include "disciplines/aero/planform.hpp"
 #include "disciplines/aero/tandem_polar.hpp"
 #include "disciplines/trim/cruise_trim.hpp"
@@ -18,7 +18,10 @@ namespace tandem::trim {
 
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+constexpr const char* kName = "cruise_trim";
+constexpr const char* kDescription =
+    "cruise trim: lift = weight, C_m = 0 (Eq 1), thrust = drag at MTOM and both CG extremes; "
+    "alpha, elevon, thrust, power (reference section 5.4)";
 
 // The inputs of one wing ("front" or "rear"), all owned by the wing placement or the elevon.
 struct WingIds : wing::WingInputIds {
@@ -33,10 +36,7 @@ struct StateIds {
 class CruiseTrimComponent final : public Component {
  public:
   explicit CruiseTrimComponent(const ConfigNode& section)
-      : Component("cruise_trim",
-                  "cruise trim: lift = weight, C_m = 0 (Eq 1), thrust = drag; alpha, elevon, "
-                  "thrust (issue 15, reference section 5.4)",
-                  "cruise_trim") {
+      : Component(kName, kDescription, kName, "trim.") {
     tandem_ = section.choice("polar", {"per_wing", "tandem"}, "per_wing") == "tandem";
     from_layout_ =
         section.choice("thrust_split", {"rotor_layout", "given"}, "rotor_layout") == "rotor_layout";
@@ -53,16 +53,6 @@ class CruiseTrimComponent final : public Component {
   }
 
  private:
-  InputId config(std::string name, std::string unit, std::string description, Bounds bounds,
-                 std::string key, std::optional<double> fallback = std::nullopt) {
-    return add_input({.name = "trim." + std::move(name),
-                      .unit = std::move(unit),
-                      .description = std::move(description),
-                      .bounds = bounds,
-                      .config_key = std::move(key),
-                      .default_value = fallback});
-  }
-
   WingIds declare_wing(const std::string& side) {
     const std::string p = "wing." + side + "_";
     const std::string of = " of the " + side + " wing";
@@ -75,32 +65,32 @@ class CruiseTrimComponent final : public Component {
                           open(-90.0, 90.0));
     w.elevon_lift = coupled("elevon." + side + "_cl_delta_per_rad", "1/rad",
                             "elevon lift per radian (Eq 31)" + of, non_negative());
-    w.incidence_deg = config(side + "_incidence_deg", "deg",
-                             "incidence" + of + " against the fuselage reference line",
-                             open(-30.0, 30.0), side + "_incidence_deg", 0.0);
-    w.zero_lift_deg = config(side + "_zero_lift_angle_deg", "deg",
-                             "zero-lift angle of attack" + of + "'s section", open(-30.0, 30.0),
-                             side + "_zero_lift_angle_deg");
+    w.incidence_deg = parameter(side + "_incidence_deg", "deg",
+                                "incidence" + of + " against the fuselage reference line",
+                                open(-30.0, 30.0), 0.0);
+    w.zero_lift_deg = parameter(side + "_zero_lift_angle_deg", "deg",
+                                "zero-lift angle of attack" + of + "'s section", open(-30.0, 30.0));
     return w;
   }
 
   void declare_aircraft(const ConfigNode& section) {
     // eps_0 given, or (default) following the front wing's lift.
     if (section.has("downwash_at_zero_alpha_deg")) {
-      downwash_zero_ = config("downwash_at_zero_alpha_deg", "deg",
-                              "downwash eps_0 at the rear wing at zero alpha", open(-30.0, 30.0),
-                              "downwash_at_zero_alpha_deg");
+      downwash_zero_ =
+          parameter("downwash_at_zero_alpha_deg", "deg",
+                    "downwash eps_0 at the rear wing at zero alpha", open(-30.0, 30.0));
     }
-    other_cd0_ = config("other_cd0", "-",
-                        "zero-lift drag of everything that is not wing (fuselage, tail, upsweep), "
-                        "on S",
-                        non_negative(), "other_cd0");
+    other_cd0_ =
+        parameter("other_cd0", "-",
+                  "zero-lift drag of everything that is not wing (fuselage, tail, upsweep), "
+                  "on S",
+                  non_negative());
     efficiency_ =
-        config("propeller_efficiency", "-", "propeller efficiency eta_p in cruise, P = T V / eta_p",
-               open(0.0, 1.0), "propeller_efficiency");
-    config("max_elevon_travel_share", "-",
-           "largest share of the elevon travel the trim may use (the rest is for control)",
-           {.lower = 0.0, .upper = 1.0, .lower_open = true}, "max_elevon_travel_share", 0.5);
+        parameter("propeller_efficiency", "-",
+                  "propeller efficiency eta_p in cruise, P = T V / eta_p", open(0.0, 1.0));
+    parameter("max_elevon_travel_share", "-",
+              "largest share of the elevon travel the trim may use (the rest is for control)",
+              {.lower = 0.0, .upper = 1.0, .lower_open = true}, 0.5);
     if (from_layout_) {
       rotor_x_ = add_input({.name = "hover.rotor_cruise_x_m",
                             .unit = "m",
@@ -109,9 +99,9 @@ class CruiseTrimComponent final : public Component {
                             .size = kSizeOfProducer,
                             .bounds = any_value()});
     } else {
-      front_share_ = config("front_thrust_share", "-",
-                            "share of the cruise thrust on the front wing's engines",
-                            unit_interval(), "front_thrust_share");
+      front_share_ =
+          parameter("front_thrust_share", "-",
+                    "share of the cruise thrust on the front wing's engines", unit_interval());
       engine_count_ = section.integer("engine_count", 1, 64);
     }
     mtom_ = coupled("mass.mtom_kg", "kg", "maximum take-off mass", positive());
@@ -132,16 +122,15 @@ class CruiseTrimComponent final : public Component {
   }
 
   void declare_tandem_polar(const ConfigNode& section) {
-    winglet_height_ = config("winglet_height_m", "m", "winglet height h_wl (0: none)",
-                             non_negative(), "winglet_height_m", 0.0);
-    winglet_constant_ = config("winglet_constant", "-", "k of k_wl = (1 + (2/k) h_wl/b)^2",
-                               positive(), "winglet_constant", 2.0);
-    planar_efficiency_ =
-        config("planar_span_efficiency", "-", "span efficiency e_0 of the pair without gap",
-               positive(), "planar_span_efficiency");
-    interference_ = config("profile_interference_factor", "-",
-                           "wing interference factor IF_w on the section profile drag", positive(),
-                           "profile_interference_factor", 1.0);
+    winglet_height_ =
+        parameter("winglet_height_m", "m", "winglet height h_wl (0: none)", non_negative(), 0.0);
+    winglet_constant_ =
+        parameter("winglet_constant", "-", "k of k_wl = (1 + (2/k) h_wl/b)^2", positive(), 2.0);
+    planar_efficiency_ = parameter("planar_span_efficiency", "-",
+                                   "span efficiency e_0 of the pair without gap", positive());
+    interference_ =
+        parameter("profile_interference_factor", "-",
+                  "wing interference factor IF_w on the section profile drag", positive(), 1.0);
     const ConfigNode table = section.object("profile_drag");
     const std::size_t points = table.array("cl", 2).size();
     std::vector<double> cl = table.numbers("cl", "-", any_value(), points);
@@ -323,6 +312,14 @@ class CruiseTrimComponent final : public Component {
 
 std::unique_ptr<Component> make_cruise_trim_component(const ConfigNode& section) {
   return std::make_unique<CruiseTrimComponent>(section);
+}
+
+DisciplineEntry discipline() {
+  return {.name = kName,
+          .description = kDescription,
+          .run_position = 100,
+          .make = make_cruise_trim_component,
+          .example = example_section()};
 }
 
 nlohmann::json example_section() {

@@ -5,6 +5,7 @@
 
 #include "core/component.hpp"
 #include "core/config.hpp"
+#include "core/registry.hpp"
 
 namespace tandem::trim {
 
@@ -17,5 +18,8 @@ namespace tandem::trim {
 
 // A small valid "cruise_trim" section (per-wing polars), for `tandem list`.
 [[nodiscard]] nlohmann::json example_section();
+
+// The "cruise_trim" discipline: its name, description, run position (100) and factory.
+[[nodiscard]] DisciplineEntry discipline();
 
 }  // namespace tandem::trim

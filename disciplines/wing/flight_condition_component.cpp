@@ -1,52 +1,35 @@
 #include "disciplines/wing/flight_condition_component.hpp"
 
 #include "disciplines/aero/atmosphere.hpp"
-#include "disciplines/wing/config_checks.hpp"
+#include "core/config_checks.hpp"
 #include "disciplines/wing/flight_condition.hpp"
 
 namespace tandem::wing {
 
 namespace {
 
+constexpr const char* kName = "flight_condition";
+constexpr const char* kDescription =
+    "ISA cruise air, Mach, dynamic pressure and minimum control speed V_MC (paper Table 1-2)";
+
 class FlightConditionComponent final : public Component {
  public:
   explicit FlightConditionComponent(const ConfigNode& section)
-      : Component("flight_condition",
-                  "ISA cruise air, Mach, dynamic pressure and minimum control speed "
-                  "(paper Table 1-2)",
-                  "flight_condition") {
+      : Component(kName, kDescription, kName, "flight.") {
     require_increasing(section, "stall_speed_m_s", "cruise_speed_m_s", "m/s",
                        "the aircraft cruises above its stall speed");
-    altitude_ = add_input({.name = "flight.altitude_m",
-                           .unit = "m",
-                           .description = "cruise altitude (ISA troposphere)",
-                           .bounds = closed(aero::kIsaMinAltitudeM, aero::kIsaTropopauseM),
-                           .config_key = "altitude_m"});
-    cruise_speed_ = add_input({.name = "flight.cruise_speed_m_s",
-                               .unit = "m/s",
-                               .description = "true airspeed in cruise, V0",
-                               .bounds = positive(),
-                               .config_key = "cruise_speed_m_s"});
-    stall_speed_ = add_input({.name = "flight.stall_speed_m_s",
-                              .unit = "m/s",
-                              .description = "stall speed",
-                              .bounds = positive(),
-                              .config_key = "stall_speed_m_s"});
+    altitude_ = parameter("altitude_m", "m", "cruise altitude (ISA troposphere)",
+                          closed(aero::kIsaMinAltitudeM, aero::kIsaTropopauseM));
+    cruise_speed_ = parameter("cruise_speed_m_s", "m/s", "true airspeed in cruise, V0", positive());
+    stall_speed_ = parameter("stall_speed_m_s", "m/s", "stall speed", positive());
     // g is not needed here: declared so that its config key lives in this section; the
     // disciplines that need it read flight.gravity_m_s2 by name.
-    add_input({.name = "flight.gravity_m_s2",
-               .unit = "m/s2",
-               .description = "gravitational acceleration",
-               .bounds = positive(),
-               .config_key = "gravity_m_s2",
-               .default_value = aero::kIsaGravityM_S2});
-    ratio_ = add_input({.name = "flight.min_control_speed_ratio",
-                        .unit = "-",
-                        .description = "minimum control speed over stall speed, V_MC/V_stall "
-                                       "(paper Table 2)",
-                        .bounds = at_least(1.0),
-                        .config_key = "min_control_speed_ratio",
-                        .default_value = 1.2});
+    parameter("gravity_m_s2", "m/s2", "gravitational acceleration", positive(),
+              aero::kIsaGravityM_S2);
+    ratio_ = parameter("min_control_speed_ratio", "-",
+                       "minimum control speed over stall speed, V_MC/V_stall "
+                       "(paper Table 2)",
+                       at_least(1.0), 1.2);
     density_ = add_output({.name = "flight.density_kg_m3",
                            .unit = "kg/m3",
                            .description = "ISA air density at the cruise altitude",
@@ -99,6 +82,14 @@ class FlightConditionComponent final : public Component {
 
 std::unique_ptr<Component> make_flight_condition_component(const ConfigNode& section) {
   return std::make_unique<FlightConditionComponent>(section);
+}
+
+DisciplineEntry flight_condition_discipline() {
+  return {.name = kName,
+          .description = kDescription,
+          .run_position = 10,
+          .make = make_flight_condition_component,
+          .example = flight_condition_example()};
 }
 
 nlohmann::json flight_condition_example() {

@@ -5,6 +5,7 @@
 
 #include "core/component.hpp"
 #include "core/config.hpp"
+#include "core/registry.hpp"
 
 namespace tandem::wing {
 
@@ -14,5 +15,8 @@ namespace tandem::wing {
 
 // A small valid "flight_condition" section (the Wigeon cruise), for `tandem list`.
 [[nodiscard]] nlohmann::json flight_condition_example();
+
+// The "flight_condition" discipline: its name, description, run position (10) and factory.
+[[nodiscard]] DisciplineEntry flight_condition_discipline();
 
 }  // namespace tandem::wing

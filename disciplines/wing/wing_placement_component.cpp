@@ -1,22 +1,25 @@
 #include "disciplines/wing/wing_placement_component.hpp"
 
 #include <algorithm>
-#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/config_checks.hpp"
 #include "core/text.hpp"
+#include "core/units.hpp"
 #include "disciplines/aero/atmosphere.hpp"
 #include "disciplines/weights/wing_mass.hpp"
-#include "disciplines/wing/config_checks.hpp"
 #include "disciplines/wing/wing_placement.hpp"
 
 namespace tandem::wing {
 
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+constexpr const char* kName = "wing_placement";
+constexpr const char* kDescription =
+    "wing placement and sizing: neutral point, static margin, pitch-control CG limit (paper "
+    "III.A-B, Eq 1-10)";
 
 // Where each wing's cruise C_L (and the thrust terms of Eq 1 and the shaft power of Eq 7) come
 // from: given, equal on both wings at W/(q S), or the cruise trim.
@@ -48,10 +51,7 @@ struct WingIds {
 class WingPlacementComponent final : public Component {
  public:
   explicit WingPlacementComponent(const ConfigNode& section)
-      : Component("wing_placement",
-                  "wing placement and sizing: neutral point, static margin, pitch-control CG "
-                  "limit (paper III.A-B, Eq 1-10)",
-                  "wing_placement") {
+      : Component(kName, kDescription, kName, "wing.") {
     const std::string lift =
         section.choice("cruise_lift", kCruiseLiftSources, "per_wing_coefficients");
     cruise_lift_ = static_cast<CruiseLift>(
@@ -87,55 +87,30 @@ class WingPlacementComponent final : public Component {
   }
 
  private:
-  InputId config(std::string name, std::string unit, std::string description, Bounds bounds,
-                 std::string key, std::optional<double> fallback = std::nullopt) {
-    return add_input({.name = std::move(name),
-                      .unit = std::move(unit),
-                      .description = std::move(description),
-                      .bounds = bounds,
-                      .config_key = std::move(key),
-                      .default_value = fallback});
-  }
-
-  InputId coupled(std::string name, std::string unit, std::string description, Bounds bounds,
-                  std::optional<double> fallback = std::nullopt) {
-    return add_input({.name = std::move(name),
-                      .unit = std::move(unit),
-                      .description = std::move(description),
-                      .bounds = bounds,
-                      .default_value = fallback});
-  }
-
-  OutputId output(std::string name, std::string unit, std::string description, bool key = false) {
-    return add_output({.name = std::move(name),
-                       .unit = std::move(unit),
-                       .description = std::move(description),
-                       .key = key});
-  }
-
   void declare_design_inputs() {
-    total_area_ = config("wing.total_area_m2", "m2", "total wing area S = S_fwd + S_rear (Eq 2)",
-                         positive(), "total_area_m2");
-    area_ratio_ = config("wing.area_ratio", "-", "S_rear / S_fwd, design variable (paper III.B)",
-                         positive(), "area_ratio");
-    efficiency_ = config("wing.lift_slope_efficiency", "-", "aerofoil efficiency eta of Eq 10",
-                         positive(), "lift_slope_efficiency", 0.95);
-    downwash_factor_ = config("wing.downwash_correction_factor", "-",
-                              "correction eta_eps of Eq 6 (0.5: matches lifting-line theory)",
-                              non_negative(), "downwash_correction_factor", 0.5);
-    velocity_ratio_ =
-        config("wing.rear_velocity_ratio", "-", "V_r / V at the rear wing (1 in the paper)",
-               positive(), "rear_velocity_ratio", 1.0);
+    total_area_ =
+        parameter("total_area_m2", "m2", "total wing area S = S_fwd + S_rear (Eq 2)", positive());
+    area_ratio_ =
+        parameter("area_ratio", "-", "S_rear / S_fwd, design variable (paper III.B)", positive());
+    efficiency_ = parameter("lift_slope_efficiency", "-", "aerofoil efficiency eta of Eq 10",
+                            positive(), 0.95);
+    downwash_factor_ = parameter("downwash_correction_factor", "-",
+                                 "correction eta_eps of Eq 6 (0.5: matches lifting-line theory)",
+                                 non_negative(), 0.5);
+    velocity_ratio_ = parameter("rear_velocity_ratio", "-",
+                                "V_r / V at the rear wing (1 in the paper)", positive(), 1.0);
     shaft_power_ =
         cruise_lift_ == CruiseLift::trim
             ? coupled("trim.shaft_power_per_engine_w", "W",
                       "cruise shaft power per engine of the trim, P_br of Eq 7", non_negative())
-            : config("propulsion.cruise_shaft_power_per_engine_w", "W",
-                     "cruise shaft power per engine, P_br of Eq 7", non_negative(),
-                     "cruise_shaft_power_per_engine_w");
+            : parameter({.name = "propulsion.cruise_shaft_power_per_engine_w",
+                         .unit = "W",
+                         .description = "cruise shaft power per engine, P_br of Eq 7",
+                         .bounds = non_negative(),
+                         .config_key = "cruise_shaft_power_per_engine_w"});
     // Read only by the static-stability constraint.
-    config("wing.required_static_margin", "-", "least static margin (x_np - x_cg,aft) / c-bar",
-           closed(-1.0, 1.0), "required_static_margin", 0.0);
+    parameter("required_static_margin", "-", "least static margin (x_np - x_cg,aft) / c-bar",
+              closed(-1.0, 1.0), 0.0);
   }
 
   void declare_mass_law(const ConfigNode& section) {
@@ -145,27 +120,29 @@ class WingPlacementComponent final : public Component {
                                  kWingMassLaws.begin());
     switch (mass_law_) {
       case WingMassLaw::areal:
-        areal_mass_ = config("wing.areal_mass_kg_m2", "kg/m2", "wing mass per unit wing area",
-                             non_negative(), "areal_mass_kg_m2");
+        areal_mass_ =
+            parameter("areal_mass_kg_m2", "kg/m2", "wing mass per unit wing area", non_negative());
         return;
       case WingMassLaw::given:
         for (auto* w : {&front_, &rear_}) {
           const std::string side = w == &front_ ? "front" : "rear";
-          w->given_mass = config("wing." + side + "_given_mass_kg", "kg",
-                                 "given mass of the " + side + " wing (mass_law given)",
-                                 non_negative(), side + "_mass_kg");
+          w->given_mass =
+              parameter({.name = "wing." + side + "_given_mass_kg",
+                         .unit = "kg",
+                         .description = "given mass of the " + side + " wing (mass_law given)",
+                         .bounds = non_negative(),
+                         .config_key = side + "_mass_kg"});
         }
         return;
       case WingMassLaw::raymer_general_aviation:
       case WingMassLaw::afdd:
-        thickness_ = config("wing.thickness_to_chord", "-",
-                            "thickness-to-chord ratio of the wing section (mass law)",
-                            open(0.0, 1.0), "thickness_to_chord");
+        thickness_ =
+            parameter("thickness_to_chord", "-",
+                      "thickness-to-chord ratio of the wing section (mass law)", open(0.0, 1.0));
         [[fallthrough]];
       case WingMassLaw::roskam_cessna:
-        load_factor_ = config("wing.ultimate_load_factor", "-",
-                              "ultimate load factor n_ult of the wing mass law", positive(),
-                              "ultimate_load_factor");
+        load_factor_ = parameter("ultimate_load_factor", "-",
+                                 "ultimate load factor n_ult of the wing mass law", positive());
         return;
     }
   }
@@ -203,24 +180,54 @@ class WingPlacementComponent final : public Component {
     const std::string k = side + "_";
     const std::string of = " of the " + side + " wing";
     WingIds w{};
-    w.aspect_ratio =
-        config(p + "aspect_ratio", "-", "aspect ratio" + of, positive(), k + "aspect_ratio");
-    w.taper = config(p + "taper", "-", "taper ratio c_t / c_r" + of, taper_range(), k + "taper");
-    w.sweep_deg = config(p + "sweep_quarter_chord_deg", "deg", "quarter-chord sweep" + of,
-                         angle_range_deg(), k + "sweep_quarter_chord_deg", 0.0);
-    w.dihedral_deg =
-        config(p + "dihedral_deg", "deg", "dihedral" + of + " (for the lateral disciplines)",
-               angle_range_deg(), k + "dihedral_deg", 0.0);
-    w.airfoil_lift_slope = config(p + "airfoil_cl_alpha_per_rad", "1/rad",
-                                  "aerofoil lift slope Cl_alpha" + of + " (Eq 10)", positive(),
-                                  k + "airfoil_cl_alpha_per_rad");
-    w.cm_ac = config(p + "cm_ac", "-", "moment coefficient about the aerodynamic centre" + of,
-                     any_value(), k + "cm_ac");
-    w.cd0 = config(p + "cd0", "-", "zero-lift drag coefficient" + of, non_negative(), k + "cd0");
-    w.oswald = config(p + "oswald_factor", "-", "Oswald factor e" + of,
-                      {.lower = 0.0, .upper = 1.0, .lower_open = true}, k + "oswald_factor");
-    w.x_ac =
-        config(p + "x_ac_m", "m", "x of the aerodynamic centre" + of, any_value(), k + "x_ac_m");
+    w.aspect_ratio = parameter({.name = p + "aspect_ratio",
+                                .unit = "-",
+                                .description = "aspect ratio" + of,
+                                .bounds = positive(),
+                                .config_key = k + "aspect_ratio"});
+    w.taper = parameter({.name = p + "taper",
+                         .unit = "-",
+                         .description = "taper ratio c_t / c_r" + of,
+                         .bounds = taper_range(),
+                         .config_key = k + "taper"});
+    w.sweep_deg = parameter({.name = p + "sweep_quarter_chord_deg",
+                             .unit = "deg",
+                             .description = "quarter-chord sweep" + of,
+                             .bounds = angle_range_deg(),
+                             .config_key = k + "sweep_quarter_chord_deg",
+                             .default_value = 0.0});
+    w.dihedral_deg = parameter({.name = p + "dihedral_deg",
+                                .unit = "deg",
+                                .description = "dihedral" + of + " (for the lateral disciplines)",
+                                .bounds = angle_range_deg(),
+                                .config_key = k + "dihedral_deg",
+                                .default_value = 0.0});
+    w.airfoil_lift_slope =
+        parameter({.name = p + "airfoil_cl_alpha_per_rad",
+                   .unit = "1/rad",
+                   .description = "aerofoil lift slope Cl_alpha" + of + " (Eq 10)",
+                   .bounds = positive(),
+                   .config_key = k + "airfoil_cl_alpha_per_rad"});
+    w.cm_ac = parameter({.name = p + "cm_ac",
+                         .unit = "-",
+                         .description = "moment coefficient about the aerodynamic centre" + of,
+                         .bounds = any_value(),
+                         .config_key = k + "cm_ac"});
+    w.cd0 = parameter({.name = p + "cd0",
+                       .unit = "-",
+                       .description = "zero-lift drag coefficient" + of,
+                       .bounds = non_negative(),
+                       .config_key = k + "cd0"});
+    w.oswald = parameter({.name = p + "oswald_factor",
+                          .unit = "-",
+                          .description = "Oswald factor e" + of,
+                          .bounds = {.lower = 0.0, .upper = 1.0, .lower_open = true},
+                          .config_key = k + "oswald_factor"});
+    w.x_ac = parameter({.name = p + "x_ac_m",
+                        .unit = "m",
+                        .description = "x of the aerodynamic centre" + of,
+                        .bounds = any_value(),
+                        .config_key = k + "x_ac_m"});
     // A wing on top of the fuselage takes its height from the fuselage section, which owns it.
     if (section.boolean(k + "on_fuselage_top", false)) {
       if (!fuselage_top_) {
@@ -230,14 +237,23 @@ class WingPlacementComponent final : public Component {
       }
       w.z_out = output(p + "z_m", "m", "z of the aerodynamic centre" + of + ": the fuselage top");
     } else {
-      w.z = config(p + "z_m", "m", "z of the aerodynamic centre" + of, any_value(), k + "z_m");
+      w.z = parameter({.name = p + "z_m",
+                       .unit = "m",
+                       .description = "z of the aerodynamic centre" + of,
+                       .bounds = any_value(),
+                       .config_key = k + "z_m"});
     }
-    w.cl_max =
-        config(p + "cl_max", "-", "lift coefficient at stall" + of, positive(), k + "cl_max");
-    w.elevon_delta_cl =
-        config("elevon." + side + "_delta_cl", "-",
-               "lift change of the " + side + " elevon at full deflection (Eq 30), magnitude",
-               non_negative(), "elevon_" + side + "_delta_cl");
+    w.cl_max = parameter({.name = p + "cl_max",
+                          .unit = "-",
+                          .description = "lift coefficient at stall" + of,
+                          .bounds = positive(),
+                          .config_key = k + "cl_max"});
+    w.elevon_delta_cl = parameter({.name = "elevon." + side + "_delta_cl",
+                                   .unit = "-",
+                                   .description = "lift change of the " + side +
+                                                  " elevon at full deflection (Eq 30), magnitude",
+                                   .bounds = non_negative(),
+                                   .config_key = "elevon_" + side + "_delta_cl"});
     if (cruise_lift_ == CruiseLift::trim) {
       w.thrust_coefficient =
           coupled("trim." + k + "thrust_coefficient", "-",
@@ -246,12 +262,19 @@ class WingPlacementComponent final : public Component {
           coupled("trim." + k + "cl", "-", "trimmed cruise lift coefficient" + of, any_value());
       return w;
     }
-    w.thrust_coefficient = config(p + "cruise_thrust_coefficient", "-",
-                                  "cruise thrust / (q S_i)" + of + ", thrust terms of Eq 1",
-                                  any_value(), k + "cruise_thrust_coefficient", 0.0);
+    w.thrust_coefficient =
+        parameter({.name = p + "cruise_thrust_coefficient",
+                   .unit = "-",
+                   .description = "cruise thrust / (q S_i)" + of + ", thrust terms of Eq 1",
+                   .bounds = any_value(),
+                   .config_key = k + "cruise_thrust_coefficient",
+                   .default_value = 0.0});
     if (cruise_lift_ == CruiseLift::per_wing_coefficients) {
-      w.cruise_cl =
-          config(p + "cruise_cl", "-", "cruise lift coefficient" + of, positive(), k + "cruise_cl");
+      w.cruise_cl = parameter({.name = p + "cruise_cl",
+                               .unit = "-",
+                               .description = "cruise lift coefficient" + of,
+                               .bounds = positive(),
+                               .config_key = k + "cruise_cl"});
     }
     return w;
   }
@@ -430,6 +453,14 @@ class WingPlacementComponent final : public Component {
 
 std::unique_ptr<Component> make_wing_placement_component(const ConfigNode& section) {
   return std::make_unique<WingPlacementComponent>(section);
+}
+
+DisciplineEntry wing_placement_discipline() {
+  return {.name = kName,
+          .description = kDescription,
+          .run_position = 30,
+          .make = make_wing_placement_component,
+          .example = wing_placement_example()};
 }
 
 nlohmann::json wing_placement_example() {

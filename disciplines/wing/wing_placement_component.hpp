@@ -5,6 +5,7 @@
 
 #include "core/component.hpp"
 #include "core/config.hpp"
+#include "core/registry.hpp"
 
 namespace tandem::wing {
 
@@ -15,5 +16,8 @@ namespace tandem::wing {
 
 // A small valid "wing_placement" section (the Wigeon), for `tandem list`.
 [[nodiscard]] nlohmann::json wing_placement_example();
+
+// The "wing_placement" discipline: its name, description, run position (30) and factory.
+[[nodiscard]] DisciplineEntry wing_placement_discipline();
 
 }  // namespace tandem::wing
