@@ -20,12 +20,7 @@ Registry make_registry() {
   registry.add(wing::flight_condition_discipline());
   registry.add(fuselage::discipline());
   registry.add(wing::wing_placement_discipline());
-  registry.add({.name = "hover_controllability",
-                .description = "hover ACAI with rotor failures, thrust-to-weight sizing (paper IV)",
-                .run_position = 40,
-                .make = hover::make_hover_component,
-                .evaluate = hover::evaluate_hover,
-                .example = hover::example_section()});
+  registry.add(hover::discipline());
   registry.add(mass::mass_discipline());
   registry.add(mass::cg_excursion_discipline());
   registry.add(gear::discipline());
@@ -34,21 +29,8 @@ Registry make_registry() {
   registry.add(trim::discipline());
   registry.add(tail::aileron_discipline());
   registry.add(derivatives::discipline());
-  registry.add({.name = "cruise_dynamics",
-                .description = "open-loop cruise eigenmotions, zeros and responses (paper III.E)",
-                .run_position = 130,
-                .make = dynamics::make_dynamics_component,
-                .evaluate = dynamics::evaluate_dynamics,
-                .post_convergence = true,
-                .example = dynamics::example_section()});
-  registry.add({.name = "cruise_control",
-                .description = "cruise pitch-attitude and heading controllers: tuning, margins, "
-                               "closed-loop poles and step responses (paper III.F)",
-                .run_position = 140,
-                .make = control::make_control_component,
-                .evaluate = control::evaluate_control,
-                .post_convergence = true,
-                .example = control::example_section()});
+  registry.add(dynamics::discipline());
+  registry.add(control::discipline());
   return registry;
 }
 

@@ -390,6 +390,7 @@ std::unique_ptr<Component> make_cg_excursion_component(const ConfigNode& section
   return std::make_unique<CgExcursionComponent>(section);
 }
 
+// After the mass build-up, whose item list and positions it reads (paper section VII).
 DisciplineEntry cg_excursion_discipline() {
   return {.name = kName,
           .description = kDescription,

@@ -314,6 +314,8 @@ std::unique_ptr<Component> make_cruise_trim_component(const ConfigNode& section)
   return std::make_unique<CruiseTrimComponent>(section);
 }
 
+// After the elevon, whose lift per radian it reads; the wing placement and the tail read its
+// cruise state in the next pass (starting values in solver.initial_values).
 DisciplineEntry discipline() {
   return {.name = kName,
           .description = kDescription,
