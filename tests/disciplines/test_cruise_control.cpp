@@ -357,22 +357,24 @@ TEST_CASE("Disturbance residual of known error histories", "[control][disturbanc
 
 TEST_CASE("Integral action trims out a constant moment; proportional action cannot",
           "[control][disturbance]") {
-  // theta/elevon = 2/s^2 with the 0.15 s actuator: a unit step at the elevon command. With kp
-  // alone theta settles at -1/kp (a steady offset), so the residual after 15 s is about 1; with
-  // ki the integrator cancels the moment and the error decays.
+  // theta/elevon = 2/(s (s + 2)) (a pitch-damped double integrator: P alone on 2/s^2 behind the
+  // 0.15 s actuator is unstable) and a unit step at the elevon command. With kp alone theta
+  // settles at -1/kp (a steady offset), so the residual after 15 s is about 1; with ki the
+  // integrator cancels the moment and the error decays.
+  Plant plant = double_integrator(2.0);
+  plant.A(3, 3) = -2.0;
   const StepSettings step{.amplitude_rad = 0.1, .dt_s = 0.01, .duration_s = 20.0};
   const DisturbanceTest test{.channel = 0, .rejection_time_s = 15.0};
   const auto residual = [&](double kp, double ki) {
-    return analyse_loop(pitch_loop(double_integrator(2.0), {kp, ki}, 0.15), kPitchTheta, step, {},
-                        true, &test)
+    return analyse_loop(pitch_loop(plant, {kp, ki}, 0.15), kPitchTheta, step, {}, true, &test)
         .disturbance_residual;
   };
   CHECK(residual(0.8, 0.0) > 0.95);
   CHECK(residual(0.8, 0.3) < 0.05);
   CHECK(residual(0.8, 0.3) < residual(0.8, 0.05));
   // The requirement enters the tuning cost and the unmet list.
-  LoopReport report = analyse_loop(pitch_loop(double_integrator(2.0), {0.8, 0.0}, 0.15),
-                                   kPitchTheta, step, {}, false, &test);
+  LoopReport report =
+      analyse_loop(pitch_loop(plant, {0.8, 0.0}, 0.15), kPitchTheta, step, {}, false, &test);
   Requirements requirements{.min_gain_margin_db = 0.0,
                             .min_phase_margin_deg = 0.0,
                             .max_overshoot_percent = 100.0,
