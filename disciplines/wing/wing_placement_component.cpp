@@ -180,54 +180,21 @@ class WingPlacementComponent final : public Component {
     const std::string k = side + "_";
     const std::string of = " of the " + side + " wing";
     WingIds w{};
-    w.aspect_ratio = parameter({.name = p + "aspect_ratio",
-                                .unit = "-",
-                                .description = "aspect ratio" + of,
-                                .bounds = positive(),
-                                .config_key = k + "aspect_ratio"});
-    w.taper = parameter({.name = p + "taper",
-                         .unit = "-",
-                         .description = "taper ratio c_t / c_r" + of,
-                         .bounds = taper_range(),
-                         .config_key = k + "taper"});
-    w.sweep_deg = parameter({.name = p + "sweep_quarter_chord_deg",
-                             .unit = "deg",
-                             .description = "quarter-chord sweep" + of,
-                             .bounds = angle_range_deg(),
-                             .config_key = k + "sweep_quarter_chord_deg",
-                             .default_value = 0.0});
-    w.dihedral_deg = parameter({.name = p + "dihedral_deg",
-                                .unit = "deg",
-                                .description = "dihedral" + of + " (for the lateral disciplines)",
-                                .bounds = angle_range_deg(),
-                                .config_key = k + "dihedral_deg",
-                                .default_value = 0.0});
-    w.airfoil_lift_slope =
-        parameter({.name = p + "airfoil_cl_alpha_per_rad",
-                   .unit = "1/rad",
-                   .description = "aerofoil lift slope Cl_alpha" + of + " (Eq 10)",
-                   .bounds = positive(),
-                   .config_key = k + "airfoil_cl_alpha_per_rad"});
-    w.cm_ac = parameter({.name = p + "cm_ac",
-                         .unit = "-",
-                         .description = "moment coefficient about the aerodynamic centre" + of,
-                         .bounds = any_value(),
-                         .config_key = k + "cm_ac"});
-    w.cd0 = parameter({.name = p + "cd0",
-                       .unit = "-",
-                       .description = "zero-lift drag coefficient" + of,
-                       .bounds = non_negative(),
-                       .config_key = k + "cd0"});
-    w.oswald = parameter({.name = p + "oswald_factor",
-                          .unit = "-",
-                          .description = "Oswald factor e" + of,
-                          .bounds = {.lower = 0.0, .upper = 1.0, .lower_open = true},
-                          .config_key = k + "oswald_factor"});
-    w.x_ac = parameter({.name = p + "x_ac_m",
-                        .unit = "m",
-                        .description = "x of the aerodynamic centre" + of,
-                        .bounds = any_value(),
-                        .config_key = k + "x_ac_m"});
+    w.aspect_ratio = parameter(k + "aspect_ratio", "-", "aspect ratio" + of, positive());
+    w.taper = parameter(k + "taper", "-", "taper ratio c_t / c_r" + of, taper_range());
+    w.sweep_deg = parameter(k + "sweep_quarter_chord_deg", "deg", "quarter-chord sweep" + of,
+                            angle_range_deg(), 0.0);
+    w.dihedral_deg =
+        parameter(k + "dihedral_deg", "deg", "dihedral" + of + " (for the lateral disciplines)",
+                  angle_range_deg(), 0.0);
+    w.airfoil_lift_slope = parameter(k + "airfoil_cl_alpha_per_rad", "1/rad",
+                                     "aerofoil lift slope Cl_alpha" + of + " (Eq 10)", positive());
+    w.cm_ac = parameter(k + "cm_ac", "-", "moment coefficient about the aerodynamic centre" + of,
+                        any_value());
+    w.cd0 = parameter(k + "cd0", "-", "zero-lift drag coefficient" + of, non_negative());
+    w.oswald = parameter(k + "oswald_factor", "-", "Oswald factor e" + of,
+                         {.lower = 0.0, .upper = 1.0, .lower_open = true});
+    w.x_ac = parameter(k + "x_ac_m", "m", "x of the aerodynamic centre" + of, any_value());
     // A wing on top of the fuselage takes its height from the fuselage section, which owns it.
     if (section.boolean(k + "on_fuselage_top", false)) {
       if (!fuselage_top_) {
@@ -237,17 +204,9 @@ class WingPlacementComponent final : public Component {
       }
       w.z_out = output(p + "z_m", "m", "z of the aerodynamic centre" + of + ": the fuselage top");
     } else {
-      w.z = parameter({.name = p + "z_m",
-                       .unit = "m",
-                       .description = "z of the aerodynamic centre" + of,
-                       .bounds = any_value(),
-                       .config_key = k + "z_m"});
+      w.z = parameter(k + "z_m", "m", "z of the aerodynamic centre" + of, any_value());
     }
-    w.cl_max = parameter({.name = p + "cl_max",
-                          .unit = "-",
-                          .description = "lift coefficient at stall" + of,
-                          .bounds = positive(),
-                          .config_key = k + "cl_max"});
+    w.cl_max = parameter(k + "cl_max", "-", "lift coefficient at stall" + of, positive());
     w.elevon_delta_cl = parameter({.name = "elevon." + side + "_delta_cl",
                                    .unit = "-",
                                    .description = "lift change of the " + side +
@@ -263,18 +222,10 @@ class WingPlacementComponent final : public Component {
       return w;
     }
     w.thrust_coefficient =
-        parameter({.name = p + "cruise_thrust_coefficient",
-                   .unit = "-",
-                   .description = "cruise thrust / (q S_i)" + of + ", thrust terms of Eq 1",
-                   .bounds = any_value(),
-                   .config_key = k + "cruise_thrust_coefficient",
-                   .default_value = 0.0});
+        parameter(k + "cruise_thrust_coefficient", "-",
+                  "cruise thrust / (q S_i)" + of + ", thrust terms of Eq 1", any_value(), 0.0);
     if (cruise_lift_ == CruiseLift::per_wing_coefficients) {
-      w.cruise_cl = parameter({.name = p + "cruise_cl",
-                               .unit = "-",
-                               .description = "cruise lift coefficient" + of,
-                               .bounds = positive(),
-                               .config_key = k + "cruise_cl"});
+      w.cruise_cl = parameter(k + "cruise_cl", "-", "cruise lift coefficient" + of, positive());
     }
     return w;
   }
