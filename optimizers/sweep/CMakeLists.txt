@@ -1,8 +1,9 @@
 # Design-space sweeps (issue 10): study reading, grid / Latin hypercube / Sobol samples, the
 # parallel runner and its SQLite recorder.
 find_package(SQLite3 REQUIRED)
-add_library(tandem_sweep study.cpp sampling.cpp distributions.cpp statistics.cpp recorder.cpp
-                         runner.cpp refinement.cpp)
+add_library(tandem_sweep
+  distributions.cpp recorder.cpp refinement.cpp runner.cpp sampling.cpp statistics.cpp study.cpp
+  study_cases.cpp study_hash.cpp study_names.cpp)
 target_link_libraries(tandem_sweep PUBLIC tandem_core PRIVATE SQLite::SQLite3 Threads::Threads)
 
 # The tests run the real `tandem sweep` (app/), including the interruption tests.

@@ -506,6 +506,20 @@ TEST_CASE("the recorder resumes: recorded cases are skipped, none is written twi
   CHECK(std::count(text.begin(), text.end(), '\n') == 31);
 }
 
+TEST_CASE("study hashes are those the databases of earlier versions hold", "[sweep][recorder]") {
+  // Recorded by /work/baseline/tandem (commit 72336f8, before issue 20 split make_study): a
+  // changed hash would refuse every existing database as another study.
+  const std::pair<const char*, const char*> recorded[] = {
+      {"configs/studies/fig10_elevon_cm.json", "a0de621e6f3d0df6"},
+      {"configs/studies/fig02_loading.json", "80c5d7495e43d109"},
+      {"configs/studies/wigeon_lhs.json", "ad3acab5a45fb3c2"},
+      {"configs/studies/wigeon_uncertainty.json", "f5eeaeb52825cdbd"}};
+  for (const auto& [study, hash] : recorded) {
+    INFO(study);
+    CHECK(read_study(registry(), source(study)).study_hash == hash);
+  }
+}
+
 TEST_CASE("a changed study is refused and the database left untouched, unless restarted",
           "[sweep][recorder]") {
   const auto dir = temp_dir();
