@@ -2,8 +2,9 @@
 # parallel runner and its SQLite recorder.
 find_package(SQLite3 REQUIRED)
 add_library(tandem_sweep
-  distributions.cpp recorder.cpp refinement.cpp runner.cpp sampling.cpp statistics.cpp study.cpp
-  study_cases.cpp study_hash.cpp study_names.cpp)
+  database_lock.cpp distributions.cpp recorder.cpp recorder_read.cpp refinement.cpp runner.cpp
+  sampling.cpp sqlite_statement.cpp statistics.cpp study.cpp study_cases.cpp study_hash.cpp
+  study_names.cpp)
 target_link_libraries(tandem_sweep PUBLIC tandem_core PRIVATE SQLite::SQLite3 Threads::Threads)
 
 # The tests run the real `tandem sweep` (app/), including the interruption tests.

@@ -1,78 +1,27 @@
 #include "optimizers/sweep/recorder.hpp"
 
-#include <fcntl.h>
-#include <sqlite3.h>
-#include <sys/file.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <chrono>
-#include <cmath>
-#include <cstring>
 #include <ctime>
-#include <limits>
+#include <functional>
 
 #include "core/errors.hpp"
 #include "core/output_file.hpp"
 #include "core/version.hpp"
+#include "optimizers/sweep/database_lock.hpp"
+#include "optimizers/sweep/sqlite_statement.hpp"
 
 namespace tandem::sweep {
 
 namespace {
 
+using detail::bind_number;
+using detail::bind_text;
+using detail::quote_identifier;
+using detail::Statement;
+
 constexpr const char* kSchemaVersion = "1";
-
-std::string quote_identifier(const std::string& name) {
-  std::string quoted = "\"";
-  for (const char c : name) {
-    quoted += c;
-    if (c == '"') quoted += '"';
-  }
-  return quoted + "\"";
-}
-
-// A prepared statement, finalized on scope exit.
-class Statement {
- public:
-  Statement(sqlite3* db, const std::string& sql) {
-    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &statement_, nullptr) != SQLITE_OK) {
-      const std::string message = sqlite3_errmsg(db);
-      sqlite3_finalize(statement_);
-      throw InputError("", "SQLite: " + message);
-    }
-  }
-  ~Statement() { sqlite3_finalize(statement_); }
-  Statement(const Statement&) = delete;
-  Statement& operator=(const Statement&) = delete;
-  sqlite3_stmt* get() const { return statement_; }
-
- private:
-  sqlite3_stmt* statement_ = nullptr;
-};
-
-void bind_text(sqlite3_stmt* statement, int column, const std::string& text) {
-  sqlite3_bind_text(statement, column, text.c_str(), static_cast<int>(text.size()),
-                    SQLITE_TRANSIENT);
-}
-
-// NaN (a failed case's outputs) is stored as NULL.
-void bind_number(sqlite3_stmt* statement, int column, double value) {
-  if (std::isfinite(value)) {
-    sqlite3_bind_double(statement, column, value);
-  } else {
-    sqlite3_bind_null(statement, column);
-  }
-}
-
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (const char c : text) {
-    quoted += c;
-    if (c == '"') quoted += '"';
-  }
-  return quoted + "\"";
-}
 
 }  // namespace
 
@@ -85,68 +34,12 @@ std::string utc_now() {
   return buffer;
 }
 
-namespace {
-
-// Takes the exclusive lock of the database at `path` (see recorder.hpp) and returns its file
-// descriptor, writing this process id into the lock file for the message a second writer gets.
-int lock_database(const std::filesystem::path& path, const std::string& key) {
-  const auto lock = Recorder::lock_path(path);
-  const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-  if (fd < 0) {
-    throw InputError(key, "cannot open the study database " + path.string() +
-                              ": cannot create its lock file " + lock.string() + ": " +
-                              std::strerror(errno) + " (is the directory there and writable?)");
-  }
-  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-    const int error = errno;
-    char holder[32] = {};
-    const ssize_t length = ::pread(fd, holder, sizeof holder - 1, 0);
-    ::close(fd);
-    if (error == EWOULDBLOCK) {
-      const std::string pid =
-          length > 0 ? std::string(holder, static_cast<std::size_t>(length)) : "";
-      throw InputError(key, "the study database " + path.string() +
-                                " is in use by another tandem sweep" +
-                                (pid.empty() ? "" : " (process " + pid + ")") +
-                                "; it was left untouched. Wait for that run to finish, or record "
-                                "into another database (lock file " +
-                                lock.string() + ")");
-    }
-    throw InputError(key, "cannot lock the study database " + path.string() + " (lock file " +
-                              lock.string() + "): " + std::strerror(error));
-  }
-  const std::string pid = std::to_string(::getpid());
-  // The pid is only for the message a second writer gets; the lock is what counts.
-  const bool noted = ::ftruncate(fd, 0) == 0 && ::pwrite(fd, pid.data(), pid.size(), 0) >= 0;
-  (void)noted;
-  return fd;
-}
-
-// Removes the temporary files (and their SQLite journals) that a run killed while creating the
-// database at `path` left behind; called with the lock held, so none is in use.
-void remove_leftovers(const std::filesystem::path& path) {
-  const auto directory = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  const std::string prefix = TemporaryFile::prefix_for(path);
-  std::error_code error;
-  for (const auto& entry : std::filesystem::directory_iterator(directory, error)) {
-    if (entry.path().filename().string().starts_with(prefix)) {
-      std::filesystem::remove(entry.path(), error);
-    }
-  }
-}
-
-}  // namespace
-
-std::filesystem::path Recorder::lock_path(const std::filesystem::path& path) {
-  return path.string() + ".lock";
-}
-
 Recorder::Recorder(const std::filesystem::path& path, const Study& study, bool restart,
                    const std::string& key)
     : path_(path) {
-  lock_fd_ = lock_database(path, key);
+  lock_fd_ = detail::lock_database(path, key);
   try {
-    remove_leftovers(path);
+    detail::remove_leftovers(path);
     std::error_code error;
     const auto status = std::filesystem::status(path, error);
     if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
@@ -183,10 +76,10 @@ Recorder::Recorder(const std::filesystem::path& path, const Study& study, bool r
                                 "start over, or another database path");
     }
     if (restart) {
-      exec("BEGIN IMMEDIATE");
-      exec("DROP TABLE IF EXISTS cases; DROP TABLE IF EXISTS metadata;");
-      create(study);
-      exec("COMMIT");
+      transaction([&] {
+        exec("DROP TABLE IF EXISTS cases; DROP TABLE IF EXISTS metadata;");
+        create(study);
+      });
     } else {
       create(study);  // prepares the insert statement; the tables exist
     }
@@ -231,9 +124,7 @@ void Recorder::create_whole(const Study& study, const std::string& key) {
     throw InputError(key, "cannot create the study database " + path_.string() + ": " + message);
   }
   try {
-    exec("BEGIN IMMEDIATE");
-    create(study);
-    exec("COMMIT");
+    transaction([&] { create(study); });
   } catch (...) {
     sqlite3_close(db_);
     db_ = nullptr;
@@ -311,9 +202,7 @@ void Recorder::set_metadata(const std::string& key, const std::string& value) {
   Statement statement(db_, "INSERT OR REPLACE INTO metadata (key, value) VALUES (?, ?)");
   bind_text(statement.get(), 1, key);
   bind_text(statement.get(), 2, value);
-  if (sqlite3_step(statement.get()) != SQLITE_DONE) {
-    throw InputError("", "SQLite on " + path_.string() + ": " + sqlite3_errmsg(db_));
-  }
+  step_done(statement.get());
 }
 
 std::unordered_set<std::string> Recorder::recorded_hashes() const {
@@ -334,8 +223,7 @@ std::size_t Recorder::case_count() const {
 void Recorder::write(std::span<const CaseResult> cases) {
   if (cases.empty()) return;
   const std::string now = utc_now();
-  exec("BEGIN IMMEDIATE");
-  try {
+  transaction([&] {
     Statement statement(db_, insert_sql_);
     sqlite3_stmt* s = statement.get();
     for (const CaseResult& c : cases) {
@@ -353,10 +241,15 @@ void Recorder::write(std::span<const CaseResult> cases) {
       for (const double v : c.outputs) bind_number(s, column++, v);
       for (const double v : c.margins) bind_number(s, column++, v);
       for (const int h : c.holds) sqlite3_bind_int(s, column++, h);
-      if (sqlite3_step(s) != SQLITE_DONE) {
-        throw InputError("", "SQLite on " + path_.string() + ": " + sqlite3_errmsg(db_));
-      }
+      step_done(s);
     }
+  });
+}
+
+void Recorder::transaction(const std::function<void()>& body) {
+  exec("BEGIN IMMEDIATE");
+  try {
+    body();
     exec("COMMIT");
   } catch (...) {
     sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
@@ -364,66 +257,10 @@ void Recorder::write(std::span<const CaseResult> cases) {
   }
 }
 
-void Recorder::export_csv(std::ostream& out) const {
-  Statement statement(db_, "SELECT * FROM cases ORDER BY case_index");
-  sqlite3_stmt* s = statement.get();
-  const int columns = sqlite3_column_count(s);
-  for (int i = 0; i < columns; ++i) {
-    out << (i > 0 ? "," : "") << csv_field(sqlite3_column_name(s, i));
+void Recorder::step_done(sqlite3_stmt* statement) const {
+  if (sqlite3_step(statement) != SQLITE_DONE) {
+    throw InputError("", "SQLite on " + path_.string() + ": " + sqlite3_errmsg(db_));
   }
-  out << "\n";
-  char buffer[32];
-  while (sqlite3_step(s) == SQLITE_ROW) {
-    for (int i = 0; i < columns; ++i) {
-      if (i > 0) out << ",";
-      switch (sqlite3_column_type(s, i)) {
-        case SQLITE_NULL:
-          break;
-        case SQLITE_INTEGER:
-          out << sqlite3_column_int64(s, i);
-          break;
-        case SQLITE_FLOAT:
-          std::snprintf(buffer, sizeof buffer, "%.17g", sqlite3_column_double(s, i));
-          out << buffer;
-          break;
-        default:
-          out << csv_field(reinterpret_cast<const char*>(sqlite3_column_text(s, i)));
-      }
-    }
-    out << "\n";
-  }
-}
-
-std::vector<CaseResult> Recorder::read_cases() const {
-  Statement statement(db_, "SELECT * FROM cases ORDER BY case_index");
-  sqlite3_stmt* s = statement.get();
-  auto number = [s](int column) {
-    return sqlite3_column_type(s, column) == SQLITE_NULL ? std::numeric_limits<double>::quiet_NaN()
-                                                         : sqlite3_column_double(s, column);
-  };
-  auto text = [s](int column) {
-    const auto* value = sqlite3_column_text(s, column);
-    return value != nullptr ? std::string(reinterpret_cast<const char*>(value)) : std::string();
-  };
-  std::vector<CaseResult> cases;
-  while (sqlite3_step(s) == SQLITE_ROW) {
-    CaseResult c;
-    c.index = static_cast<std::size_t>(sqlite3_column_int64(s, 0));
-    c.hash = text(1);
-    c.status = text(2);
-    c.iterations = static_cast<std::size_t>(sqlite3_column_int64(s, 3));
-    c.message = text(4);
-    c.seconds = sqlite3_column_double(s, 5);
-    int column = 7;  // after recorded_at, as create() lays the columns out
-    for (std::size_t i = 0; i < input_columns_; ++i) c.inputs.push_back(number(column++));
-    for (std::size_t i = 0; i < output_columns_; ++i) c.outputs.push_back(number(column++));
-    for (std::size_t i = 0; i < constraint_count_; ++i) c.margins.push_back(number(column++));
-    for (std::size_t i = 0; i < constraint_count_; ++i) {
-      c.holds.push_back(sqlite3_column_int(s, column++));
-    }
-    cases.push_back(std::move(c));
-  }
-  return cases;
 }
 
 void Recorder::drop_table(const std::string& table) {
@@ -439,8 +276,7 @@ void Recorder::write_table(const std::string& table, const std::vector<std::stri
     insert += i > 0 ? ", ?" : "?";
   }
   insert += ")";
-  exec("BEGIN IMMEDIATE");
-  try {
+  transaction([&] {
     exec("DROP TABLE IF EXISTS " + quote_identifier(table));
     exec("CREATE TABLE " + quote_identifier(table) + " (" + definition + ")");
     Statement statement(db_, insert);
@@ -458,15 +294,9 @@ void Recorder::write_table(const std::string& table, const std::vector<std::stri
           bind_text(s, column, std::get<std::string>(row[i]));
         }
       }
-      if (sqlite3_step(s) != SQLITE_DONE) {
-        throw InputError("", "SQLite on " + path_.string() + ": " + sqlite3_errmsg(db_));
-      }
+      step_done(s);
     }
-    exec("COMMIT");
-  } catch (...) {
-    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-    throw;
-  }
+  });
 }
 
 }  // namespace tandem::sweep

@@ -15,6 +15,7 @@
 // database or a valid one. An empty (0-byte) file at the path holds nothing and is replaced;
 // temporary files left by a killed run are removed by the next one.
 #include <filesystem>
+#include <functional>
 #include <ostream>
 #include <span>
 #include <string>
@@ -25,6 +26,7 @@
 #include "optimizers/sweep/study.hpp"
 
 struct sqlite3;
+struct sqlite3_stmt;
 
 namespace tandem::sweep {
 
@@ -77,6 +79,10 @@ class Recorder {
 
  private:
   void exec(const std::string& sql) const;
+  // Runs `body` in one transaction: committed when it returns, rolled back when it throws.
+  void transaction(const std::function<void()>& body);
+  // Steps a statement that returns no row; an InputError when SQLite fails.
+  void step_done(sqlite3_stmt* statement) const;
   void create(const Study& study);
   void create_whole(const Study& study, const std::string& key);
   void open(const std::string& key);
