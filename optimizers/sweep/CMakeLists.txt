@@ -3,8 +3,8 @@
 find_package(SQLite3 REQUIRED)
 add_library(tandem_sweep
   database_lock.cpp distributions.cpp recorder.cpp recorder_read.cpp refinement.cpp runner.cpp
-  sampling.cpp sqlite_statement.cpp statistics.cpp study.cpp study_cases.cpp study_hash.cpp
-  study_names.cpp)
+  sampling.cpp sqlite_statement.cpp statistics.cpp statistics_report.cpp study.cpp study_cases.cpp
+  study_hash.cpp study_names.cpp uncertainty_analysis.cpp)
 target_link_libraries(tandem_sweep PUBLIC tandem_core PRIVATE SQLite::SQLite3 Threads::Threads)
 
 # The tests run the real `tandem sweep` (app/), including the interruption tests.

@@ -20,6 +20,8 @@
 // N / (N - 1) times that of independent samples of the same size (Owen 1997), so for it those
 // intervals are conservative.
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -90,6 +92,13 @@ struct UncertaintyReport {
 [[nodiscard]] UncertaintyReport analyse(const Study& study, std::span<const CaseResult> cases);
 
 // The building blocks, for tests: each takes the values of one quantity.
+// No estimate (too few values): every field NaN.
+inline constexpr Estimate kNoEstimate{std::numeric_limits<double>::quiet_NaN(),
+                                      std::numeric_limits<double>::quiet_NaN(),
+                                      std::numeric_limits<double>::quiet_NaN()};
+// A quantity that does not vary over the sample, whose rank correlations and Sobol indices would
+// rank rounding noise: a spread of at most 1e-9 of its largest magnitude, or 1e-12 in its unit.
+[[nodiscard]] bool is_constant(std::span<const double> values);
 // The z of a two-sided interval at `confidence`: Phi^-1((1 + confidence) / 2).
 [[nodiscard]] double two_sided_z(double confidence);
 [[nodiscard]] Proportion wilson(std::size_t successes, std::size_t trials, double confidence);
