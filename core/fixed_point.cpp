@@ -1,6 +1,7 @@
 #include "core/fixed_point.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/errors.hpp"
@@ -28,21 +29,10 @@ std::string FixedPointOptions::validate() const {
 }
 
 const char* to_string(SolveStatus status) {
-  switch (status) {
-    case SolveStatus::converged:
-      return "converged";
-    case SolveStatus::max_iterations:
-      return "max_iterations";
-    case SolveStatus::stalled:
-      return "stalled";
-    case SolveStatus::diverged:
-      return "diverged";
-    case SolveStatus::non_finite:
-      return "non_finite";
-    case SolveStatus::analysis_failed:
-      return "analysis_failed";
-  }
-  return "unknown";
+  // In SolveStatus order.
+  static constexpr std::array<const char*, 6> kNames = {
+      "converged", "max_iterations", "stalled", "diverged", "non_finite", "analysis_failed"};
+  return kNames.at(static_cast<std::size_t>(status));
 }
 
 namespace {
