@@ -1,7 +1,6 @@
 #include "disciplines/control/control_component.hpp"
 
 #include <cmath>
-#include <optional>
 
 #include "core/text.hpp"
 #include "disciplines/common/derivative_keys.hpp"

@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "core/errors.hpp"
 #include "disciplines/common/derivative_keys.hpp"

@@ -5,12 +5,9 @@
 #include <bit>
 #include <cmath>
 #include <limits>
-#include <numbers>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
 #include "core/text.hpp"
 #include "disciplines/hover/acai.hpp"
 #include "disciplines/hover/facet_cache.hpp"
@@ -22,7 +19,6 @@ namespace tandem::hover {
 namespace {
 
 constexpr double kStandardGravity_m_s2 = 9.80665;
-constexpr long kMaxRotorsPerHalfWing = static_cast<long>(kMaxRotors / 4);
 
 // The worst (smallest) ACAI of a set of failure cases and where it occurs.
 // An ACAI's rounding is that of the weight and the generators it is computed from, not of its own
