@@ -12,3 +12,5 @@ tandem_add_benchmark(converge SOURCES benchmarks/bench_converge.cpp LIBS tandem_
 if(TARGET bench_converge)
   add_test(NAME "bench_converge executes" COMMAND bench_converge --benchmark_min_time=0.001)
 endif()
+# The example discipline of docs/adding_a_discipline.md (a fixture, not shipped).
+add_subdirectory(example_discipline)
