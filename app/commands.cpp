@@ -115,9 +115,8 @@ int eval_command(const std::string& discipline, const std::string& input_path) {
   const Registry registry = make_registry();
   const DisciplineEntry* entry = registry.find(discipline);
   if (entry == nullptr) {
-    const std::string suggestion = closest_match(discipline, registry.names());
     throw InputError("", "unknown discipline \"" + discipline + "\"" +
-                             (suggestion.empty() ? "" : "; did you mean \"" + suggestion + "\"?") +
+                             did_you_mean(discipline, registry.names()) +
                              " (tandem list shows them all)");
   }
   const auto document = ConfigDocument::load(input_path);

@@ -62,11 +62,9 @@ int main(int argc, char** argv) {
     std::vector<std::string> names;
     for (const auto* command : app.get_subcommands({})) names.push_back(command->get_name());
     if (std::find(names.begin(), names.end(), word) != names.end()) break;
-    const std::string suggestion = tandem::closest_match(word, names);
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    std::cerr << "error: unknown command \"" << word << "\""
-              << (suggestion.empty() ? "" : "; did you mean \"" + suggestion + "\"?")
+    std::cerr << "error: unknown command \"" << word << "\"" << tandem::did_you_mean(word, names)
               << " (the commands are " << list << "; see tandem --help)\n";
     return tandem::app::kExitBadInput;
   }

@@ -129,10 +129,8 @@ class NloptOptimizer final : public Optimizer {
     if (find_algorithm(options.algorithm) != nullptr) return {};
     std::vector<std::string> names;
     for (const auto& entry : kAlgorithms) names.emplace_back(entry.name);
-    const std::string suggestion = closest_match(options.algorithm, names);
-    return "unknown NLopt algorithm \"" + options.algorithm +
-           "\"; expected cobyla, bobyqa or nelder_mead" +
-           (suggestion.empty() ? "" : " (did you mean \"" + suggestion + "\"?)");
+    return "unknown NLopt algorithm \"" + options.algorithm + "\"" +
+           did_you_mean(options.algorithm, names) + " (expected cobyla, bobyqa or nelder_mead)";
   }
 
   [[nodiscard]] BackendOutcome run(Evaluator& evaluator,

@@ -132,9 +132,8 @@ const std::vector<std::string>& optimizer_names() {
 std::unique_ptr<Optimizer> make_optimizer(const std::string& backend) {
   if (backend == "nlopt") return make_nlopt_optimizer();
   if (backend == "ipopt") return make_ipopt_optimizer();
-  const std::string suggestion = closest_match(backend, optimizer_names());
-  throw InputError("", "unknown optimisation backend \"" + backend + "\"; expected nlopt or ipopt" +
-                           (suggestion.empty() ? "" : " (did you mean \"" + suggestion + "\"?)"));
+  throw InputError("", "unknown optimisation backend \"" + backend + "\"" +
+                           did_you_mean(backend, optimizer_names()) + " (expected nlopt or ipopt)");
 }
 
 }  // namespace tandem

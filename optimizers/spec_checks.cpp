@@ -23,9 +23,7 @@ std::vector<std::string> names_of(const Model& model, Role role) {
 std::string unknown(const Model& model, const std::string& what, const std::string& name,
                     Role role) {
   const auto candidates = names_of(model, role);
-  const std::string suggestion = closest_match(name, candidates);
-  return what + " \"" + name + "\" is not a variable of the model" +
-         (suggestion.empty() ? std::string() : "; did you mean \"" + suggestion + "\"?");
+  return what + " \"" + name + "\" is not a variable of the model" + did_you_mean(name, candidates);
 }
 
 std::string not_scalar(const std::string& what, const VariableInfo& info) {

@@ -90,8 +90,12 @@ class WingPlacementComponent final : public Component {
   void declare_design_inputs() {
     total_area_ =
         parameter("total_area_m2", "m2", "total wing area S = S_fwd + S_rear (Eq 2)", positive());
-    area_ratio_ =
-        parameter("area_ratio", "-", "S_rear / S_fwd, design variable (paper III.B)", positive());
+    area_ratio_ = parameter({.name = "wing.area_ratio",
+                             .unit = "-",
+                             .description = "S_rear / S_fwd, design variable (paper III.B)",
+                             .bounds = positive(),
+                             .config_key = "area_ratio",
+                             .key = true});
     efficiency_ = parameter("lift_slope_efficiency", "-", "aerofoil efficiency eta of Eq 10",
                             positive(), 0.95);
     downwash_factor_ = parameter("downwash_correction_factor", "-",
@@ -180,7 +184,13 @@ class WingPlacementComponent final : public Component {
     const std::string k = side + "_";
     const std::string of = " of the " + side + " wing";
     WingIds w{};
-    w.aspect_ratio = parameter(k + "aspect_ratio", "-", "aspect ratio" + of, positive());
+    // AR_fwd is the paper's second design variable (III.B), shown with S_rear/S_fwd in the summary.
+    w.aspect_ratio = parameter({.name = "wing." + k + "aspect_ratio",
+                                .unit = "-",
+                                .description = "aspect ratio" + of,
+                                .bounds = positive(),
+                                .config_key = k + "aspect_ratio",
+                                .key = side == "front"});
     w.taper = parameter(k + "taper", "-", "taper ratio c_t / c_r" + of, taper_range());
     w.sweep_deg = parameter(k + "sweep_quarter_chord_deg", "deg", "quarter-chord sweep" + of,
                             angle_range_deg(), 0.0);
