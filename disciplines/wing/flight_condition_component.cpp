@@ -1,7 +1,7 @@
 #include "disciplines/wing/flight_condition_component.hpp"
 
-#include "disciplines/aero/atmosphere.hpp"
 #include "core/config_checks.hpp"
+#include "disciplines/aero/atmosphere.hpp"
 #include "disciplines/wing/flight_condition.hpp"
 
 namespace tandem::wing {

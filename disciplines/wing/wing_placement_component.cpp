@@ -9,7 +9,7 @@
 #include "core/text.hpp"
 #include "core/units.hpp"
 #include "disciplines/aero/atmosphere.hpp"
-#include "disciplines/weights/wing_mass.hpp"
+#include "disciplines/wing/wing_mass_law.hpp"
 #include "disciplines/wing/wing_placement.hpp"
 
 namespace tandem::wing {
@@ -27,11 +27,6 @@ enum class CruiseLift { per_wing_coefficients, from_weight, trim };
 const std::vector<std::string> kCruiseLiftSources = {"per_wing_coefficients", "from_weight",
                                                      "trim"};
 
-// How each wing's mass follows the design (shared/reference/wigeon.md section 5.1).
-enum class WingMassLaw { areal, given, roskam_cessna, raymer_general_aviation, afdd };
-const std::vector<std::string> kWingMassLaws = {"areal", "given", "roskam_cessna",
-                                                "raymer_general_aviation", "afdd"};
-
 Bounds taper_range() { return {.lower = 0.0, .upper = 1.0, .lower_open = true}; }
 Bounds angle_range_deg() { return open(-90.0, 90.0); }
 
@@ -45,7 +40,6 @@ struct WingIds {
   OutputId area, span, root_chord, tip_chord, mac, lift_slope, drag_slope, stall_cl, mass;
   OutputId dihedral_rad;
   std::optional<OutputId> cruise_cl_out;
-  std::optional<InputId> given_mass;  // mass_law given
 };
 
 class WingPlacementComponent final : public Component {
@@ -71,7 +65,8 @@ class WingPlacementComponent final : public Component {
     declare_design_inputs();
     front_ = declare_wing(section, "front");
     rear_ = declare_wing(section, "rear");
-    declare_mass_law(section);
+    mass_law_ = declare_wing_mass_law(
+        section, [this](VariableSpec spec) { return parameter(std::move(spec)); });
     declare_coupled_inputs();
     declare_outputs();
     add_constraint({.name = "wing.static_stability",
@@ -117,66 +112,20 @@ class WingPlacementComponent final : public Component {
               closed(-1.0, 1.0), 0.0);
   }
 
-  void declare_mass_law(const ConfigNode& section) {
-    mass_law_ =
-        static_cast<WingMassLaw>(std::find(kWingMassLaws.begin(), kWingMassLaws.end(),
-                                           section.choice("mass_law", kWingMassLaws, "areal")) -
-                                 kWingMassLaws.begin());
-    switch (mass_law_) {
-      case WingMassLaw::areal:
-        areal_mass_ =
-            parameter("areal_mass_kg_m2", "kg/m2", "wing mass per unit wing area", non_negative());
-        return;
-      case WingMassLaw::given:
-        for (auto* w : {&front_, &rear_}) {
-          const std::string side = w == &front_ ? "front" : "rear";
-          w->given_mass =
-              parameter({.name = "wing." + side + "_given_mass_kg",
-                         .unit = "kg",
-                         .description = "given mass of the " + side + " wing (mass_law given)",
-                         .bounds = non_negative(),
-                         .config_key = side + "_mass_kg"});
-        }
-        return;
-      case WingMassLaw::raymer_general_aviation:
-      case WingMassLaw::afdd:
-        thickness_ =
-            parameter("thickness_to_chord", "-",
-                      "thickness-to-chord ratio of the wing section (mass law)", open(0.0, 1.0));
-        [[fallthrough]];
-      case WingMassLaw::roskam_cessna:
-        load_factor_ = parameter("ultimate_load_factor", "-",
-                                 "ultimate load factor n_ult of the wing mass law", positive());
-        return;
-    }
-  }
-
   double fuselage_top_z_m(const Inputs& in) const {
     return in[fuselage_top_->bottom_z] + in[fuselage_top_->height];
   }
 
   // The mass of one wing by the configured law, at the MTOM of the current iterate.
   double wing_mass(const Inputs& in, const WingIds& w, const WingResult& r) const {
-    if (mass_law_ == WingMassLaw::areal) return wing_mass_kg(r.planform.area_m2, in[areal_mass_]);
-    if (mass_law_ == WingMassLaw::given) return in[*w.given_mass];
-    const weights::WingMassInput law{
-        .take_off_mass_kg = in[mtom_],
-        .area_m2 = r.planform.area_m2,
-        .aspect_ratio = in[w.aspect_ratio],
-        .ultimate_load_factor = in[load_factor_],
-        .thickness_to_chord = mass_law_ == WingMassLaw::roskam_cessna ? 0.0 : in[thickness_],
-        .taper = in[w.taper],
-        .sweep_quarter_chord_rad = in[w.sweep_deg] * kRadPerDeg,
-        .dynamic_pressure_pa =
-            mass_law_ == WingMassLaw::raymer_general_aviation ? in[dynamic_pressure_] : 0.0};
-    switch (mass_law_) {
-      case WingMassLaw::roskam_cessna:
-        return weights::roskam_cessna_wing_mass_kg(law);
-      case WingMassLaw::raymer_general_aviation:
-        return weights::raymer_general_aviation_wing_mass_kg(law);
-      default:
-        return weights::afdd_wing_mass_kg(law);
-    }
+    const bool raymer = mass_law_.law == WingMassLaw::raymer_general_aviation;
+    return wing_mass_by_law_kg(mass_law_, in, &w == &front_ ? 0 : 1,
+                               {.take_off_mass_kg = in[mtom_],
+                                .area_m2 = r.planform.area_m2,
+                                .aspect_ratio = in[w.aspect_ratio],
+                                .taper = in[w.taper],
+                                .sweep_quarter_chord_rad = in[w.sweep_deg] * kRadPerDeg,
+                                .dynamic_pressure_pa = raymer ? in[dynamic_pressure_] : 0.0});
   }
 
   WingIds declare_wing(const ConfigNode& section, const std::string& side) {
@@ -252,7 +201,7 @@ class WingPlacementComponent final : public Component {
     gravity_ = coupled("flight.gravity_m_s2", "m/s2", "gravitational acceleration", positive(),
                        aero::kIsaGravityM_S2);
     if (cruise_lift_ == CruiseLift::from_weight ||
-        mass_law_ == WingMassLaw::raymer_general_aviation) {
+        mass_law_.law == WingMassLaw::raymer_general_aviation) {
       dynamic_pressure_ =
           coupled("flight.cruise_dynamic_pressure_pa", "Pa", "cruise dynamic pressure", positive());
     }
@@ -403,8 +352,7 @@ class WingPlacementComponent final : public Component {
     InputId height, bottom_z;
   };
   std::optional<FuselageTop> fuselage_top_;
-  WingMassLaw mass_law_ = WingMassLaw::areal;
-  InputId areal_mass_, load_factor_, thickness_;
+  WingMassLawIds mass_law_;
   InputId x_aft_, z_cg_, mtom_, density_, mach_, gravity_, dynamic_pressure_;
   OutputId mac_, downwash_wing_, downwash_propeller_, downwash_, cm_alpha_, neutral_point_;
   OutputId static_margin_, cg_limit_, cruise_cm_, induced_drag_, drag_;
