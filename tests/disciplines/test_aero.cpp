@@ -11,55 +11,47 @@
 #include "disciplines/aero/lift_slope.hpp"
 #include "disciplines/aero/pitching_moment.hpp"
 #include "disciplines/aero/planform.hpp"
+#include "tests/support/wigeon.hpp"
 
 using namespace tandem::aero;
+using namespace tandem::testing::wigeon;
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
-// Wigeon design point, wigeon.md section 1.
-constexpr double kWingArea = 9.910671;  // each wing, m2
-constexpr double kAspectRatio = 6.8;
-constexpr double kTaper = 0.45;
-constexpr double kAirfoilSlope = 6.028232;  // 1/rad
-constexpr double kEta = 0.95;
-constexpr double kMach = 0.21458;
-constexpr double kCruiseCl = 0.515839;  // each wing
-constexpr double kOswald = 0.65;
-constexpr double kCmAc = -0.002867;
-constexpr double kDensity = 1.11162;  // design code's value (wigeon.md section 1)
-constexpr double kShaftPower = 13627.72;
-constexpr double kG = 9.80665;
-
 double wigeon_lift_slope() {
-  const double half_chord = sweep_at_rad(0.0, 0.25, 0.5, kAspectRatio, kTaper);
-  return lift_slope_per_rad(kAirfoilSlope, kAspectRatio, prandtl_glauert_beta(kMach), kEta,
-                            half_chord);
+  const double half_chord = sweep_at_rad(0.0, 0.25, 0.5, kWingAspectRatio, kWingTaper);
+  return lift_slope_per_rad(kAirfoilLiftSlope_per_rad, kWingAspectRatio,
+                            prandtl_glauert_beta(kCruiseMach), kLiftSlopeEfficiency, half_chord);
 }
 
 TandemGeometry wigeon_geometry() {
-  const Planform p = trapezoidal_planform(kWingArea, kAspectRatio, kTaper, 0.0);
-  return {.front = {.area_m2 = kWingArea, .mac_m = p.mac_m, .x_ac_m = 0.5, .z_ac_m = 0.3},
-          .rear = {.area_m2 = kWingArea, .mac_m = p.mac_m, .x_ac_m = 6.1, .z_ac_m = 1.705},
-          .z_cg_m = 0.70,
-          .rear_velocity_ratio = 1.0};
+  const Planform p = trapezoidal_planform(kWingArea_m2, kWingAspectRatio, kWingTaper, 0.0);
+  return {
+      .front = {.area_m2 = kWingArea_m2,
+                .mac_m = p.mac_m,
+                .x_ac_m = kFrontXAc_m,
+                .z_ac_m = kFrontZ_m},
+      .rear = {.area_m2 = kWingArea_m2, .mac_m = p.mac_m, .x_ac_m = kRearXAc_m, .z_ac_m = kRearZ_m},
+      .z_cg_m = kZCg_m,
+      .rear_velocity_ratio = 1.0};
 }
 
 DownwashGradient wigeon_downwash(double mass_kg) {
-  const Planform p = trapezoidal_planform(kWingArea, kAspectRatio, kTaper, 0.0);
-  const TandemSpacing s = tandem_spacing(0.5, 6.1, 0.3, 1.705, p.span_m);
-  const double wing = wing_downwash_gradient(wigeon_lift_slope(), kAspectRatio, s,
+  const Planform p = trapezoidal_planform(kWingArea_m2, kWingAspectRatio, kWingTaper, 0.0);
+  const TandemSpacing s = tandem_spacing(kFrontXAc_m, kRearXAc_m, kFrontZ_m, kRearZ_m, p.span_m);
+  const double wing = wing_downwash_gradient(wigeon_lift_slope(), kWingAspectRatio, s,
                                              downwash_sweep_factor(0.0, s.r), 0.5);
   const double propeller =
       propeller_downwash_gradient({.separation_angle_rad = wing_separation_angle_rad(s),
-                                   .density_kg_m3 = kDensity,
-                                   .shaft_power_per_engine_w = kShaftPower,
-                                   .front_area_m2 = kWingArea,
-                                   .front_lift_coefficient = kCruiseCl,
-                                   .wing_distance_m = 5.6,
-                                   .weight_n = mass_kg * kG});
+                                   .density_kg_m3 = kCruiseDensity_kg_m3,
+                                   .shaft_power_per_engine_w = kShaftPowerPerEngine_w,
+                                   .front_area_m2 = kWingArea_m2,
+                                   .front_lift_coefficient = kCruiseLiftCoefficient,
+                                   .wing_distance_m = kRearXAc_m - kFrontXAc_m,
+                                   .weight_n = mass_kg * kGravity_m_s2});
   return total_downwash_gradient(wing, propeller);
 }
 
@@ -98,7 +90,7 @@ TEST_CASE("ISA troposphere", "[aero][atmosphere]") {
 
 TEST_CASE("Trapezoidal planform", "[aero][planform]") {
   SECTION("the Wigeon wing reproduces reference section 1") {
-    const Planform p = trapezoidal_planform(kWingArea, kAspectRatio, kTaper, 0.0);
+    const Planform p = trapezoidal_planform(kWingArea_m2, kWingAspectRatio, kWingTaper, 0.0);
     // Published to 7 digits: relative 1e-6.
     CHECK(p.span_m == Approx(8.209297).epsilon(1e-6));
     CHECK(p.root_chord_m == Approx(1.665172).epsilon(1e-6));
@@ -107,7 +99,7 @@ TEST_CASE("Trapezoidal planform", "[aero][planform]") {
     // Hand values: y_MAC = b/6 (1 + 2 l)/(1 + l); tan L_LE = 4/6.8 0.25 0.55/1.45.
     CHECK(p.y_mac_m == Approx(8.209297 / 6.0 * 1.9 / 1.45).epsilon(1e-6));
     CHECK(p.x_lemac_m == Approx(p.y_mac_m * 4.0 / 6.8 * 0.25 * 0.55 / 1.45).epsilon(1e-12));
-    CHECK(sweep_at_rad(0.0, 0.25, 0.5, kAspectRatio, kTaper) / kDeg ==
+    CHECK(sweep_at_rad(0.0, 0.25, 0.5, kWingAspectRatio, kWingTaper) / kDeg ==
           Approx(-3.193).epsilon(1e-4));  // reference section 1, printed to 4 digits
   }
   SECTION("the chord at y_MAC is the MAC, and the area closes") {
@@ -149,33 +141,36 @@ TEST_CASE("Lift slope, Eq 10 with erratum 1", "[aero][lift_slope]") {
           Approx(8.0 * kPi / (2.0 + std::sqrt(20.0))).epsilon(1e-12));
   }
   SECTION("a large aspect ratio tends to the 2-D slope eta Cl_alpha / beta") {
-    CHECK(lift_slope_per_rad(kAirfoilSlope, 1e7, 1.0, 1.0, 0.0) ==
-          Approx(kAirfoilSlope).epsilon(1e-6));
+    CHECK(lift_slope_per_rad(kAirfoilLiftSlope_per_rad, 1e7, 1.0, 1.0, 0.0) ==
+          Approx(kAirfoilLiftSlope_per_rad).epsilon(1e-6));
     const double beta = prandtl_glauert_beta(0.5);
-    CHECK(lift_slope_per_rad(kAirfoilSlope, 1e7, beta, kEta, 0.0) ==
-          Approx(kAirfoilSlope * kEta / beta).epsilon(1e-6));
+    CHECK(lift_slope_per_rad(kAirfoilLiftSlope_per_rad, 1e7, beta, kLiftSlopeEfficiency, 0.0) ==
+          Approx(kAirfoilLiftSlope_per_rad * kLiftSlopeEfficiency / beta).epsilon(1e-6));
   }
   SECTION("a small aspect ratio tends to Cl_alpha AR / 4 (slender wing)") {
-    CHECK(lift_slope_per_rad(kAirfoilSlope, 1e-4, 1.0, 1.0, 0.0) ==
-          Approx(kAirfoilSlope * 1e-4 / 4.0).epsilon(1e-6));
+    CHECK(lift_slope_per_rad(kAirfoilLiftSlope_per_rad, 1e-4, 1.0, 1.0, 0.0) ==
+          Approx(kAirfoilLiftSlope_per_rad * 1e-4 / 4.0).epsilon(1e-6));
   }
   SECTION("monotonic: up with AR and Mach, down with sweep") {
-    const double beta = prandtl_glauert_beta(kMach);
-    CHECK(lift_slope_per_rad(kAirfoilSlope, 8.0, beta, kEta, 0.0) >
-          lift_slope_per_rad(kAirfoilSlope, 6.0, beta, kEta, 0.0));
-    CHECK(lift_slope_per_rad(kAirfoilSlope, 6.0, prandtl_glauert_beta(0.5), kEta, 0.0) >
-          lift_slope_per_rad(kAirfoilSlope, 6.0, beta, kEta, 0.0));
-    CHECK(lift_slope_per_rad(kAirfoilSlope, 6.0, beta, kEta, 0.5) <
-          lift_slope_per_rad(kAirfoilSlope, 6.0, beta, kEta, 0.0));
+    const double beta = prandtl_glauert_beta(kCruiseMach);
+    CHECK(lift_slope_per_rad(kAirfoilLiftSlope_per_rad, 8.0, beta, kLiftSlopeEfficiency, 0.0) >
+          lift_slope_per_rad(kAirfoilLiftSlope_per_rad, 6.0, beta, kLiftSlopeEfficiency, 0.0));
+    CHECK(lift_slope_per_rad(kAirfoilLiftSlope_per_rad, 6.0, prandtl_glauert_beta(0.5),
+                             kLiftSlopeEfficiency, 0.0) >
+          lift_slope_per_rad(kAirfoilLiftSlope_per_rad, 6.0, beta, kLiftSlopeEfficiency, 0.0));
+    CHECK(lift_slope_per_rad(kAirfoilLiftSlope_per_rad, 6.0, beta, kLiftSlopeEfficiency, 0.5) <
+          lift_slope_per_rad(kAirfoilLiftSlope_per_rad, 6.0, beta, kLiftSlopeEfficiency, 0.0));
     // The sweep enters as tan^2: forward and aft sweep are alike.
-    CHECK(lift_slope_per_rad(kAirfoilSlope, 6.0, beta, kEta, -0.3) ==
-          Approx(lift_slope_per_rad(kAirfoilSlope, 6.0, beta, kEta, 0.3)).epsilon(1e-14));
+    CHECK(
+        lift_slope_per_rad(kAirfoilLiftSlope_per_rad, 6.0, beta, kLiftSlopeEfficiency, -0.3) ==
+        Approx(lift_slope_per_rad(kAirfoilLiftSlope_per_rad, 6.0, beta, kLiftSlopeEfficiency, 0.3))
+            .epsilon(1e-14));
   }
 }
 
 TEST_CASE("Downwash, Eq 6 and Eq 7", "[aero][downwash]") {
-  const Planform p = trapezoidal_planform(kWingArea, kAspectRatio, kTaper, 0.0);
-  const TandemSpacing s = tandem_spacing(0.5, 6.1, 0.3, 1.705, p.span_m);
+  const Planform p = trapezoidal_planform(kWingArea_m2, kWingAspectRatio, kWingTaper, 0.0);
+  const TandemSpacing s = tandem_spacing(kFrontXAc_m, kRearXAc_m, kFrontZ_m, kRearZ_m, p.span_m);
   SECTION("the Wigeon spacing (reference section 1)") {
     // Printed to 5 decimals: margin half a unit of the last digit.
     CHECK(s.r == Approx(1.36431).margin(5e-6));
@@ -191,7 +186,7 @@ TEST_CASE("Downwash, Eq 6 and Eq 7", "[aero][downwash]") {
   }
   SECTION("the Wigeon at W = 2793.79 kg: 0.15016 + 0.22146 = 0.37162 (reference section 1, 2)") {
     // Table 5 used the design code's MTOM 2793.79 kg, not the paper's 2790.1 kg (section 2).
-    const DownwashGradient d = wigeon_downwash(2793.79);
+    const DownwashGradient d = wigeon_downwash(kTable5Mass_kg);
     // Printed to 5 decimals: margin half a unit of the last digit.
     CHECK(d.wing == Approx(0.15016).margin(5e-6));
     CHECK(d.propeller == Approx(0.22146).margin(5e-6));
@@ -199,7 +194,7 @@ TEST_CASE("Downwash, Eq 6 and Eq 7", "[aero][downwash]") {
     CHECK(d.total == d.wing + d.propeller);
   }
   SECTION("at the paper's 2790.1 kg the propeller term gives 0.37184 (reference section 2)") {
-    CHECK(wigeon_downwash(2790.1).total == Approx(0.37184).margin(5e-6));
+    CHECK(wigeon_downwash(kMtom_kg).total == Approx(0.37184).margin(5e-6));
   }
   SECTION("the wing term falls with distance and height; scales with eta_eps and CL_alpha") {
     const double base = wing_downwash_gradient(4.4, 6.8, s, 1.0, 0.5);
@@ -245,7 +240,7 @@ TEST_CASE("Downwash, Eq 6 and Eq 7", "[aero][downwash]") {
 }
 
 TEST_CASE("Drag polar and Eq 8", "[aero][drag]") {
-  const double e = kOswald;
+  const double e = kOswaldFactor;
   SECTION("hand values") {
     CHECK(induced_drag_coefficient(0.5, 8.0, 0.8) == Approx(0.25 / (kPi * 6.4)).epsilon(1e-14));
     CHECK(wing_drag_coefficient(0.01, 0.5, 8.0, 0.8) ==
@@ -255,10 +250,10 @@ TEST_CASE("Drag polar and Eq 8", "[aero][drag]") {
   SECTION("Eq 8 is the derivative of the polar along the lift curve") {
     const double slope = 4.416021, alpha = 0.02, h = 1e-6;
     const auto cd = [&](double a) {
-      return wing_drag_coefficient(0.0085589, 0.3 + slope * a, kAspectRatio, e);
+      return wing_drag_coefficient(0.0085589, 0.3 + slope * a, kWingAspectRatio, e);
     };
     const double numeric = (cd(alpha + h) - cd(alpha - h)) / (2.0 * h);
-    CHECK(drag_slope_per_rad(slope, 0.3 + slope * alpha, kAspectRatio, e) ==
+    CHECK(drag_slope_per_rad(slope, 0.3 + slope * alpha, kWingAspectRatio, e) ==
           Approx(numeric).epsilon(1e-7));  // central difference, error O(h^2)
   }
 }
@@ -266,9 +261,10 @@ TEST_CASE("Drag polar and Eq 8", "[aero][drag]") {
 TEST_CASE("Tandem pitching moment, Eq 1, 4, 5, 9", "[aero][pitching_moment]") {
   const TandemGeometry g = wigeon_geometry();
   const double cla = wigeon_lift_slope();
-  const double cda = drag_slope_per_rad(cla, kCruiseCl, kAspectRatio, kOswald);
+  const double cda =
+      drag_slope_per_rad(cla, kCruiseLiftCoefficient, kWingAspectRatio, kOswaldFactor);
   const WingSlopes slopes{.lift_per_rad = cla, .drag_per_rad = cda};
-  const double downwash = wigeon_downwash(2793.79).total;
+  const double downwash = wigeon_downwash(kTable5Mass_kg).total;
 
   SECTION("reference area and c-bar, Eq 2-3") {
     const ReferenceGeometry ref = tandem_reference(g.front, g.rear);
@@ -283,11 +279,12 @@ TEST_CASE("Tandem pitching moment, Eq 1, 4, 5, 9", "[aero][pitching_moment]") {
   }
   SECTION("C_m_alpha = -0.1320 at x_cg = 2.604 m (paper Table 5, W = 2793.79 kg)") {
     // Table 5 prints 4 digits: relative 5e-4.
-    CHECK(pitching_moment_slope_per_rad(g, 2.604, slopes, slopes, downwash) ==
+    CHECK(pitching_moment_slope_per_rad(g, kTable5XCg_m, slopes, slopes, downwash) ==
           Approx(-0.1320).epsilon(5e-4));
   }
   SECTION("at the paper's 2790.1 kg C_m_alpha is -0.1307 (reference section 2)") {
-    CHECK(pitching_moment_slope_per_rad(g, 2.604, slopes, slopes, wigeon_downwash(2790.1).total) ==
+    CHECK(pitching_moment_slope_per_rad(g, kTable5XCg_m, slopes, slopes,
+                                        wigeon_downwash(kMtom_kg).total) ==
           Approx(-0.1307).epsilon(5e-4));
   }
   SECTION("the neutral point is where C_m_alpha = 0, also with unequal wings") {
@@ -302,7 +299,7 @@ TEST_CASE("Tandem pitching moment, Eq 1, 4, 5, 9", "[aero][pitching_moment]") {
     CHECK(pitching_moment_slope_per_rad(u, x_np, slopes, rear, 0.3) == Approx(0.0).margin(1e-14));
     // The print of Eq 9 leaves S_rear/S_fwd off the rear drag term (erratum 8); with unequal
     // wings that point is not neutral.
-    const double sigma = 14.0 / kWingArea, k = 0.81 * 0.7;
+    const double sigma = 14.0 / kWingArea_m2, k = 0.81 * 0.7;
     const double printed =
         (cla * 0.5 + cda * 0.4 + (4.9 * 6.1 * sigma - 0.12 * 1.005) * k) / (cla + 4.9 * sigma * k);
     CHECK(std::abs(printed - x_np) > 1e-3);
@@ -317,12 +314,13 @@ TEST_CASE("Tandem pitching moment, Eq 1, 4, 5, 9", "[aero][pitching_moment]") {
       const double cl_f = cl0_f + cla * alpha;
       const double cl_r = cl0_r + cla_r * (1.0 - eps) * alpha;
       return std::pair{
-          WingCoefficients{.lift = cl_f,
-                           .drag = wing_drag_coefficient(0.008, cl_f, kAspectRatio, kOswald),
-                           .moment_ac = kCmAc,
-                           .thrust = 0.02},
+          WingCoefficients{
+              .lift = cl_f,
+              .drag = wing_drag_coefficient(0.008, cl_f, kWingAspectRatio, kOswaldFactor),
+              .moment_ac = kWingMomentCoefficientAc,
+              .thrust = 0.02},
           WingCoefficients{.lift = cl_r,
-                           .drag = wing_drag_coefficient(0.008, cl_r, ar_r, kOswald),
+                           .drag = wing_drag_coefficient(0.008, cl_r, ar_r, kOswaldFactor),
                            .moment_ac = -0.01,
                            .thrust = 0.03}};
     };
@@ -332,10 +330,11 @@ TEST_CASE("Tandem pitching moment, Eq 1, 4, 5, 9", "[aero][pitching_moment]") {
     const double numeric = (pitching_moment_coefficient(u, x_cg, fp, rp) -
                             pitching_moment_coefficient(u, x_cg, fm, rm)) /
                            (2.0 * h);
-    const WingSlopes front{.lift_per_rad = cla,
-                           .drag_per_rad = drag_slope_per_rad(cla, cl0_f, kAspectRatio, kOswald)};
+    const WingSlopes front{
+        .lift_per_rad = cla,
+        .drag_per_rad = drag_slope_per_rad(cla, cl0_f, kWingAspectRatio, kOswaldFactor)};
     const WingSlopes rear{.lift_per_rad = cla_r,
-                          .drag_per_rad = drag_slope_per_rad(cla_r, cl0_r, ar_r, kOswald)};
+                          .drag_per_rad = drag_slope_per_rad(cla_r, cl0_r, ar_r, kOswaldFactor)};
     // Central difference of a quadratic in alpha: exact up to rounding.
     CHECK(pitching_moment_slope_per_rad(u, x_cg, front, rear, eps) ==
           Approx(numeric).epsilon(1e-7));
@@ -385,7 +384,7 @@ TEST_CASE("Tandem pitching moment, Eq 1, 4, 5, 9", "[aero][pitching_moment]") {
     CHECK(pitching_moment_coefficient(u, x_lim - 0.01, front, rear) < 0.0);
     // The printed sign of the rear C_m_ac term (erratum 9) misses that point by
     // 2 k sigma Cm_r c_r / (CL_f + CL_r sigma k).
-    const double sigma_k = 13.0 / kWingArea * 0.81;
+    const double sigma_k = 13.0 / kWingArea_m2 * 0.81;
     const double shift = 2.0 * sigma_k * rear.moment_ac * 1.5 / (front.lift + rear.lift * sigma_k);
     CHECK(std::abs(shift) > 1e-3);
   }
@@ -396,12 +395,12 @@ TEST_CASE("Tandem pitching moment, Eq 1, 4, 5, 9", "[aero][pitching_moment]") {
     const double cl_f = 1.90449 + delta, cl_r = 1.25697 - delta;
     const WingCoefficients front{
         .lift = cl_f,
-        .drag = wing_drag_coefficient(0.0085589, cl_f, kAspectRatio, kOswald),
-        .moment_ac = kCmAc};
+        .drag = wing_drag_coefficient(0.0085589, cl_f, kWingAspectRatio, kOswaldFactor),
+        .moment_ac = kWingMomentCoefficientAc};
     const WingCoefficients rear{
         .lift = cl_r,
-        .drag = wing_drag_coefficient(0.0085589, cl_r, kAspectRatio, kOswald),
-        .moment_ac = kCmAc};
+        .drag = wing_drag_coefficient(0.0085589, cl_r, kWingAspectRatio, kOswaldFactor),
+        .moment_ac = kWingMomentCoefficientAc};
     CHECK(controllability_limit_x_m(g, front, rear) == Approx(2.22).margin(0.005));
   }
   SECTION("static margin") {

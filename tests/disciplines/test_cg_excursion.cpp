@@ -14,6 +14,7 @@
 #include "disciplines/mass/mass_component.hpp"
 #include "tests/support/input_error.hpp"
 #include "tests/support/run_cli.hpp"
+#include "tests/support/wigeon.hpp"
 
 using namespace tandem;
 using namespace tandem::mass;
@@ -38,9 +39,8 @@ struct Solved {
 
 Solved solve(const nlohmann::json& config) {
   Registry registry;
-  registry.add({.name = "mass", .description = "mass", .make = make_mass_component});
-  registry.add(
-      {.name = "cg_excursion", .description = "cg excursion", .make = make_cg_excursion_component});
+  registry.add(mass_discipline());
+  registry.add(cg_excursion_discipline());
   Problem problem = assemble_problem(registry, ConfigDocument::from_json(config, "test"));
   RunResult run = converge(problem, problem.start);
   return {std::move(problem), std::move(run)};
@@ -269,11 +269,11 @@ TEST_CASE("The Wigeon stand-alone example gives the paper's envelope", "[cg_excu
   // test_mass.cpp (3-4 digits quoted). The aft end is the back row boarded first: everything
   // aboard but the front row, 2784.1729 - 176 kg (the gear given as 111.3669 kg, 0.04 MTOM).
   const auto eval =
-      run_tandem("eval cg_excursion " + source_path("configs/eval/cg_excursion.json"));
+      run_tandem("eval cg_excursion " + tandem::testing::wigeon::eval_path("cg_excursion"));
   REQUIRE(eval.exit_code == 0);
   const auto out = nlohmann::json::parse(eval.out)["outputs"];
-  CHECK(out["cg.x_fwd_m"].get<double>() == Approx(2.541).epsilon(5e-4));
-  CHECK(out["cg.x_aft_m"].get<double>() == Approx(2.609).epsilon(5e-4));
+  CHECK(out["cg.x_fwd_m"].get<double>() == Approx(tandem::testing::wigeon::kCgFwd_m).epsilon(5e-4));
+  CHECK(out["cg.x_aft_m"].get<double>() == Approx(tandem::testing::wigeon::kCgAft_m).epsilon(5e-4));
   CHECK(out["cg.mass_at_aft_kg"].get<double>() == Approx(2608.1729).epsilon(1e-12));
 }
 
@@ -282,7 +282,7 @@ TEST_CASE("The Fig 2 loading study records the envelope and the diagrams", "[cg_
   // calibrated 1.54 m, where the envelope is the eval example's (2.5409 m forward, Fig 2).
   auto study = nlohmann::json::parse(
       tandem::testing::read_file(source_path("configs/studies/fig02_loading.json")));
-  study["base_config"] = source_path("configs/eval/cg_excursion.json");
+  study["base_config"] = tandem::testing::wigeon::eval_path("cg_excursion");
   study["inputs"] = {{{"name", "cg_excursion.items.battery.x_m"}, {"values", {0.5, 1.54}}}};
   const auto dir =
       std::filesystem::temp_directory_path() / ("tandem_fig02_" + std::to_string(::getpid()));

@@ -18,50 +18,52 @@
 #include "disciplines/tail/effectiveness.hpp"
 #include "disciplines/tail/elevon.hpp"
 #include "tests/support/run_cli.hpp"
+#include "tests/support/wigeon.hpp"
 
 using namespace tandem;
 using namespace tandem::tail;
+using namespace tandem::testing::wigeon;
 
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// Wigeon wing, reference section 1 (both wings identical).
-constexpr double kArea = 9.910671;
-constexpr double kSpan = 8.209297;
-constexpr double kMac = 1.265148;
-constexpr double kRootChord = 1.665172;
-constexpr double kLiftSlope = 4.416021;
-const RollWing kWing{.area_m2 = kArea,
-                     .span_m = kSpan,
-                     .root_chord_m = kRootChord,
-                     .taper = 0.45,
-                     .lift_slope_per_rad = kLiftSlope,
-                     .airfoil_lift_slope_per_rad = 6.028232,
-                     .airfoil_zero_lift_drag = 0.00347};
-const StallWing kFrontStall{.max_lift_coefficient = 1.90449,
-                            .zero_lift_drag = 0.0085589,
-                            .aspect_ratio = 6.8,
-                            .oswald_factor = 0.65,
-                            .moment_ac = -0.002867};
-const StallWing kRearStall{.max_lift_coefficient = 1.25697,
-                           .zero_lift_drag = 0.0085589,
-                           .aspect_ratio = 6.8,
-                           .oswald_factor = 0.65,
-                           .moment_ac = -0.002867};
-const aero::TandemGeometry kGeometry{
-    .front = {.area_m2 = kArea, .mac_m = kMac, .x_ac_m = 0.5, .z_ac_m = 0.3},
-    .rear = {.area_m2 = kArea, .mac_m = kMac, .x_ac_m = 6.1, .z_ac_m = 1.705},
-    .z_cg_m = 0.70,
-    .rear_velocity_ratio = 1.0};
+// The Wigeon wing, both wings identical (tests/support/wigeon.hpp).
+const RollWing kWing{.area_m2 = kWingArea_m2,
+                     .span_m = kWingSpan_m,
+                     .root_chord_m = kWingRootChord_m,
+                     .taper = kWingTaper,
+                     .lift_slope_per_rad = kWingLiftSlope_per_rad,
+                     .airfoil_lift_slope_per_rad = kAirfoilLiftSlope_per_rad,
+                     .airfoil_zero_lift_drag = kAirfoilZeroLiftDrag};
+const StallWing kFrontStall{.max_lift_coefficient = kFrontMaxLiftCoefficient,
+                            .zero_lift_drag = kWingZeroLiftDrag,
+                            .aspect_ratio = kWingAspectRatio,
+                            .oswald_factor = kOswaldFactor,
+                            .moment_ac = kWingMomentCoefficientAc};
+const StallWing kRearStall{.max_lift_coefficient = kRearMaxLiftCoefficient,
+                           .zero_lift_drag = kWingZeroLiftDrag,
+                           .aspect_ratio = kWingAspectRatio,
+                           .oswald_factor = kOswaldFactor,
+                           .moment_ac = kWingMomentCoefficientAc};
+const aero::TandemGeometry kGeometry{.front = {.area_m2 = kWingArea_m2,
+                                               .mac_m = kWingMac_m,
+                                               .x_ac_m = kFrontXAc_m,
+                                               .z_ac_m = kFrontZ_m},
+                                     .rear = {.area_m2 = kWingArea_m2,
+                                              .mac_m = kWingMac_m,
+                                              .x_ac_m = kRearXAc_m,
+                                              .z_ac_m = kRearZ_m},
+                                     .z_cg_m = kZCg_m,
+                                     .rear_velocity_ratio = 1.0};
 
-const std::string kElevonPath = testing::source_path("configs/eval/elevon.json");
-const std::string kAileronPath = testing::source_path("configs/eval/aileron.json");
-const std::string kGivenEdgePath = testing::source_path("configs/eval/aileron_given_edge.json");
+const std::string kElevonPath = eval_path("elevon");
+const std::string kAileronPath = eval_path("aileron");
+const std::string kGivenEdgePath = eval_path("aileron_given_edge");
 
 nlohmann::json example(const std::string& path,
                        const nlohmann::json& changes = nlohmann::json::object()) {
-  nlohmann::json json = nlohmann::json::parse(testing::read_file(path));
+  nlohmann::json json = read_json(path);
   json.merge_patch(changes);
   return json;
 }
@@ -95,9 +97,8 @@ Evaluated evaluate(const DisciplineEntry& entry, const nlohmann::json& section) 
   return e;
 }
 
-const DisciplineEntry kElevon{.name = "elevon", .description = "", .make = make_elevon_component};
-const DisciplineEntry kAileron{
-    .name = "aileron", .description = "", .make = make_aileron_component};
+const DisciplineEntry kElevon = elevon_discipline();
+const DisciplineEntry kAileron = aileron_discipline();
 
 Evaluated elevon(const nlohmann::json& changes = nlohmann::json::object()) {
   return evaluate(kElevon, example(kElevonPath, changes));
@@ -130,13 +131,14 @@ TEST_CASE("Eq 37 effectiveness at its published points", "[tail][elevon][aileron
 
 TEST_CASE("Elevon planform and Eq 30-31", "[tail][elevon]") {
   const ElevonLayout layout{.outer_edge_fraction = 0.99, .fuselage_clearance_m = 0.5};
-  const double span_ratio = elevon_span_ratio(kSpan, layout);
-  CHECK(span_ratio == Approx((0.99 * kSpan - 1.0) / kSpan).epsilon(1e-15));
+  const double span_ratio = elevon_span_ratio(kWingSpan_m, layout);
+  CHECK(span_ratio == Approx((0.99 * kWingSpan_m - 1.0) / kWingSpan_m).epsilon(1e-15));
   CHECK(span_ratio == Approx(0.868).epsilon(5e-4));  // paper III.C.2, 3 digits
   // Reference section 1: 0.25 x 0.868 x 1.265148 x 8.209297 / 9.910671 = 0.227407.
-  CHECK(elevon_area_ratio(0.25 * kMac, 0.868, kSpan, kArea) == Approx(0.227407).epsilon(2e-6));
-  const double derivative = elevon_lift_derivative_per_rad(0.449666, 0.868, kLiftSlope);
-  CHECK(derivative == Approx(0.449666 * 0.868 * kLiftSlope).epsilon(1e-15));
+  CHECK(elevon_area_ratio(0.25 * kWingMac_m, 0.868, kWingSpan_m, kWingArea_m2) ==
+        Approx(0.227407).epsilon(2e-6));
+  const double derivative = elevon_lift_derivative_per_rad(0.449666, 0.868, kWingLiftSlope_per_rad);
+  CHECK(derivative == Approx(0.449666 * 0.868 * kWingLiftSlope_per_rad).epsilon(1e-15));
   CHECK(elevon_lift_change(derivative, 10.0 * kDeg) ==
         Approx(derivative * 10.0 * kDeg).epsilon(1e-15));
 }
@@ -149,7 +151,7 @@ TEST_CASE("Eq 1 at stall with full elevon", "[tail][elevon]") {
   const double cl_f = 1.90449 + dcl, cl_r = 1.25697 - dcl;
   const double k = 1.0 / (std::numbers::pi * 6.8 * 0.65);
   const double cd_f = 0.0085589 + cl_f * cl_f * k, cd_r = 0.0085589 + cl_r * cl_r * k;
-  const double s = 0.5 / kMac;  // S_i / (S c)
+  const double s = 0.5 / kWingMac_m;  // S_i / (S c)
   const double by_hand = -0.002867 * 0.5 - cd_f * 0.40 * s + cl_f * (x_cg - 0.5) * s +
                          cd_r * 1.005 * s - cl_r * (6.1 - x_cg) * s - 0.002867 * 0.5;
   CHECK(stall_pitch_moment(kGeometry, x_cg, kFrontStall, kRearStall, dcl, dcl) ==
@@ -182,15 +184,17 @@ TEST_CASE("Wigeon elevon: c_e/c = 0.25 (paper III.C.2, reference section 1)",
   CHECK(e["elevon.front_area_ratio"] == Approx(0.2274).epsilon(3e-4));
   CHECK(e["elevon.front_area_ratio"] == Approx(0.227407 * 0.8681869 / 0.868).epsilon(1e-6));
   CHECK(e["elevon.front_effectiveness"] == Approx(0.4497).epsilon(1e-4));
-  CHECK(e["elevon.front_chord_m"] == Approx(0.25 * kMac).epsilon(1e-15));
-  CHECK(e["elevon.front_span_m"] == Approx(0.99 * kSpan - 1.0).epsilon(1e-14));
+  CHECK(e["elevon.front_chord_m"] == Approx(0.25 * kWingMac_m).epsilon(1e-15));
+  CHECK(e["elevon.front_span_m"] == Approx(0.99 * kWingSpan_m - 1.0).epsilon(1e-14));
   CHECK(e["elevon.front_delta_cl"] ==
-        Approx(e["elevon.front_effectiveness"] * e["elevon.front_span_ratio"] * kLiftSlope * 10.0 *
-               kDeg)
+        Approx(e["elevon.front_effectiveness"] * e["elevon.front_span_ratio"] *
+               kWingLiftSlope_per_rad * 10.0 * kDeg)
             .epsilon(1e-14));
   CHECK(e["elevon.front_delta_cl"] == Approx(0.3009).epsilon(1e-3));
   CHECK(e["elevon.rear_delta_cl"] == e["elevon.front_delta_cl"]);  // identical wings
-  CHECK(e["elevon.stall_cm"] > 0.0);
+  // Eq 1 at stall with full elevons at the example's forward CG (ours, pinned: a closed form of
+  // the inputs, so 1e-9 relative leaves room only for rounding).
+  CHECK(e["elevon.stall_cm"] == Approx(0.4041710491868125).epsilon(1e-9));
   CHECK(e.holds("elevon.pitch_up_at_stall"));
 }
 
@@ -198,8 +202,10 @@ TEST_CASE("Elevon sized to the smallest chord ratio", "[tail][elevon]") {
   const nlohmann::json smallest = {{"sizing", "smallest_chord_ratio"}, {"chord_ratio", nullptr}};
   const Evaluated e = elevon(smallest);
   const double ratio = e["elevon.chord_ratio"];
-  CHECK(ratio > 0.0);
-  CHECK(ratio < 0.25);
+  // Ours, pinned: the example's forward CG needs 0.0603 of the chord, well inside the 0.25 the
+  // paper selects (the search ends on the last double, checked below; 1e-9 relative leaves room
+  // for rounding in Eq 1).
+  CHECK(ratio == Approx(0.06033768481496392).epsilon(1e-9));
   CHECK(e["elevon.stall_cm"] >= 0.0);  // exactly, at the trim limit
   CHECK(e["elevon.stall_cm"] == Approx(0.0).margin(1e-12));
   CHECK(e.holds("elevon.pitch_up_at_stall"));
@@ -264,8 +270,9 @@ TEST_CASE("Eq 34-36 strip theory for the Wigeon", "[tail][aileron]") {
   // Eq 35 by hand: -(6.028232 + 0.00347) c_r b (1 + 3 x 0.45) / (24 S) = -0.8146 (reference
   // section 4 item 3).
   const double damping = wing_roll_damping(kWing);
-  CHECK(damping ==
-        Approx(-(6.028232 + 0.00347) * kRootChord * kSpan * 2.35 / (24.0 * kArea)).epsilon(1e-14));
+  CHECK(damping == Approx(-(6.028232 + 0.00347) * kWingRootChord_m * kWingSpan_m * 2.35 /
+                          (24.0 * kWingArea_m2))
+                       .epsilon(1e-14));
   CHECK(damping == Approx(-0.8146).epsilon(1e-4));
   // Eq 36 with equal wings: each counts half.
   CHECK(tandem_roll_coefficient(damping, kWing, damping, kWing, 1.0) ==
@@ -273,26 +280,26 @@ TEST_CASE("Eq 34-36 strip theory for the Wigeon", "[tail][aileron]") {
   CHECK(tandem_roll_coefficient(1.0, kWing, 0.0, kWing, 1.0) == Approx(0.5).epsilon(1e-15));
   CHECK(tandem_roll_coefficient(0.0, kWing, 1.0, kWing, 0.9) == Approx(0.5 * 0.81).epsilon(1e-15));
   // The design code's front wing counts its exposed span: -0.7462 as in Table 5.
-  const double exposed = 1.0 - 1.38 / kSpan;
+  const double exposed = 1.0 - 1.38 / kWingSpan_m;
   const double aircraft_damping =
       tandem_roll_coefficient(exposed * damping, kWing, damping, kWing, 1.0);
   CHECK(aircraft_damping == Approx(-0.7462).epsilon(1e-4));
   // Eq 34 by hand at the published aileron: b1 = 0.470294 b/2, b2 = 0.99 b/2, tau_a = 0.292175.
-  const double b1 = 0.470294 * kSpan / 2.0, b2 = 0.99 * kSpan / 2.0;
+  const double b1 = 0.470294 * kWingSpan_m / 2.0, b2 = 0.99 * kWingSpan_m / 2.0;
   const auto integral = [&](double y) {
-    return y * y / 2.0 + 2.0 / 3.0 * (0.45 - 1.0) / kSpan * y * y * y;
+    return y * y / 2.0 + 2.0 / 3.0 * (0.45 - 1.0) / kWingSpan_m * y * y * y;
   };
   const double derivative = wing_aileron_derivative_per_rad(kWing, 0.292175, b1, b2);
-  CHECK(derivative == Approx(-kLiftSlope * 0.292175 * kRootChord / (kArea * kSpan) *
-                             (integral(b2) - integral(b1)))
+  CHECK(derivative == Approx(-kWingLiftSlope_per_rad * 0.292175 * kWingRootChord_m /
+                             (kWingArea_m2 * kWingSpan_m) * (integral(b2) - integral(b1)))
                           .epsilon(1e-14));
   CHECK(derivative == Approx(-0.09817).epsilon(1e-4));  // reference section 1
   // Eq 33 at V_MC = 48 m/s, 30 deg: the published aileron meets 60 deg in 1.3 s (reference
   // section 1: exactly, to the digits printed).
   const double rate =
-      steady_roll_rate_rad_s(48.0, kSpan, derivative, aircraft_damping, 30.0 * kDeg);
-  CHECK(rate ==
-        Approx(2.0 * 48.0 / kSpan * derivative / aircraft_damping * 30.0 * kDeg).epsilon(1e-14));
+      steady_roll_rate_rad_s(48.0, kWingSpan_m, derivative, aircraft_damping, 30.0 * kDeg);
+  CHECK(rate == Approx(2.0 * 48.0 / kWingSpan_m * derivative / aircraft_damping * 30.0 * kDeg)
+                    .epsilon(1e-14));
   CHECK(required_roll_rate_rad_s(60.0 * kDeg, 1.3) == Approx(std::numbers::pi / 3.0 / 1.3));
   CHECK(rate == Approx(required_roll_rate_rad_s(60.0 * kDeg, 1.3)).epsilon(1e-4));
   // Eq 38 for a constant chord, and a tapered one.
@@ -315,17 +322,17 @@ TEST_CASE("Wigeon aileron: published S_a/S_i, inner edge from Eq 33 (reference s
   CHECK(e["aileron.roll_rate_rad_s"] == Approx(std::numbers::pi / 3.0 / 1.3).epsilon(1e-12));
   CHECK(e["aileron.outer_edge_fraction"] == 0.99);
   CHECK(e["aileron.front_inner_edge_y_m"] ==
-        Approx(e["aileron.inner_edge_fraction"] * kSpan / 2.0).epsilon(1e-15));
+        Approx(e["aileron.inner_edge_fraction"] * kWingSpan_m / 2.0).epsilon(1e-15));
   CHECK(e["aileron.front_span_m"] ==
-        Approx((0.99 - e["aileron.inner_edge_fraction"]) * kSpan / 2.0).epsilon(1e-14));
+        Approx((0.99 - e["aileron.inner_edge_fraction"]) * kWingSpan_m / 2.0).epsilon(1e-14));
   // Eq 38 on the tapered elevon (reference section 5.5): root chord 2 x 0.316287 / 1.45, the
   // chord falling by 2 x 0.55 / b_e per m from y = 0.5 m, b_e = 0.99 b - 1 m.
-  const double root = 2.0 * 0.316287 / 1.45, elevon_span = 0.99 * kSpan - 1.0;
+  const double root = 2.0 * 0.316287 / 1.45, elevon_span = 0.99 * kWingSpan_m - 1.0;
   const double at_b1 = root * (1.0 - 1.1 * (e["aileron.front_inner_edge_y_m"] - 0.5) / elevon_span);
   CHECK(e["aileron.front_root_chord_m"] == Approx(at_b1).epsilon(1e-14));
   CHECK(e["aileron.front_tip_chord_m"] == Approx(0.45 * root).epsilon(1e-14));
   CHECK(e["aileron.max_area_ratio_in_elevon"] ==
-        Approx((0.45 * root + at_b1) * e["aileron.front_span_m"] / kArea).epsilon(1e-14));
+        Approx((0.45 * root + at_b1) * e["aileron.front_span_m"] / kWingArea_m2).epsilon(1e-14));
   // The published S_a/S_i with our Eq 33 edge (2.5e-5 b/2 outboard of the published 0.470294)
   // is 2.5e-6 more than the tapered elevon offers there: the published pair lies on both curves
   // to 5 digits only, so Eq 38 is reported violated by 2.2e-5 of S_a/S_i.
@@ -357,20 +364,22 @@ TEST_CASE("Design-code tapered elevon and Eq 38 (reference section 5.5)", "[tail
   // The Wigeon as the design code draws it: b_e = 0.868 b, c_e = 0.25 c-bar, lambda 0.45. The
   // check values are printed to 6 digits (chords to 5 at b1): relative tolerances of half a unit
   // in the last digit, rounded up.
-  const TaperedElevon wigeon{
-      .inner_edge_y_m = 0.5, .span_m = 0.868 * kSpan, .mean_chord_m = 0.25 * kMac, .taper = 0.45};
+  const TaperedElevon wigeon{.inner_edge_y_m = 0.5,
+                             .span_m = 0.868 * kWingSpan_m,
+                             .mean_chord_m = 0.25 * kWingMac_m,
+                             .taper = 0.45};
   CHECK(wigeon.span_m == Approx(7.12567).epsilon(1e-6));
   CHECK(elevon_root_chord_m(wigeon) == Approx(0.436258).epsilon(2e-6));
   CHECK(elevon_tip_chord_m(wigeon) == Approx(0.196316).epsilon(3e-6));
-  const double b1 = 0.470306, y1 = b1 * kSpan / 2.0, y2 = 0.99 * kSpan / 2.0;
+  const double b1 = 0.470306, y1 = b1 * kWingSpan_m / 2.0, y2 = 0.99 * kWingSpan_m / 2.0;
   CHECK(y1 == Approx(1.93044).epsilon(3e-6));
   CHECK(y2 - y1 == Approx(2.13316).epsilon(3e-6));
   CHECK(elevon_chord_at_m(wigeon, y1) == Approx(0.33992).epsilon(2e-5));
-  const double area_ratio = tapered_aileron_area_ratio(wigeon, y1, y2, kArea);
+  const double area_ratio = tapered_aileron_area_ratio(wigeon, y1, y2, kWingArea_m2);
   CHECK(area_ratio == Approx(0.115420).epsilon(5e-6));
   CHECK(area_ratio_effectiveness(area_ratio) == Approx(0.292169).epsilon(5e-6));
   // The design code's hard-coded pair lies on this curve to 6 digits (reference section 5.5).
-  CHECK(tapered_aileron_area_ratio(wigeon, 0.470294 * kSpan / 2.0, y2, kArea) ==
+  CHECK(tapered_aileron_area_ratio(wigeon, 0.470294 * kWingSpan_m / 2.0, y2, kWingArea_m2) ==
         Approx(0.115423).epsilon(5e-6));
 }
 
@@ -438,10 +447,11 @@ TEST_CASE("A larger aileron rolls faster (paper Fig 12)", "[tail][aileron]") {
   double previous = 0.0;
   for (const double ratio : {0.05, 0.1, 0.15, 0.2}) {
     const double tau = area_ratio_effectiveness(ratio);
-    const double rate = steady_roll_rate_rad_s(
-        48.0, kSpan,
-        wing_aileron_derivative_per_rad(kWing, tau, 0.47 * kSpan / 2.0, 0.99 * kSpan / 2.0),
-        -0.7462, 30.0 * kDeg);
+    const double rate =
+        steady_roll_rate_rad_s(48.0, kWingSpan_m,
+                               wing_aileron_derivative_per_rad(kWing, tau, 0.47 * kWingSpan_m / 2.0,
+                                                               0.99 * kWingSpan_m / 2.0),
+                               -0.7462, 30.0 * kDeg);
     CHECK(rate > previous);
     previous = rate;
   }
@@ -509,7 +519,7 @@ TEST_CASE("Aileron with a given inner edge: the Fig 12 plane", "[tail][aileron]"
 
 TEST_CASE("An unreachable roll requirement is a violated constraint", "[tail][aileron]") {
   const Evaluated e = aileron({{"bank_time_s", 0.3}});
-  CHECK(e["aileron.inner_edge_fraction"] == Approx(2.0 * 0.5 / kSpan).epsilon(1e-15));
+  CHECK(e["aileron.inner_edge_fraction"] == Approx(2.0 * 0.5 / kWingSpan_m).epsilon(1e-15));
   CHECK(e["aileron.roll_rate_rad_s"] < e["aileron.required_roll_rate_rad_s"]);
   CHECK_FALSE(e.holds("aileron.roll_rate"));
   // A given area ratio larger than the elevon strip offers breaks Eq 38.

@@ -11,8 +11,10 @@
 #include "disciplines/derivatives/stability_derivatives.hpp"
 #include "disciplines/dynamics/derivative_keys.hpp"
 #include "tests/support/run_cli.hpp"
+#include "tests/support/wigeon.hpp"
 
 using namespace tandem::derivatives;
+using namespace tandem::testing::wigeon;
 
 namespace {
 
@@ -21,29 +23,29 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // The Wigeon design point of wigeon.md section 1 with the modelling choices of section 4
 // (items 3-10), at x_cg = 2.604 m, z_cg = 0.70 m, W = 2793.79 kg (section 2).
 Aircraft wigeon() {
-  Wing wing{.area_m2 = 9.910671,
-            .span_m = 8.209297,
-            .mac_m = 1.265148,
-            .root_chord_m = 1.665172,
-            .taper = 0.45,
-            .lift_slope_per_rad = 4.416021,
-            .lift_coefficient = 0.515839,
-            .zero_lift_drag = 0.0085589,
-            .oswald = 0.65,
-            .airfoil_lift_slope_per_rad = 6.028232,
-            .airfoil_zero_lift_drag = 0.00347};
+  Wing wing{.area_m2 = kWingArea_m2,
+            .span_m = kWingSpan_m,
+            .mac_m = kWingMac_m,
+            .root_chord_m = kWingRootChord_m,
+            .taper = kWingTaper,
+            .lift_slope_per_rad = kWingLiftSlope_per_rad,
+            .lift_coefficient = kCruiseLiftCoefficient,
+            .zero_lift_drag = kWingZeroLiftDrag,
+            .oswald = kOswaldFactor,
+            .airfoil_lift_slope_per_rad = kAirfoilLiftSlope_per_rad,
+            .airfoil_zero_lift_drag = kAirfoilZeroLiftDrag};
   Aircraft a;
   a.front = wing;
-  a.front.x_ac_m = 0.5;
-  a.front.z_m = 0.3;
+  a.front.x_ac_m = kFrontXAc_m;
+  a.front.z_m = kFrontZ_m;
   a.front.dihedral_rad = -0.5 * kDeg;
-  a.front.wing_fuselage_height_m = 0.3 - 1.705 / 2.0;       // item 5
-  a.front.roll_damping_span_share = 1.0 - 1.38 / 8.209297;  // item 3
+  a.front.wing_fuselage_height_m = kFrontZ_m - kFuselageHeight_m / 2.0;    // item 5
+  a.front.roll_damping_span_share = 1.0 - kFuselageWidth_m / kWingSpan_m;  // item 3
   a.rear = wing;
-  a.rear.x_ac_m = 6.1;
-  a.rear.z_m = 1.705;
+  a.rear.x_ac_m = kRearXAc_m;
+  a.rear.z_m = kRearZ_m;
   a.rear.dihedral_rad = -4.0 * kDeg;
-  a.rear.wing_fuselage_height_m = 1.705 / 2.0;
+  a.rear.wing_fuselage_height_m = kFuselageHeight_m / 2.0;
   a.tail = {.area_m2 = 1.61397,
             .span_m = 1.50318,
             .arm_m = 4.17703,
@@ -52,18 +54,19 @@ Aircraft wigeon() {
             .dynamic_pressure_ratio = 0.95,
             .rudder_effectiveness = 0.45674,
             .rudder_span_ratio = 1.0};
-  const WingControls controls{.elevon_effectiveness = 0.449666,
-                              .elevon_span_ratio = 0.868,
-                              .aileron_effectiveness = 0.292175,
-                              .aileron_inner_y_m = 0.470294 * 8.209297 / 2.0,
-                              .aileron_outer_y_m = 0.99 * 8.209297 / 2.0};
+  const WingControls controls{.elevon_effectiveness = kElevonEffectiveness,
+                              .elevon_span_ratio = kElevonSpanRatio,
+                              .aileron_effectiveness = kAileronEffectiveness,
+                              .aileron_inner_y_m = kAileronInnerEdgeFraction * kWingSpan_m / 2.0,
+                              .aileron_outer_y_m = 0.99 * kWingSpan_m / 2.0};
   a.controls = {controls, controls};
-  a.fuselage = {.length_m = 7.348879, .width_m = 1.38, .height_m = 1.705};
-  a.state = {.mach = 0.21458,
+  a.fuselage = {
+      .length_m = kFuselageLength_m, .width_m = kFuselageWidth_m, .height_m = kFuselageHeight_m};
+  a.state = {.mach = kCruiseMach,
              .drag_coefficient = 0.054582,
-             .x_cg_m = 2.604,
-             .z_cg_m = 0.70,
-             .downwash_gradient = 0.37162};
+             .x_cg_m = kTable5XCg_m,
+             .z_cg_m = kZCg_m,
+             .downwash_gradient = kDownwashGradient};
   return a;
 }
 
@@ -176,16 +179,11 @@ TEST_CASE("Limits: no downwash, no dihedral, no tail", "[derivatives]") {
 namespace {
 
 tandem::Problem derivatives_problem(nlohmann::json input) {
-  const tandem::DisciplineEntry entry{
-      .name = "stability_derivatives", .description = "", .make = make_derivatives_component};
-  return tandem::assemble_single(entry,
+  return tandem::assemble_single(discipline(),
                                  tandem::ConfigDocument::from_json(std::move(input), "test"));
 }
 
-nlohmann::json wigeon_eval_input() {
-  return nlohmann::json::parse(tandem::testing::read_file(
-      tandem::testing::source_path("configs/eval/stability_derivatives.json")));
-}
+nlohmann::json wigeon_eval_input() { return eval_example("stability_derivatives"); }
 
 }  // namespace
 
@@ -204,7 +202,9 @@ TEST_CASE("The stability_derivatives component reproduces Table 5 from coupled i
   // Eq 76 at W = 2793.79 kg, q = 2896.3 Pa, S = 19.82134 m2.
   CHECK(value("derivatives.CZ0") == Approx(-0.477243).epsilon(1e-4));
   // Eq 77: mu_c = m / (rho S c).
-  CHECK(value("dynamics.muc") == Approx(2793.79 / (1.11162 * 19.821342 * 1.265148)).epsilon(1e-6));
+  CHECK(value("dynamics.muc") ==
+        Approx(kTable5Mass_kg / (kCruiseDensity_kg_m3 * kTotalWingArea_m2 * kWingMac_m))
+            .epsilon(1e-6));
   // Eq 64: the Wigeon's spiral is unstable (E < 0); Eq 65: its Dutch roll converges (R > 0) with
   // the dihedrals -0.5 / -4 deg (paper III.D.10).
   CHECK(value("derivatives.spiral_criterion") < 0.0);

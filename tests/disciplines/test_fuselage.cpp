@@ -9,8 +9,10 @@
 #include "disciplines/fuselage/fuselage_component.hpp"
 #include "disciplines/weights/fuselage_mass.hpp"
 #include "tests/support/input_error.hpp"
+#include "tests/support/wigeon.hpp"
 
 using namespace tandem;
+using namespace tandem::testing::wigeon;
 
 namespace {
 
@@ -21,9 +23,8 @@ struct Evaluated {
 };
 
 Evaluated evaluate(const nlohmann::json& section) {
-  const DisciplineEntry entry{
-      .name = "fuselage", .description = "", .make = fuselage::make_fuselage_component};
-  Evaluated e{assemble_single(entry, ConfigDocument::from_json(section, "test")), {}};
+  Evaluated e{assemble_single(fuselage::discipline(), ConfigDocument::from_json(section, "test")),
+              {}};
   e.values = e.problem.start;
   e.problem.model->run(e.values);
   return e;
@@ -34,15 +35,18 @@ Evaluated evaluate(const nlohmann::json& section) {
 TEST_CASE("Roskam/Cessna fuselage law: reference 5.2 check values", "[fuselage][weights]") {
   // The design code's inputs: 3024.80 kg, p_max 17 m (its top-view perimeter), l_f 7.348879 m,
   // 5 occupants: 185.04 kg (high-wing 87.78, low-wing 282.31).
-  weights::FuselageMassInput code{
-      .take_off_mass_kg = 3024.80, .length_m = 7.348879, .max_perimeter_m = 17.0, .occupants = 5};
+  weights::FuselageMassInput code{.take_off_mass_kg = kContingencyMass_kg,
+                                  .length_m = kFuselageLength_m,
+                                  .max_perimeter_m = 17.0,
+                                  .occupants = 5};
   CHECK(weights::roskam_cessna_fuselage_mass_kg(code) == Approx(185.04).epsilon(1e-4));
-  code.take_off_mass_kg = 2793.79;
+  code.take_off_mass_kg = kTable5Mass_kg;
   CHECK(weights::roskam_cessna_fuselage_mass_kg(code) == Approx(176.99).epsilon(1e-4));
   // Roskam's p_max, the cross-section perimeter of the 1.38 x 1.705 m ellipse (4.859 m).
-  CHECK(weights::elliptic_perimeter_m(1.38, 1.705) == Approx(4.859).epsilon(1e-4));
-  code.take_off_mass_kg = 3024.80;
-  code.max_perimeter_m = weights::elliptic_perimeter_m(1.38, 1.705);
+  CHECK(weights::elliptic_perimeter_m(kFuselageWidth_m, kFuselageHeight_m) ==
+        Approx(4.859).epsilon(1e-4));
+  code.take_off_mass_kg = kContingencyMass_kg;
+  code.max_perimeter_m = weights::elliptic_perimeter_m(kFuselageWidth_m, kFuselageHeight_m);
   CHECK(weights::roskam_cessna_fuselage_mass_kg(code) == Approx(204.09).epsilon(1e-4));
 }
 
@@ -54,11 +58,11 @@ TEST_CASE("Elliptic perimeter: a circle and a flat ellipse", "[fuselage]") {
 
 TEST_CASE("Fuselage discipline: geometry, mass centre and the mass law", "[fuselage]") {
   nlohmann::json section = fuselage::example_section();
-  section["coupled"] = {{"mass.mtom_kg", 3024.80}};
+  section["coupled"] = {{"mass.mtom_kg", kContingencyMass_kg}};
   const Evaluated e = evaluate(section);
   CHECK(e["fuselage.mass_kg"] == Approx(204.09).epsilon(1e-4));
-  CHECK(e["fuselage.x_cg_m"] == Approx(0.4 * 7.348879).epsilon(1e-15));
-  CHECK(e["fuselage.z_cg_m"] == Approx(0.5 * 1.705).epsilon(1e-15));
+  CHECK(e["fuselage.x_cg_m"] == Approx(0.4 * kFuselageLength_m).epsilon(1e-15));
+  CHECK(e["fuselage.z_cg_m"] == Approx(0.5 * kFuselageHeight_m).epsilon(1e-15));
   SECTION("the design code's p_max") {
     section["max_perimeter_m"] = 17.0;
     CHECK(evaluate(section)["fuselage.mass_kg"] == Approx(185.04).epsilon(1e-4));

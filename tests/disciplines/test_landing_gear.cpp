@@ -14,6 +14,7 @@
 #include "disciplines/gear/gear_component.hpp"
 #include "disciplines/gear/gear_placement.hpp"
 #include "tests/support/run_cli.hpp"
+#include "tests/support/wigeon.hpp"
 
 using namespace tandem;
 using namespace tandem::gear;
@@ -320,9 +321,7 @@ struct Evaluated {
 };
 
 Evaluated evaluate(const nlohmann::json& section) {
-  const DisciplineEntry entry{
-      .name = "landing_gear", .description = "landing gear", .make = make_landing_gear_component};
-  const Problem problem = assemble_single(entry, ConfigDocument::from_json(section, "test"));
+  const Problem problem = assemble_single(discipline(), ConfigDocument::from_json(section, "test"));
   std::vector<double> values = problem.start;
   problem.model->run(values);
   Evaluated result;
@@ -333,10 +332,7 @@ Evaluated evaluate(const nlohmann::json& section) {
   return result;
 }
 
-nlohmann::json wigeon_section() {
-  return nlohmann::json::parse(
-      testing::read_file(testing::source_path("configs/eval/landing_gear.json")));
-}
+nlohmann::json wigeon_section() { return testing::wigeon::eval_example("landing_gear"); }
 
 }  // namespace
 
@@ -362,7 +358,7 @@ TEST_CASE("the component on the Wigeon eval example", "[gear][component]") {
     CHECK(holds);
   }
   // Mass item: 0.04 MTOM (wigeon.md section 1) at the design code's x = 3.875 m.
-  CHECK(e.outputs.at("gear.mass_kg") == Approx(0.04 * 2790.1).epsilon(1e-15));
+  CHECK(e.outputs.at("gear.mass_kg") == Approx(0.04 * testing::wigeon::kMtom_kg).epsilon(1e-15));
   CHECK(e.outputs.at("gear.x_m") == Approx(3.875).epsilon(1e-7));
   CHECK(e.outputs.at("gear.nose_mass_kg") + e.outputs.at("gear.main_mass_kg") ==
         Approx(e.outputs.at("gear.mass_kg")).epsilon(1e-15));
@@ -446,8 +442,8 @@ TEST_CASE("bad input is rejected naming the key", "[gear][input]") {
 }
 
 TEST_CASE("tandem eval landing_gear", "[gear][cli]") {
-  const auto ok = testing::run_tandem("eval landing_gear " +
-                                      testing::source_path("configs/eval/landing_gear.json"));
+  const auto ok =
+      testing::run_tandem("eval landing_gear " + testing::wigeon::eval_path("landing_gear"));
   CHECK(ok.exit_code == 0);
   CHECK_THAT(ok.out, Catch::Contains("gear.track_width_m"));
 

@@ -10,6 +10,7 @@
 #include "disciplines/mass/mass_properties.hpp"
 #include "tests/support/input_error.hpp"
 #include "tests/support/run_cli.hpp"
+#include "tests/support/wigeon.hpp"
 
 using namespace tandem;
 using namespace tandem::mass;
@@ -27,9 +28,8 @@ struct Solved {
 
 Solved solve_config(const std::string& text) {
   Registry registry;
-  registry.add({.name = "mass", .description = "mass", .make = make_mass_component});
-  registry.add(
-      {.name = "cg_excursion", .description = "cg excursion", .make = make_cg_excursion_component});
+  registry.add(mass_discipline());
+  registry.add(cg_excursion_discipline());
   Problem problem = assemble_problem(registry, ConfigDocument::parse(text, "test"));
   RunResult run = converge(problem, problem.start);
   return {std::move(problem), std::move(run)};
@@ -113,8 +113,9 @@ TEST_CASE("Loading diagram and envelope of a small aircraft, by hand", "[mass]")
   // Highest CG: base z = (600 + 400 + 100)/1000 = 1.1 is not a flight state; after luggage
   // (1100 + 25)/1050 = 1.0714 is the highest of the loaded states.
   CHECK(s["cg.z_m"] == Approx(1125.0 / 1050.0));
-  // Own inertia of the wing is added to the point-mass sum.
-  CHECK(s["mass.ixx_kg_m2"] > 100.0);
+  // Inertia at MTOM (1350 kg, y 0, z 1425/1350): the point-mass sum about the CG, sum m (y^2 +
+  // z^2) - M z_cg^2 = (50 + 1762.5) - 1425^2/1350 = 308.333 kg m2, plus the wing's own 100.
+  CHECK(s["mass.ixx_kg_m2"] == Approx(1225.0 / 3.0).epsilon(1e-12));
 }
 
 TEST_CASE("CG margin widens the envelope on both sides", "[mass]") {
@@ -147,8 +148,8 @@ TEST_CASE("Wigeon calibrated config reproduces the paper's CG envelope", "[mass]
   // its masses gives 2.6053 m at MTOM, 2.6090 m being the back-row-first state (pinned, ours).
   const Solved s = solve_file("tests/data/wigeon_mass_calibrated.json");
   REQUIRE(s.run.solve.converged());
-  CHECK(s["cg.x_fwd_m"] == Approx(2.541).epsilon(5e-4));
-  CHECK(s["cg.x_aft_m"] == Approx(2.609).epsilon(5e-4));
+  CHECK(s["cg.x_fwd_m"] == Approx(tandem::testing::wigeon::kCgFwd_m).epsilon(5e-4));
+  CHECK(s["cg.x_aft_m"] == Approx(tandem::testing::wigeon::kCgAft_m).epsilon(5e-4));
   CHECK(s["cg.x_mtom_m"] == Approx(2.6052708407).epsilon(1e-9));
   CHECK(s["cg.x_aft_m"] - s["cg.x_fwd_m"] == Approx(0.068).epsilon(0.05));
   CHECK(s["mass.oem_kg"] == Approx(1423.0).epsilon(5e-4));
@@ -231,7 +232,11 @@ TEST_CASE("tandem eval mass and converge from the command line", "[mass][cli]") 
   const auto converged = run_tandem(
       "converge " + tandem::testing::source_path("tests/data/wigeon_mass_design_code.json"));
   CHECK(converged.exit_code == 0);
-  CHECK_THAT(converged.out, Catch::Contains("cg.x_fwd_m") && Catch::Contains("mass.mtom_kg"));
+  // The summary's key outputs, to its 4 significant digits (README: the terminal summary): the
+  // reference's design-code envelope and MTOM of "Wigeon reference masses" above.
+  CHECK_THAT(converged.out, Catch::Contains("mass.mtom_kg 2784") &&
+                                Catch::Contains("cg.x_fwd_m 2.162") &&
+                                Catch::Contains("cg.x_aft_m 2.394"));
 }
 
 TEST_CASE("A sized part can replace the share another item already carries", "[mass]") {
@@ -261,15 +266,17 @@ TEST_CASE("Own inertia of the item shapes, against the reference's check values"
   // shared/reference/wigeon.md section 5.3 (the design code's Weight.MMI, checked there to all
   // printed digits); each value below is that table's contribution, to its 0.1 kg m2.
   // Wing: plate b 8.209297 x MAC 1.265148 x 0.17 MAC, 299.205 kg: 1681.5 / 41.1 / 1720.3.
-  const double mac = 1.265148;
-  const Inertia wing = plate_inertia(299.205, 8.209297, mac, 0.17 * mac);
+  const double mac = tandem::testing::wigeon::kWingMac_m;
+  const Inertia wing =
+      plate_inertia(299.205, tandem::testing::wigeon::kWingSpan_m, mac, 0.17 * mac);
   CHECK(wing.ixx_kg_m2 == Approx(1681.5).margin(0.05));
   CHECK(wing.iyy_kg_m2 == Approx(41.1).margin(0.05));
   CHECK(wing.izz_kg_m2 == Approx(1720.3).margin(0.05));
   CHECK(wing.ixz_kg_m2 == 0.0);
   // Fuselage: hollow circular cylinder R_o 0.775, wall 0.05, l = 7.348879 m, 174.458 kg: roll
   // 98.2, pitch = yaw 834.3.
-  const Inertia fuselage = elliptic_shell_inertia(174.458, 7.348879, 1.55, 1.55, 0.05);
+  const Inertia fuselage =
+      elliptic_shell_inertia(174.458, tandem::testing::wigeon::kFuselageLength_m, 1.55, 1.55, 0.05);
   CHECK(fuselage.ixx_kg_m2 == Approx(98.2).margin(0.05));
   CHECK(fuselage.iyy_kg_m2 == Approx(834.3).margin(0.05));
   CHECK(fuselage.izz_kg_m2 == Approx(834.3).margin(0.05));

@@ -13,6 +13,7 @@
 #include "disciplines/trim/trim_component.hpp"
 #include "tests/support/input_error.hpp"
 #include "tests/support/run_cli.hpp"
+#include "tests/support/wigeon.hpp"
 
 using namespace tandem;
 
@@ -35,14 +36,10 @@ struct Evaluated {
   }
 };
 
-const DisciplineEntry kTrim{
-    .name = "cruise_trim", .description = "", .make = trim::make_cruise_trim_component};
+const DisciplineEntry kTrim = trim::discipline();
 
 nlohmann::json eval_config(const nlohmann::json& changes = nlohmann::json::object()) {
-  nlohmann::json json = nlohmann::json::parse(
-      testing::read_file(testing::source_path("configs/eval/cruise_trim.json")));
-  json.merge_patch(changes);
-  return json;
+  return testing::wigeon::eval_example("cruise_trim", changes);
 }
 
 Evaluated evaluate(const nlohmann::json& section) {
@@ -74,10 +71,12 @@ TEST_CASE("Trimmed cruise at the Table 5 point: reference 5.4 check values", "[t
   // The three equations hold.
   CHECK(e["trim.lift_residual"] <= 1e-14);
   CHECK(e["trim.cm_residual"] <= 1e-12);
-  CHECK(e["trim.thrust_n"] == Approx(e["trim.cd"] * 2896.27 * 2 * 9.910671).epsilon(1e-14));
+  CHECK(e["trim.thrust_n"] ==
+        Approx(e["trim.cd"] * 2896.27 * 2 * testing::wigeon::kWingArea_m2).epsilon(1e-14));
   // P = T V / eta_p per engine, 12 engines.
   CHECK(e["trim.shaft_power_per_engine_w"] ==
-        Approx(e["trim.thrust_n"] / 12.0 * 72.18676 / 0.8138).epsilon(1e-14));
+        Approx(e["trim.thrust_n"] / 12.0 * testing::wigeon::kCruiseSpeed_m_s / 0.8138)
+            .epsilon(1e-14));
 }
 
 TEST_CASE("The trimmed state lies on both lift curves", "[trim]") {

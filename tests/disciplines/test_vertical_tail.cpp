@@ -13,31 +13,27 @@
 #include "disciplines/tail/effectiveness.hpp"
 #include "disciplines/tail/vertical_tail.hpp"
 #include "tests/support/run_cli.hpp"
+#include "tests/support/wigeon.hpp"
 
 using namespace tandem;
 using namespace tandem::tail;
+using namespace tandem::testing::wigeon;
 
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// Wigeon values of reference section 1.
-constexpr double kWingArea = 9.910671;
-constexpr double kWingSpan = 8.209297;
-constexpr double kFuselageLength = 7.348879;
-const LateralReference kReference{.area_m2 = 2.0 * kWingArea, .span_m = kWingSpan};
+const LateralReference kReference{.area_m2 = 2.0 * kWingArea_m2, .span_m = kWingSpan_m};
 const VerticalTailShape kShape{.aspect_ratio = 1.4,
                                .taper = 0.4,
                                .sweep_trailing_edge_rad = 25.0 * kDeg,
                                .sweep_conversion_taper = 0.4};
 
-const std::string kEvalPath = testing::source_path("configs/eval/vertical_tail.json");
+const std::string kEvalPath = eval_path("vertical_tail");
 
 // The eval example with `changes` merged in (null deletes a key).
 nlohmann::json example(const nlohmann::json& changes = nlohmann::json::object()) {
-  nlohmann::json json = nlohmann::json::parse(testing::read_file(kEvalPath));
-  json.merge_patch(changes);
-  return json;
+  return eval_example("vertical_tail", changes);
 }
 
 struct Evaluated {
@@ -52,10 +48,8 @@ struct Evaluated {
 };
 
 Evaluated evaluate(const nlohmann::json& section) {
-  const DisciplineEntry entry{.name = "vertical_tail",
-                              .description = "vertical tail",
-                              .make = make_vertical_tail_component};
-  Evaluated e{assemble_single(entry, ConfigDocument::from_json(section, "test")), {}};
+  Evaluated e{
+      assemble_single(vertical_tail_discipline(), ConfigDocument::from_json(section, "test")), {}};
   e.values = e.problem.start;
   e.problem.model->run(e.values);
   return e;
@@ -87,7 +81,7 @@ TEST_CASE("The tail is a half wing (erratum 12)", "[tail][vertical_tail]") {
   // S_v = 1.61615 m2: b_v = sqrt(1.4 S_v), c_r = 2 S_v / (1.4 b_v), MAC of Eq 12, y_MAC =
   // b_v/3 (1.8/1.4); LE sweep tan = tan 25 + (2/1.4)(0.6/1.4) by hand.
   const double area = 1.61615;
-  const auto g = vertical_tail_geometry(area, kShape, kFuselageLength, ArmChord::mac);
+  const auto g = vertical_tail_geometry(area, kShape, kFuselageLength_m, ArmChord::mac);
   const double span = std::sqrt(1.4 * area);
   const double root = 2.0 * area / (1.4 * span);
   CHECK(g.span_m == Approx(span).epsilon(1e-14));
@@ -101,8 +95,8 @@ TEST_CASE("The tail is a half wing (erratum 12)", "[tail][vertical_tail]") {
         Approx(std::tan(25.0 * kDeg) + 0.5 * 2.0 / 1.4 * 0.6 / 1.4).epsilon(1e-13));
   CHECK(g.x_lemac_m == Approx(g.y_mac_m * tan_le).epsilon(1e-13));
   // Eq 14 with erratum 11: x of the aerodynamic centre from the nose.
-  CHECK(g.x_ac_m == Approx(kFuselageLength - root + g.x_lemac_m + 0.25 * g.mac_m).epsilon(1e-14));
-  const auto mean = vertical_tail_geometry(area, kShape, kFuselageLength, ArmChord::mean_chord);
+  CHECK(g.x_ac_m == Approx(kFuselageLength_m - root + g.x_lemac_m + 0.25 * g.mac_m).epsilon(1e-14));
+  const auto mean = vertical_tail_geometry(area, kShape, kFuselageLength_m, ArmChord::mean_chord);
   CHECK(mean.x_ac_m - g.x_ac_m == Approx(0.25 * (0.7 * root - g.mac_m)).epsilon(1e-10));
 }
 
@@ -112,12 +106,12 @@ TEST_CASE("Eq 10 tail lift slope and the C_n_beta parts", "[tail][vertical_tail]
       vertical_tail_lift_slope_per_rad(kShape, 2.0 * std::numbers::pi, 0.21458, 0.95);
   CHECK(slope == Approx(1.86590).epsilon(1e-5));  // printed to 6 digits
   // Erratum 2: nu = pi w^2 l / 24, C_n_beta,fus = -0.02252 (reference section 3).
-  const double nu = fuselage_effective_volume_m3(kFuselageLength, 1.38);
-  CHECK(nu == Approx(std::numbers::pi * 1.38 * 1.38 * kFuselageLength / 24.0).epsilon(1e-15));
+  const double nu = fuselage_effective_volume_m3(kFuselageLength_m, 1.38);
+  CHECK(nu == Approx(std::numbers::pi * 1.38 * 1.38 * kFuselageLength_m / 24.0).epsilon(1e-15));
   CHECK(fuselage_yaw_stiffness_per_rad(nu, kReference) == Approx(-0.02252).epsilon(2e-4));
   // Eq 17 by hand: CL^2 / (4 pi AR) S_w b_w / (S b) with AR = b^2/S = 6.8 and S_w/S = 1/2.
-  const double ar = kWingSpan * kWingSpan / kWingArea;
-  CHECK(wing_yaw_stiffness_per_rad(0.515839, kWingArea, kWingSpan, kReference) ==
+  const double ar = kWingSpan_m * kWingSpan_m / kWingArea_m2;
+  CHECK(wing_yaw_stiffness_per_rad(0.515839, kWingArea_m2, kWingSpan_m, kReference) ==
         Approx(0.515839 * 0.515839 / (4.0 * std::numbers::pi * ar) * 0.5).epsilon(1e-14));
   // Eq 21 inverts Eq 20.
   const double per_volume = tail_yaw_stiffness_per_volume(slope, {0.0, 1.0}, kReference);
@@ -137,29 +131,30 @@ TEST_CASE("Eq 22-24 and 28: engine-out yaw moment and control volume", "[tail][v
   CHECK(rudder_yaw_moment_per_volume(1000.0, 1.8, 0.45, rudder) ==
         Approx(1000.0 * 1.8 * 0.45 * 0.8 * 25.0 * kDeg).epsilon(1e-14));
   CHECK(rudder_control_derivative_per_rad(1.8, 6.0, 0.45, 0.8, kReference) ==
-        Approx(-1.8 * 6.0 / (2.0 * kWingArea * kWingSpan) * 0.45 * 0.8).epsilon(1e-14));
+        Approx(-1.8 * 6.0 / (2.0 * kWingArea_m2 * kWingSpan_m) * 0.45 * 0.8).epsilon(1e-14));
   CHECK(class_one_area_m2(0.04, kReference, 4.0) ==
-        Approx(0.04 * 2.0 * kWingArea * kWingSpan / 4.0).epsilon(1e-15));
+        Approx(0.04 * 2.0 * kWingArea_m2 * kWingSpan_m / 4.0).epsilon(1e-15));
 }
 
 TEST_CASE("The arm solved with the sized tail is a fixed point of Eq 14 and 21",
           "[tail][vertical_tail]") {
   const TailPlacement placement{.shape = kShape,
-                                .fuselage_length_m = kFuselageLength,
+                                .fuselage_length_m = kFuselageLength_m,
                                 .x_cg_m = 2.604,
                                 .arm_chord = ArmChord::mac};
   const double required = 6.8;
   const SizedTail sized = area_with_own_arm(required, placement);
   REQUIRE(sized.meets);
   const double arm =
-      vertical_tail_geometry(sized.area_m2, kShape, kFuselageLength, ArmChord::mac).x_ac_m - 2.604;
+      vertical_tail_geometry(sized.area_m2, kShape, kFuselageLength_m, ArmChord::mac).x_ac_m -
+      2.604;
   CHECK(sized.arm_m == arm);
   CHECK(sized.volume_m3 == sized.area_m2 * arm);
   CHECK(sized.volume_m3 >= required);  // exactly, not within rounding
   // The smallest such area: one double less misses the requirement.
   const double smaller = std::nextafter(sized.area_m2, 0.0);
   const double smaller_arm =
-      vertical_tail_geometry(smaller, kShape, kFuselageLength, ArmChord::mac).x_ac_m - 2.604;
+      vertical_tail_geometry(smaller, kShape, kFuselageLength_m, ArmChord::mac).x_ac_m - 2.604;
   CHECK(smaller * smaller_arm < required);
   // No tail needed.
   CHECK(area_with_own_arm(-1.0, placement).area_m2 == 0.0);
@@ -172,16 +167,17 @@ TEST_CASE("The arm solved with the sized tail is a fixed point of Eq 14 and 21",
 TEST_CASE("A requirement beyond the largest tail at the fuselage end", "[tail][vertical_tail]") {
   // With x_cg 1 m ahead of the fuselage end the tail volume peaks at a finite area.
   const TailPlacement placement{.shape = kShape,
-                                .fuselage_length_m = kFuselageLength,
-                                .x_cg_m = kFuselageLength - 1.0,
+                                .fuselage_length_m = kFuselageLength_m,
+                                .x_cg_m = kFuselageLength_m - 1.0,
                                 .arm_chord = ArmChord::mac};
   const SizedTail largest = area_with_own_arm(100.0, placement);
   CHECK_FALSE(largest.meets);
   CHECK(largest.volume_m3 < 100.0);
   for (const double factor : {0.9, 1.1}) {
     const double area = factor * largest.area_m2;
-    const double arm = vertical_tail_geometry(area, kShape, kFuselageLength, ArmChord::mac).x_ac_m -
-                       placement.x_cg_m;
+    const double arm =
+        vertical_tail_geometry(area, kShape, kFuselageLength_m, ArmChord::mac).x_ac_m -
+        placement.x_cg_m;
     CHECK(area * arm < largest.volume_m3);  // it is the peak
   }
 }
@@ -243,7 +239,8 @@ TEST_CASE("Wigeon tail, class-I arm and the design code's choices (reference sec
     CHECK(e["tail.span_m"] == Approx(1.503).epsilon(5e-3));  // paper Fig 9
     // Eq 11 with x_v = l_fus.
     CHECK(e["tail.class_one_area_m2"] ==
-          Approx(0.04 * 2.0 * kWingArea * kWingSpan / (kFuselageLength - 2.604)).epsilon(1e-14));
+          Approx(0.04 * 2.0 * kWingArea_m2 * kWingSpan_m / (kFuselageLength_m - 2.604))
+              .epsilon(1e-14));
   }
   SECTION("the 2021 design code: class-I arm, mean chord in Eq 14, the wing's taper in the sweep") {
     const Evaluated e = evaluate(example(
@@ -337,8 +334,7 @@ TEST_CASE("A config that restates the rotor arms beside the layout is refused",
   // next to it is refused, naming the owner.
   const auto refused =
       testing::run_tandem("converge " + testing::write_temp([] {
-                            auto config = nlohmann::json::parse(
-                                testing::read_file(testing::source_path("configs/wigeon.json")));
+                            auto config = tandem::testing::wigeon::config();
                             config["vertical_tail"]["failed_engine_y_m"] = {4.1, 2.55, 1.0};
                             return config.dump();
                           }()));

@@ -13,19 +13,17 @@
 #include "disciplines/wing/wing_placement.hpp"
 #include "disciplines/wing/wing_placement_component.hpp"
 #include "tests/support/run_cli.hpp"
+#include "tests/support/wigeon.hpp"
 
 using namespace tandem;
 using namespace tandem::wing;
+using namespace tandem::testing::wigeon;
 using nlohmann::json;
 
 namespace {
 
-const DisciplineEntry kWingEntry{.name = "wing_placement",
-                                 .description = "wing placement",
-                                 .make = make_wing_placement_component};
-const DisciplineEntry kFlightEntry{.name = "flight_condition",
-                                   .description = "flight condition",
-                                   .make = make_flight_condition_component};
+const DisciplineEntry kWingEntry = wing_placement_discipline();
+const DisciplineEntry kFlightEntry = flight_condition_discipline();
 
 // One discipline evaluated on its own, as `tandem eval` does.
 struct Evaluated {
@@ -44,15 +42,9 @@ Evaluated evaluate(const DisciplineEntry& entry, const json& section) {
   return {std::move(problem), std::move(values)};
 }
 
-json wigeon_section() {
-  return json::parse(
-      tandem::testing::read_file(tandem::testing::source_path("configs/eval/wing_placement.json")));
-}
+json wigeon_section() { return eval_example("wing_placement"); }
 
-json flight_section() {
-  return json::parse(tandem::testing::read_file(
-      tandem::testing::source_path("configs/eval/flight_condition.json")));
-}
+json flight_section() { return eval_example("flight_condition"); }
 
 // The message of the InputError that building or binding `section` throws ("" if none).
 std::string input_error(const DisciplineEntry& entry, const json& section) {
@@ -66,36 +58,36 @@ std::string input_error(const DisciplineEntry& entry, const json& section) {
 
 // The Wigeon design point as the physics sees it (reference section 1, W = 2793.79 kg).
 WingPlacementInput wigeon_input() {
-  const WingSpec wing{.aspect_ratio = 6.8,
-                      .taper = 0.45,
+  const WingSpec wing{.aspect_ratio = kWingAspectRatio,
+                      .taper = kWingTaper,
                       .sweep_quarter_chord_rad = 0.0,
-                      .airfoil_lift_slope_per_rad = 6.028232,
-                      .moment_coefficient_ac = -0.002867,
-                      .zero_lift_drag_coefficient = 0.0085589,
-                      .oswald_factor = 0.65,
-                      .x_ac_m = 0.5,
-                      .z_ac_m = 0.3,
-                      .cruise_lift_coefficient = 0.515839,
-                      .max_lift_coefficient = 1.90449,
+                      .airfoil_lift_slope_per_rad = kAirfoilLiftSlope_per_rad,
+                      .moment_coefficient_ac = kWingMomentCoefficientAc,
+                      .zero_lift_drag_coefficient = kWingZeroLiftDrag,
+                      .oswald_factor = kOswaldFactor,
+                      .x_ac_m = kFrontXAc_m,
+                      .z_ac_m = kFrontZ_m,
+                      .cruise_lift_coefficient = kCruiseLiftCoefficient,
+                      .max_lift_coefficient = kFrontMaxLiftCoefficient,
                       .elevon_delta_cl = 0.300828,
                       .cruise_thrust_coefficient = 0.0};
   WingSpec rear = wing;
-  rear.x_ac_m = 6.1;
-  rear.z_ac_m = 1.705;
-  rear.max_lift_coefficient = 1.25697;
-  return {.total_area_m2 = 19.821342,
+  rear.x_ac_m = kRearXAc_m;
+  rear.z_ac_m = kRearZ_m;
+  rear.max_lift_coefficient = kRearMaxLiftCoefficient;
+  return {.total_area_m2 = kTotalWingArea_m2,
           .area_ratio = 1.0,
           .front = wing,
           .rear = rear,
-          .lift_slope_efficiency = 0.95,
+          .lift_slope_efficiency = kLiftSlopeEfficiency,
           .downwash_correction_factor = 0.5,
           .rear_velocity_ratio = 1.0,
-          .shaft_power_per_engine_w = 13627.72,
-          .density_kg_m3 = 1.11162,
-          .mach = 0.21458,
-          .weight_n = 2793.79 * 9.80665,
-          .z_cg_m = 0.70,
-          .x_cg_aft_m = 2.604};
+          .shaft_power_per_engine_w = kShaftPowerPerEngine_w,
+          .density_kg_m3 = kCruiseDensity_kg_m3,
+          .mach = kCruiseMach,
+          .weight_n = kTable5Mass_kg * kGravity_m_s2,
+          .z_cg_m = kZCg_m,
+          .x_cg_aft_m = kTable5XCg_m};
 }
 
 }  // namespace
@@ -292,7 +284,7 @@ TEST_CASE("Cruise lift from the weight", "[wing_placement]") {
   section.erase("rear_cruise_cl");
   section["coupled"]["flight.cruise_dynamic_pressure_pa"] = 2896.286;
   const Evaluated e = evaluate(kWingEntry, section);
-  const double cl = 2793.79 * 9.80665 / (2896.286 * 19.821342);  // W / (q S) = 0.4772
+  const double cl = kTable5Mass_kg * kGravity_m_s2 / (2896.286 * kTotalWingArea_m2);  // 0.4772
   CHECK(e["wing.front_cruise_cl"] == Approx(cl).epsilon(1e-12));
   CHECK(e["wing.rear_cruise_cl"] == Approx(cl).epsilon(1e-12));
   // A smaller C_L than the design code's 0.515839 gives a smaller propeller downwash (C_L^(3/4)).
@@ -374,9 +366,7 @@ TEST_CASE("A sweep moving the front wing behind the rear one fails the point, no
 TEST_CASE("tandem eval wing_placement and flight_condition from the command line",
           "[wing_placement][cli]") {
   using tandem::testing::run_tandem;
-  using tandem::testing::source_path;
-  const auto wing =
-      run_tandem("eval wing_placement " + source_path("configs/eval/wing_placement.json"));
+  const auto wing = run_tandem("eval wing_placement " + eval_path("wing_placement"));
   REQUIRE(wing.exit_code == 0);
   const json result = json::parse(wing.out);
   CHECK(result["outputs"]["wing.downwash_gradient"].get<double>() == Approx(0.37162).margin(5e-6));
@@ -384,8 +374,7 @@ TEST_CASE("tandem eval wing_placement and flight_condition from the command line
         Approx(-0.1320).epsilon(5e-4));
   CHECK(result["constraints"].size() == 2);
 
-  const auto flight =
-      run_tandem("eval flight_condition " + source_path("configs/eval/flight_condition.json"));
+  const auto flight = run_tandem("eval flight_condition " + eval_path("flight_condition"));
   REQUIRE(flight.exit_code == 0);
   CHECK(json::parse(flight.out)["outputs"]["flight.min_control_speed_m_s"].get<double>() ==
         Approx(48.0));
