@@ -22,9 +22,6 @@ struct DisciplineEntry {
   // Builds the component from its config section (structure is read here; numeric inputs are
   // bound later from the component's declared config keys).
   std::function<std::unique_ptr<Component>(const ConfigNode& section)> make;
-  // `tandem eval` for disciplines whose stand-alone input differs from their config section;
-  // empty: the generic evaluation (section keys plus a "coupled" object) is used.
-  std::function<nlohmann::json(const ConfigNode& input)> evaluate = {};
   // Runs once on the converged design instead of in every pass (derivatives, dynamics, control);
   // such disciplines come after every iterated one.
   bool post_convergence = false;

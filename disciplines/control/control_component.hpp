@@ -1,6 +1,5 @@
 #pragma once
 
-#include <cstddef>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -26,9 +25,6 @@ inline constexpr const char* kDescription =
 // section whose "coupled" object gives the derivatives and reference quantities by name.
 [[nodiscard]] std::unique_ptr<Component> make_control_component(const ConfigNode& section);
 
-// Transitional (issue 20): disciplines/all.cpp still writes `.evaluate = evaluate_control` until it
-// registers discipline(); an empty evaluate, so `tandem eval` runs the component. Goes with it.
-inline constexpr std::nullptr_t evaluate_control = nullptr;
 
 [[nodiscard]] nlohmann::json example_section();
 

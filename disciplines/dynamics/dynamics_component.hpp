@@ -1,6 +1,5 @@
 #pragma once
 
-#include <cstddef>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -27,9 +26,6 @@ inline constexpr const char* kDescription =
 // responses. `tandem eval cruise_dynamics` runs this component on such a section.
 [[nodiscard]] std::unique_ptr<Component> make_dynamics_component(const ConfigNode& section);
 
-// Transitional (issue 20): disciplines/all.cpp still writes `.evaluate = evaluate_dynamics` until
-// it registers discipline(); an empty evaluate, so `tandem eval` runs the component. Goes with it.
-inline constexpr std::nullptr_t evaluate_dynamics = nullptr;
 
 [[nodiscard]] nlohmann::json example_section();
 

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <cstddef>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -25,9 +24,6 @@ inline constexpr const char* kDescription =
 // keeps the worst failure's ACAI above a threshold; the rotor mass items follow the sized thrust.
 [[nodiscard]] std::unique_ptr<Component> make_hover_component(const ConfigNode& section);
 
-// Transitional (issue 20): disciplines/all.cpp still writes `.evaluate = evaluate_hover` until it
-// registers discipline(); an empty evaluate, so `tandem eval` runs the component. Goes with it.
-inline constexpr std::nullptr_t evaluate_hover = nullptr;
 
 // A small valid section (the Wigeon's structure) for `tandem list`.
 [[nodiscard]] nlohmann::json example_section();
