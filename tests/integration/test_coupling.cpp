@@ -14,9 +14,11 @@
 #include "core/result.hpp"
 #include "core/summary.hpp"
 #include "disciplines/all.hpp"
+#include "disciplines/weights/fuselage_mass.hpp"
 #include "disciplines/weights/tail_mass.hpp"
 #include "disciplines/weights/wing_mass.hpp"
 #include "tests/support/run_cli.hpp"
+#include "tests/support/wigeon.hpp"
 
 using namespace tandem;
 
@@ -38,7 +40,7 @@ struct Converged {
 // configs/wigeon.json with one wing_placement input changed; the post-convergence analyses are
 // left out (they read the converged design, they do not shape it).
 Converged converge_wigeon(const std::string& key, double value) {
-  auto config = ConfigDocument::load(testing::source_path("configs/wigeon.json"))->json();
+  auto config = ConfigDocument::load(tandem::testing::wigeon::config_path())->json();
   for (const char* post : {"stability_derivatives", "cruise_dynamics", "cruise_control"}) {
     config.erase(post);
   }
@@ -50,7 +52,7 @@ Converged converge_wigeon(const std::string& key, double value) {
 
 // The index of each mass item by name, in the order of configs/wigeon.json.
 std::map<std::string, std::size_t> item_index() {
-  const auto config = ConfigDocument::load(testing::source_path("configs/wigeon.json"))->json();
+  const auto config = ConfigDocument::load(tandem::testing::wigeon::config_path())->json();
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < config["mass"]["items"].size(); ++i) {
     index[config["mass"]["items"][i]["name"].get<std::string>()] = i;
@@ -149,8 +151,17 @@ TEST_CASE("Every discipline reads the design being converged", "[integration][co
                                                         .dynamic_pressure_pa = 0.0}))
                 .epsilon(1e-9));
     }
+    // The fuselage keeps its dimensions (configs/wigeon.json: the Wigeon's, 5 occupants): its mass
+    // is Roskam's law at this design's MTOM (of the last pass, as the wings').
+    CHECK(c["fuselage.mass_kg"] ==
+          Approx(weights::roskam_cessna_fuselage_mass_kg(
+                     {.take_off_mass_kg = mtom_kg,
+                      .length_m = testing::wigeon::kFuselageLength_m,
+                      .max_perimeter_m = weights::elliptic_perimeter_m(
+                          testing::wigeon::kFuselageWidth_m, testing::wigeon::kFuselageHeight_m),
+                      .occupants = 5}))
+              .epsilon(1e-9));
     CHECK(c["tail.mass_kg"] > 0.0);
-    CHECK(c["fuselage.mass_kg"] > 0.0);
   }
 }
 
@@ -211,15 +222,15 @@ TEST_CASE("Every shipped config assembles: none restates an owned quantity",
   }
   // tandem list names the producer of every coupled input: the gear's rotor discs come from the
   // layout of hover_controllability, the tail's fuselage height from the fuselage section.
-  const auto listing = testing::run_tandem("list " + testing::source_path("configs/wigeon.json"));
+  const auto listing = testing::run_tandem("list " + tandem::testing::wigeon::config_path());
   CHECK_THAT(listing.out,
              Catch::Contains("hover.rotor_cruise_z_m[12] [m] cruise z of each rotor (the layout, "
                              "in cruise: wings horizontal) (from hover_controllability)") &&
                  Catch::Contains("(from cg_excursion)") &&
                  Catch::Contains("fuselage.height_m [m] fuselage height: the tail root sits on "
                                  "top (from the fuselage section)"));
-  auto config = ConfigDocument::load(testing::source_path("configs/wigeon.json"))->json();
-  config["landing_gear"]["fuselage_width_m"] = 1.38;
+  auto config = ConfigDocument::load(tandem::testing::wigeon::config_path())->json();
+  config["landing_gear"]["fuselage_width_m"] = testing::wigeon::kFuselageWidth_m;
   // list assembles the model as converge does, so it refuses the same config.
   CHECK(testing::run_tandem("list " + testing::write_temp(config.dump())).exit_code == 2);
   const auto restated = testing::run_tandem("converge " + testing::write_temp(config.dump()));
@@ -233,7 +244,7 @@ TEST_CASE("Wiring a quantity to a reader of another unit is refused at assembly"
           "[integration][coupling]") {
   // A mass item placed at a mass: the mass discipline reads wing.front_mass_kg as a position in
   // [m], which wing_placement produces in [kg].
-  auto config = ConfigDocument::load(testing::source_path("configs/wigeon.json"))->json();
+  auto config = ConfigDocument::load(tandem::testing::wigeon::config_path())->json();
   for (auto& item : config["mass"]["items"]) {
     if (item["name"] == "luggage") {
       item.erase("x_m");
@@ -250,7 +261,7 @@ TEST_CASE("The rear wing on the fuselage top follows the fuselage height",
           "[integration][coupling]") {
   // configs/wigeon.json: rear_on_fuselage_top, so wing.rear_z_m is the fuselage section's height
   // (1.705 m), and a taller fuselage lifts the wing, its rotors and the tail root with it.
-  auto config = ConfigDocument::load(testing::source_path("configs/wigeon.json"))->json();
+  auto config = ConfigDocument::load(tandem::testing::wigeon::config_path())->json();
   for (const char* post : {"stability_derivatives", "cruise_dynamics", "cruise_control"}) {
     config.erase(post);
   }

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "tests/support/run_cli.hpp"
+#include "tests/support/wigeon.hpp"
 
 using nlohmann::json;
 using tandem::testing::read_file;
@@ -50,7 +51,7 @@ TEST_CASE("The design-space map draws its boundaries where the margins change si
   fs::remove_all(dir);  // a leftover of an earlier process with the same (reused) pid
   fs::create_directories(dir);
   json study = json::parse(read_file(source_path("configs/studies/design_space_map.json")));
-  study["base_config"] = source_path("configs/wigeon.json");
+  study["base_config"] = tandem::testing::wigeon::config_path();
   study["inputs"][0]["linspace"]["count"] = 11;
   study["inputs"][1]["linspace"]["count"] = 7;
   const fs::path study_path = dir / "map.json";
@@ -58,8 +59,9 @@ TEST_CASE("The design-space map draws its boundaries where the margins change si
   const fs::path db = dir / "map.sqlite";
   REQUIRE(run_tandem("-q sweep " + study_path.string() + " --db " + db.string()).exit_code == 0);
   const fs::path design = dir / "design.json", optimum = dir / "optimum.json";
-  REQUIRE(run_tandem("-q converge " + source_path("configs/wigeon.json") + " -o " + design.string())
-              .exit_code == 0);
+  REQUIRE(
+      run_tandem("-q converge " + tandem::testing::wigeon::config_path() + " -o " + design.string())
+          .exit_code == 0);
   REQUIRE(run_tandem("-q optimize " + source_path("configs/wigeon_optimize.json") + " -o " +
                      optimum.string())
               .exit_code == 0);

@@ -1,20 +1,23 @@
 // The coupled design convergence of the whole Wigeon (paper section VII): every discipline in the
 // paper's order, masses following their sized parts, iterated to a fixed point.
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "core/problem.hpp"
 #include "disciplines/all.hpp"
 #include "tests/support/run_cli.hpp"
+#include "tests/support/wigeon.hpp"
 
 using namespace tandem;
 
 namespace {
 
-nlohmann::json wigeon_json() {
-  return nlohmann::json::parse(
-      tandem::testing::read_file(tandem::testing::source_path("configs/wigeon.json")));
-}
+nlohmann::json wigeon_json() { return tandem::testing::wigeon::config(); }
 
 struct Converged {
   Problem problem;
@@ -41,17 +44,57 @@ const char* const kDesign[] = {"mass.mtom_kg",
                                "tail.vertical_area_m2",
                                "gear.mass_kg"};
 
+// The constraints of configs/wigeon.json, in no order: every discipline's requirements as the
+// shipped config asks for them (the elevon's own pitch_up_at_stall is off there: Eq 4's
+// wing.pitch_controllability is that requirement).
+const std::set<std::string> kWigeonConstraints = {
+    // wing_placement, hover_controllability
+    "wing.static_stability", "wing.pitch_controllability", "hover.single_failure_controllability",
+    // landing_gear
+    "gear.turnover", "gear.nose_load", "gear.main_load", "gear.wing_clearance",
+    "gear.rotor_clearance", "gear.tail_strike", "gear.tip_back", "gear.max_track_width",
+    "gear.placement_feasible",
+    // vertical_tail, cruise_trim, aileron
+    "tail.cn_beta_target", "tail.oei_yaw_trim", "trim.elevon_travel", "aileron.roll_rate",
+    "aileron.inside_elevon",
+    // stability_derivatives, cruise_dynamics
+    "derivatives.dihedral_within_limits", "dynamics.modes_stable_but_spiral",
+    "dynamics.spiral_slow", "dynamics.dutch_roll_damping_minimum",
+    // cruise_control
+    "control.pitch_closed_loop_stable", "control.pitch_gain_margin", "control.pitch_phase_margin",
+    "control.pitch_damping", "control.pitch_overshoot", "control.pitch_disturbance_rejection",
+    "control.heading_closed_loop_stable", "control.heading_gain_margin",
+    "control.heading_phase_margin", "control.heading_damping", "control.heading_overshoot",
+    "control.heading_disturbance_rejection"};
+
+// The names in `a` that are not in `b`, comma separated ("" when none).
+std::string missing_from(const std::set<std::string>& a, const std::set<std::string>& b) {
+  std::vector<std::string> names;
+  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(names));
+  std::string text;
+  for (const auto& name : names) text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
+
 }  // namespace
 
 TEST_CASE("The Wigeon converges with every constraint holding", "[integration][wigeon]") {
   const Converged c = converge_json(wigeon_json());
   REQUIRE(c.run.solve.status == SolveStatus::converged);
   CHECK(c.run.all_constraints_hold());
-  CHECK(c.run.constraints.size() >= 17);
+  // Exactly the expected constraints, each once: a new or a lost requirement is named here.
+  std::set<std::string> names;
+  for (const auto& constraint : c.run.constraints) names.insert(constraint.name);
+  CHECK(missing_from(names, kWigeonConstraints) == "");  // new: add it to kWigeonConstraints
+  CHECK(missing_from(kWigeonConstraints, names) == "");  // lost
+  CHECK(c.run.constraints.size() == kWigeonConstraints.size());  // no name twice
   // The fixed point is real: masses follow the sized gear, rotors and tail, so more than one
-  // pass is needed (pinned; tolerance 1e-9 of solver.relative_tolerance).
-  CHECK(c.run.solve.iterations > 2);
-  CHECK(c.run.solve.iterations <= 15);
+  // pass is needed. Pinned: plain Gauss-Seidel (no Aitken) at the shipped solver tolerance
+  // (1e-9 absolute and relative) stops after 10 passes (`tandem converge configs/wigeon.json`
+  // prints "converged after 10 iterations"). A change to the solver or to a discipline that
+  // changes this count changes the path to the fixed point: update the pin knowingly, with the
+  // reason in the commit.
+  CHECK(c.run.solve.iterations == 10);
   // The self-consistent Wigeon (ours, pinned to 1e-6 relative: the solver tolerance is 1e-9
   // absolute and relative). Every mass from its law at the MTOM of the iterate: the kilogram wing
   // law (127.5 kg per wing instead of the published 311.99 "kg", which is pounds: reference 5.1)

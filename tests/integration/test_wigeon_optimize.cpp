@@ -5,6 +5,7 @@
 
 #include "core/config.hpp"
 #include "tests/support/run_cli.hpp"
+#include "tests/support/wigeon.hpp"
 
 using tandem::testing::read_file;
 using tandem::testing::run_tandem;
@@ -71,7 +72,8 @@ TEST_CASE("NLopt and Ipopt reach the same feasible Wigeon optimum, better than t
   CHECK(
       outputs["trim.cl"].get<double>() ==
       Approx(outputs["mass.mtom_kg"].get<double>() * outputs["flight.gravity_m_s2"].get<double>() /
-             (outputs["flight.cruise_dynamic_pressure_pa"].get<double>() * 19.821342))
+             (outputs["flight.cruise_dynamic_pressure_pa"].get<double>() *
+              tandem::testing::wigeon::kTotalWingArea_m2))
           .epsilon(1e-12));
   CHECK(outputs["trim.lift_residual"].get<double>() <= 1e-12);
   CHECK(outputs["trim.cm_residual"].get<double>() <= 1e-9);

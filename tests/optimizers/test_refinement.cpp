@@ -21,6 +21,7 @@
 #include "optimizers/sweep/study.hpp"
 #include "tests/support/run_cli.hpp"
 #include "tests/support/study_fixtures.hpp"
+#include "tests/support/wigeon.hpp"
 
 using namespace tandem;
 using namespace tandem::sweep;
@@ -37,7 +38,7 @@ fs::path temp_dir() { return tandem::testing::fresh_temp_dir("tandem_refine"); }
 fs::path small_map(const fs::path& dir, int levels, const std::string& name = "map.json") {
   json study = json::parse(tandem::testing::read_file(
       tandem::testing::source_path("configs/studies/design_space_map.json")));
-  study["base_config"] = tandem::testing::source_path("configs/wigeon.json");
+  study["base_config"] = tandem::testing::wigeon::config_path();
   study["inputs"][0]["linspace"]["count"] = 7;
   study["inputs"][1]["linspace"]["count"] = 5;
   study["design"]["refine"] = {{"levels", levels}};

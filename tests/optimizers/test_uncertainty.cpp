@@ -21,6 +21,7 @@
 #include "optimizers/sweep/study.hpp"
 #include "tests/support/run_cli.hpp"
 #include "tests/support/study_fixtures.hpp"
+#include "tests/support/wigeon.hpp"
 
 using namespace tandem;
 using namespace tandem::sweep;
@@ -477,7 +478,7 @@ TEST_CASE("the Wigeon uncertainty study reads, and a small copy runs through tan
 
   // Three Saltelli rows of the same study (27 designs, controllers tuned), on two threads.
   json small = json::parse(tandem::testing::read_file(shipped));
-  small["base_config"] = tandem::testing::source_path("configs/wigeon.json");
+  small["base_config"] = tandem::testing::wigeon::config_path();
   small["design"]["samples"] = 3;
   const auto dir = temp_dir();
   const auto path = dir / "wigeon_small.json";
