@@ -13,7 +13,6 @@ using config_detail::compose;
 using config_detail::Composed;
 using config_detail::file_identity;
 using config_detail::quote_text;
-using config_detail::suggestion_text;
 
 ConfigDocument::ConfigDocument(nlohmann::json json, std::string source)
     : json_(std::move(json)), source_(std::move(source)), files_{source_} {}
@@ -83,7 +82,7 @@ void ConfigDocument::check_object(const nlohmann::json& object, const std::strin
     if (asked != asked_.end()) known.assign(asked->second.begin(), asked->second.end());
     // In a composed config, say which file of the chain holds the key.
     const std::string file = files_.size() > 1 ? " (in " + origin(child) + ")" : std::string();
-    throw InputError(child, "unknown key " + quote_text(key) + file + suggestion_text(key, known));
+    throw InputError(child, "unknown key " + quote_text(key) + file + did_you_mean(key, known));
   }
 }
 

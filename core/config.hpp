@@ -41,6 +41,11 @@ inline constexpr std::size_t kMaxJsonDepth = 256;
 // are shown as JSON escapes (backslash, u, four hex digits), so that no message is cut short.
 [[nodiscard]] std::string pointer_token(std::string_view key);
 
+// The hint of a message about an unknown `key`: "; did you mean "<closest of known>"?", or ""
+// when none is close enough to be a likely typo.
+[[nodiscard]] std::string did_you_mean(const std::string& key,
+                                       const std::vector<std::string>& known);
+
 // Whether `key` is free text: "note" or "note_..." (allowed anywhere in a config, never read).
 [[nodiscard]] bool is_note_key(std::string_view key);
 

@@ -116,7 +116,7 @@ void merge_named(json& array, const json& patch, const std::string& patch_pointe
     if (!index) {
       throw InputError(item_pointer, merge.file + ": " + target_pointer + " of " + merge.base +
                                          " has no item named " + quote_text(name) +
-                                         suggestion_text(name, names_of(array)));
+                                         did_you_mean(name, names_of(array)));
     }
     if (item_patch.is_null()) {
       array.erase(*index);
@@ -144,7 +144,7 @@ void merge_object(json& target, const json& patch, const std::string& patch_poin
         throw InputError(from, merge.file + ": null removes a key of the base, but " +
                                    shown_pointer(target_pointer) + " of " + merge.base +
                                    " has no key " + quote_text(key) +
-                                   suggestion_text(key, keys_of(target)));
+                                   did_you_mean(key, keys_of(target)));
       }
       target.erase(existing);
       erase_origins(merge.origins, to);
@@ -226,8 +226,7 @@ void apply_overrides(json& target, const json& overrides, Merge& merge) {
       if (node->is_object()) {
         const auto child = node->find(token);
         if (child == node->end() && !(last && !value.is_null())) {
-          throw fail(at,
-                     "has no key " + quote_text(token) + suggestion_text(token, keys_of(*node)));
+          throw fail(at, "has no key " + quote_text(token) + did_you_mean(token, keys_of(*node)));
         }
         const std::string to = at + "/" + pointer_token(token);
         if (!last) {
@@ -245,7 +244,7 @@ void apply_overrides(json& target, const json& overrides, Merge& merge) {
         if (!index) {
           throw fail(at, is_named_array(*node)
                              ? "has no item named " + quote_text(token) +
-                                   suggestion_text(token, names_of(*node))
+                                   did_you_mean(token, names_of(*node))
                              : "has no element " + quote_text(token) + " (it has " +
                                    std::to_string(node->size()) + ")");
         }

@@ -18,9 +18,6 @@ namespace tandem::config_detail {
 [[nodiscard]] std::string quote_text(std::string_view text);
 // A value as compact JSON for messages, cut to 60 characters.
 [[nodiscard]] std::string value_text(const nlohmann::json& value);
-// "; did you mean "<closest>"?" or "" when no known key is close.
-[[nodiscard]] std::string suggestion_text(const std::string& key,
-                                          const std::vector<std::string>& known);
 
 // A config resolved through its "extends" chain (docs/config.md, "Composing configs").
 struct Composed {

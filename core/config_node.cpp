@@ -8,7 +8,6 @@ namespace tandem {
 namespace {
 
 using config_detail::quote_text;
-using config_detail::suggestion_text;
 using config_detail::value_text;
 
 std::string unit_text(std::string_view unit) {
@@ -126,7 +125,7 @@ std::string ConfigNode::choice(std::string_view key, const std::vector<std::stri
   std::string list;
   for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
   throw InputError(pointer_of(key),
-                   quote_text(value) + " is not one of " + list + suggestion_text(value, choices));
+                   quote_text(value) + " is not one of " + list + did_you_mean(value, choices));
 }
 
 double ConfigNode::number(std::string_view key, std::string_view unit, const Bounds& bounds) const {

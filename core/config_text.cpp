@@ -35,12 +35,13 @@ std::string value_text(const nlohmann::json& value) {
   return text;
 }
 
-std::string suggestion_text(const std::string& key, const std::vector<std::string>& known) {
-  const std::string suggestion = closest_match(key, known);
-  return suggestion.empty() ? std::string() : "; did you mean " + quote_text(suggestion) + "?";
-}
-
 }  // namespace config_detail
+
+std::string did_you_mean(const std::string& key, const std::vector<std::string>& known) {
+  const std::string suggestion = closest_match(key, known);
+  return suggestion.empty() ? std::string()
+                            : "; did you mean " + config_detail::quote_text(suggestion) + "?";
+}
 
 bool is_note_key(std::string_view key) { return key == "note" || key.starts_with("note_"); }
 

@@ -5,6 +5,7 @@
 
 #include "core/errors.hpp"
 #include "core/parameters.hpp"
+#include "core/summary.hpp"
 #include "core/text.hpp"
 #include "optimizers/sweep/study_reading.hpp"
 
@@ -43,10 +44,8 @@ void leave_out_sections(const ConfigNode& root, const Registry& registry, nlohma
     element.mark_read();
     const std::string name = element.json().get<std::string>();
     if (registry.find(name) == nullptr) {
-      const std::string suggestion = closest_match(name, registry.names());
-      throw InputError(element.pointer(),
-                       "unknown discipline \"" + name + "\"" +
-                           (suggestion.empty() ? "" : "; did you mean \"" + suggestion + "\"?"));
+      throw InputError(element.pointer(), "unknown discipline \"" + name + "\"" +
+                                              did_you_mean(name, registry.names()));
     }
     if (!base.contains(name)) {
       throw InputError(element.pointer(),
@@ -90,10 +89,8 @@ void read_refinement(const ConfigNode& refine, Study& study) {
     const std::string name = entry.json().is_string() ? entry.json().get<std::string>() : "";
     const auto found = std::find(study.constraints.begin(), study.constraints.end(), name);
     if (found == study.constraints.end()) {
-      const std::string hint = closest_match(name, study.constraints);
-      throw InputError(entry.pointer(),
-                       "\"" + name + "\" is no constraint of the base config" +
-                           (hint.empty() ? "" : "; did you mean \"" + hint + "\"?"));
+      throw InputError(entry.pointer(), "\"" + name + "\" is no constraint of the base config" +
+                                            did_you_mean(name, study.constraints));
     }
     study.refinement.constraints.push_back(
         static_cast<std::size_t>(found - study.constraints.begin()));
@@ -130,10 +127,9 @@ void assemble_discipline_run(const ConfigNode& root, const Registry& registry,
   }
   const DisciplineEntry* entry = registry.find(study.discipline);
   if (entry == nullptr) {
-    const std::string suggestion = closest_match(study.discipline, registry.names());
     throw InputError(run.pointer_of("discipline"),
                      "unknown discipline \"" + study.discipline + "\"" +
-                         (suggestion.empty() ? "" : "; did you mean \"" + suggestion + "\"?"));
+                         did_you_mean(study.discipline, registry.names()));
   }
   // A full config gives its section; otherwise the file is the section itself (configs/eval).
   nlohmann::json section = base.contains(study.discipline) && base[study.discipline].is_object()
@@ -185,8 +181,10 @@ SectionLayout assemble_base(const ConfigNode& root, const Registry& registry,
   (void)root.choice("run", {"converge"}, "converge");  // the only string form of "run"
   if (root.has("without")) leave_out_sections(root, registry, base);
   study.base_json = base;
-  study.problem = std::make_shared<const Problem>(
-      assemble_problem(registry, ConfigDocument::from_json(base, study.base_path.string())));
+  // A base config's not_assessed section is checked (and so read) before the assembly.
+  const auto resolved = ConfigDocument::from_json(base, study.base_path.string());
+  (void)read_not_assessed(registry, ConfigNode::root(resolved));
+  study.problem = std::make_shared<const Problem>(assemble_problem(registry, resolved));
   return SectionLayout::nested;
 }
 

@@ -1,5 +1,4 @@
 #include "core/errors.hpp"
-#include "core/text.hpp"
 #include "optimizers/sweep/study_reading.hpp"
 
 namespace tandem::sweep::detail {
@@ -27,12 +26,10 @@ ResolvedInput resolve_input(const Problem& problem, SectionLayout layout, const 
   }
   const auto v = model.find(resolved);
   if (!v || model.variables()[*v].producer) {
-    const auto names = parameter_names(model);
-    const std::string suggestion = closest_match(resolved, names);
-    std::string message = "unknown input \"" + resolved + "\"";
-    if (v) message = "\"" + resolved + "\" is computed by the model, not an input";
-    if (!suggestion.empty()) message += "; did you mean \"" + suggestion + "\"?";
-    throw InputError(pointer, message + " (tandem list CONFIG shows the inputs)");
+    const std::string message = v ? "\"" + resolved + "\" is computed by the model, not an input"
+                                  : "unknown input \"" + resolved + "\"";
+    throw InputError(pointer, message + did_you_mean(resolved, parameter_names(model)) +
+                                  " (tandem list CONFIG shows the inputs)");
   }
   if (model.variables()[*v].spec.size != 1) {
     throw InputError(pointer, "\"" + resolved + "\" is a vector; only scalar inputs can be swept");
@@ -102,10 +99,8 @@ std::vector<StudyOutput> resolve_outputs(const ConfigNode& root, const Model& mo
     }
     const auto v = model.find(name);
     if (!v) {
-      const std::string suggestion = closest_match(name, all);
       throw InputError(element.pointer(),
-                       "unknown variable \"" + name + "\"" +
-                           (suggestion.empty() ? "" : "; did you mean \"" + suggestion + "\"?"));
+                       "unknown variable \"" + name + "\"" + did_you_mean(name, all));
     }
     const VariableInfo& info = model.variables()[*v];
     if (indexed && offset >= info.spec.size) {
