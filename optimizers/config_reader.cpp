@@ -2,34 +2,35 @@
 
 #include <algorithm>
 #include <limits>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "core/errors.hpp"
 #include "core/parameters.hpp"
-#include "core/text.hpp"
 #include "optimizers/spec_checks.hpp"
 
 namespace tandem {
 
 namespace {
 
-const std::vector<std::string> kSectionKeys = {"backend",
-                                               "algorithm",
-                                               "objective",
-                                               "sense",
-                                               "design_variables",
-                                               "constraints",
-                                               "discipline_constraints",
-                                               "max_evaluations",
-                                               "x_relative_tolerance",
-                                               "f_relative_tolerance",
-                                               "optimality_tolerance",
-                                               "constraint_tolerance",
-                                               "finite_difference_step",
-                                               "finite_difference",
-                                               "limited_memory_history",
-                                               "penalty_weight",
-                                               "initial_step"};
+// The section's keys: the structure and choices read below, and every kBackendOptions key
+// (finite_difference beside finite_difference_step).
+std::vector<std::string> section_keys() {
+  std::vector<std::string> keys = {"backend",
+                                   "algorithm",
+                                   "objective",
+                                   "sense",
+                                   "design_variables",
+                                   "constraints",
+                                   "discipline_constraints"};
+  for (const auto& option : kBackendOptions) {
+    keys.emplace_back(option.name);
+    if (option.name == "finite_difference_step") keys.emplace_back("finite_difference");
+  }
+  return keys;
+}
+
 const std::vector<std::string> kDesignVariableKeys = {"name", "lower", "upper", "initial"};
 const std::vector<std::string> kConstraintKeys = {"name", "variable", "lower", "upper"};
 
@@ -40,10 +41,8 @@ void check_keys(const ConfigNode& node, const std::vector<std::string>& known) {
   }
   for (const auto& [key, value] : node.json().items()) {
     if (is_note_key(key) || std::find(known.begin(), known.end(), key) != known.end()) continue;
-    const std::string suggestion = closest_match(key, known);
     throw InputError(node.pointer_of(key),
-                     "unknown key \"" + key + "\"" +
-                         (suggestion.empty() ? "" : "; did you mean \"" + suggestion + "\"?"));
+                     "unknown key \"" + key + "\"" + did_you_mean(key, known));
   }
 }
 
@@ -95,7 +94,7 @@ OutputConstraint read_constraint(const ConfigNode& element, const Problem& probl
 }  // namespace
 
 OptimizationConfig read_optimization_config(const ConfigNode& section, const Problem& problem) {
-  check_keys(section, kSectionKeys);
+  check_keys(section, section_keys());
   OptimizationConfig config;
   config.backend = section.choice("backend", optimizer_names(), "nlopt");
   OptimizationSpec& spec = config.spec;
@@ -122,29 +121,26 @@ OptimizationConfig read_optimization_config(const ConfigNode& section, const Pro
   }
   spec.discipline_constraints = section.boolean("discipline_constraints", true);
 
-  options.max_evaluations = static_cast<std::size_t>(
-      section.integer("max_evaluations", 1, 10000000, static_cast<long>(defaults.max_evaluations)));
-  options.x_relative_tolerance =
-      section.number("x_relative_tolerance", "-", non_negative(), defaults.x_relative_tolerance);
-  options.f_relative_tolerance =
-      section.number("f_relative_tolerance", "-", non_negative(), defaults.f_relative_tolerance);
-  options.optimality_tolerance =
-      section.number("optimality_tolerance", "-", positive(), defaults.optimality_tolerance);
-  options.constraint_tolerance =
-      section.number("constraint_tolerance", "-", positive(), defaults.constraint_tolerance);
-  options.finite_difference_step = section.number(
-      "finite_difference_step", "-", kFiniteDifferenceStepRange, defaults.finite_difference_step);
+  for (const BackendOption& option : kBackendOptions) {
+    std::visit(
+        [&](auto member) {
+          auto& field = options.*member;
+          using Field = std::remove_reference_t<decltype(field)>;
+          if constexpr (std::is_same_v<Field, double>) {
+            field = section.number(option.name, "-", option.bounds, field);
+          } else {
+            field = static_cast<Field>(
+                section.integer(option.name, static_cast<long>(option.bounds.lower),
+                                static_cast<long>(option.bounds.upper), static_cast<long>(field)));
+          }
+        },
+        option.member);
+  }
   options.finite_difference =
       section.choice("finite_difference", {"forward", "central"},
                      std::string(to_string(defaults.finite_difference))) == "forward"
           ? FiniteDifference::forward
           : FiniteDifference::central;
-  options.limited_memory_history = static_cast<std::size_t>(section.integer(
-      "limited_memory_history", 1, 1000, static_cast<long>(defaults.limited_memory_history)));
-  options.initial_step = section.number(
-      "initial_step", "-", {.lower = 0.0, .upper = 1.0, .lower_open = true}, defaults.initial_step);
-  options.penalty_weight =
-      section.number("penalty_weight", "-", positive(), defaults.penalty_weight);
   require(section.pointer(), check_backend_options(options));
   return config;
 }
