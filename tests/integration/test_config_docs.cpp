@@ -1,6 +1,7 @@
-// docs/config.md against the code: the solver table against kSolverOptions, and every config key
-// that the Wigeon model (configs/wigeon.json) and each discipline's built-in example declare
-// against its section's table (the key is named; its default and range match the declaration).
+// docs/config.md against the code: the solver table against kSolverOptions, the optimization
+// table against kBackendOptions, and every config key that the Wigeon model (configs/wigeon.json)
+// and each discipline's built-in example declare against its section's table (the key is named;
+// its default and range match the declaration).
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -16,6 +17,7 @@
 #include "core/fixed_point.hpp"
 #include "core/problem.hpp"
 #include "core/text.hpp"
+#include "optimizers/config_reader.hpp"
 #include "tests/support/run_cli.hpp"
 #include "tests/support/study_fixtures.hpp"
 #include "tests/support/wigeon.hpp"
@@ -411,4 +413,33 @@ TEST_CASE("docs/config.md documents every declared config key with its default a
       CHECK(list.empty());
     }
   }
+}
+
+TEST_CASE("docs/config.md's optimization table gives kBackendOptions' defaults and ranges",
+          "[docs]") {
+  std::map<std::string, std::string> prose;
+  const auto& rows = doc_sections(prose)["optimization"];
+  std::vector<std::string> found;
+  for (const auto& option : kBackendOptions) {
+    const std::string name(option.name);
+    const DocRow* row = find_row(rows, name);
+    if (row == nullptr) {
+      found.push_back(name + ": no row");
+      continue;
+    }
+    const auto documented_default = leading_number(cell(*row, {"default"}));
+    if (!documented_default || !same_number(*documented_default, option.default_value())) {
+      found.push_back(name + ": default " + cell(*row, {"default"}) + ", declared " +
+                      format_number(option.default_value()));
+    }
+    const std::string range_cell = cell(*row, {"allowed range", "allowed", "range"});
+    const auto range = documented_range(range_cell);
+    if (!range || !same_bounds(*range, option.bounds)) {
+      found.push_back(name + ": range " + range_cell + ", declared " + option.bounds.describe());
+    }
+  }
+  std::string text;
+  for (const auto& difference : found) text += "  " + difference + "\n";
+  INFO("differences:\n" << text);
+  CHECK(found.empty());
 }
