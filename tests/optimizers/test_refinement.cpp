@@ -103,7 +103,10 @@ TEST_CASE("Refined cases bisect neighbours that disagree on a requirement", "[sw
     INFO("refined case " << c.index << " at (" << c.inputs[0] << ", " << c.inputs[1] << ")");
     CHECK(found);
   }
-  CHECK(refined > 0);
+  // Pinned, ours: three levels on the 7 x 5 map add 49 cases to its 35. The count follows where the
+  // model puts the boundaries (static stability, pitch control at stall); a change of the model
+  // or of the bisection rule that moves it must update the pin knowingly.
+  CHECK(refined == 49);
   // A second run refines nothing more: every level's cases are recorded.
   const auto again = run_sweep(study_path.string() + " --db " + db.string());
   CHECK(again.exit_code == 0);
@@ -166,7 +169,7 @@ TEST_CASE("Each halving locates the static-stability boundary twice as finely", 
     CHECK(stable - unstable == Approx(1.0 / 6.0 / 16.0).epsilon(1e-9));
     ++rows;
   }
-  CHECK(rows >= 3);
+  CHECK(rows == 5);  // the boundary crosses every AR_fwd row of the grid (paper Fig 6)
   fs::remove_all(dir);
 }
 
