@@ -15,24 +15,6 @@ namespace {
 using tandem::testing::SellarDiscipline1;
 using tandem::testing::SellarDiscipline2;
 
-// x = factor * x + offset: diverges for |factor| > 1, NaN for a NaN offset.
-class Affine final : public Component {
- public:
-  Affine(double factor, double offset)
-      : Component("affine", "x = a x + b", "affine"), factor_(factor), offset_(offset) {
-    x_in_ = add_input({.name = "x", .unit = "-"});
-    x_out_ = add_output({.name = "x", .unit = "-", .default_value = 1.0});
-  }
-
- private:
-  void do_compute(const Inputs& in, Outputs& out) const override {
-    out[x_out_] = factor_ * in[x_in_] + offset_;
-  }
-  double factor_, offset_;
-  InputId x_in_;
-  OutputId x_out_;
-};
-
 // y = a x + b with x and y in the given units: two of them make a coupled linear pair.
 class Linear final : public Component {
  public:
@@ -51,6 +33,12 @@ class Linear final : public Component {
   InputId in_;
   OutputId out_;
 };
+
+// x = factor * x + offset, one self-coupled component: diverges for |factor| > 1, NaN for a NaN
+// offset.
+std::unique_ptr<Component> affine(double factor, double offset) {
+  return std::make_unique<Linear>("affine", "x", "-", "x", "-", factor, offset);
+}
 
 // Reads a vector whose size its producer decides, and sums it.
 class VectorSum final : public Component {
@@ -159,7 +147,7 @@ TEST_CASE("Divergent and non-finite problems return their statuses", "[core][fix
   options.max_iterations = 200;
   SECTION("x = 3 x + 1 diverges") {
     std::vector<std::unique_ptr<Component>> c;
-    c.push_back(std::make_unique<Affine>(3.0, 1.0));
+    c.push_back(affine(3.0, 1.0));
     const Model model(std::move(c));
     auto values = model.make_values();
     values[model.variable("x").start] = 1.0;
@@ -169,7 +157,7 @@ TEST_CASE("Divergent and non-finite problems return their statuses", "[core][fix
   }
   SECTION("a NaN output is caught by the component check as an analysis failure") {
     std::vector<std::unique_ptr<Component>> c;
-    c.push_back(std::make_unique<Affine>(0.5, std::nan("")));
+    c.push_back(affine(0.5, std::nan("")));
     const Model model(std::move(c));
     auto values = model.make_values();
     values[model.variable("x").start] = 1.0;
@@ -180,7 +168,7 @@ TEST_CASE("Divergent and non-finite problems return their statuses", "[core][fix
   }
   SECTION("overflow to infinity is non_finite or diverged, never converged") {
     std::vector<std::unique_ptr<Component>> c;
-    c.push_back(std::make_unique<Affine>(1e300, 0.0));
+    c.push_back(affine(1e300, 0.0));
     const Model model(std::move(c));
     auto values = model.make_values();
     values[model.variable("x").start] = 1e10;
@@ -189,7 +177,7 @@ TEST_CASE("Divergent and non-finite problems return their statuses", "[core][fix
   }
   SECTION("a stalled iteration (x = -x oscillates) is reported as stalled") {
     std::vector<std::unique_ptr<Component>> c;
-    c.push_back(std::make_unique<Affine>(-1.0, 0.0));
+    c.push_back(affine(-1.0, 0.0));
     const Model model(std::move(c));
     auto values = model.make_values();
     values[model.variable("x").start] = 1.0;
