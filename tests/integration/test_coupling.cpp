@@ -13,7 +13,9 @@
 #include "core/problem.hpp"
 #include "core/result.hpp"
 #include "core/summary.hpp"
+#include "core/units.hpp"
 #include "disciplines/all.hpp"
+#include "disciplines/tail/vertical_tail.hpp"
 #include "disciplines/weights/fuselage_mass.hpp"
 #include "disciplines/weights/tail_mass.hpp"
 #include "disciplines/weights/wing_mass.hpp"
@@ -161,7 +163,20 @@ TEST_CASE("Every discipline reads the design being converged", "[integration][co
                           testing::wigeon::kFuselageWidth_m, testing::wigeon::kFuselageHeight_m),
                       .occupants = 5}))
               .epsilon(1e-9));
-    CHECK(c["tail.mass_kg"] > 0.0);
+    // The tail: Roskam's law at this MTOM for the sized tail (configs/wigeon.json: AR_v 1.4, taper
+    // 0.4, trailing-edge sweep 25 deg converted with the tail's own taper, root t/c 0.12).
+    const tail::VerticalTailShape tail_shape{.aspect_ratio = 1.4,
+                                             .taper = 0.4,
+                                             .sweep_trailing_edge_rad = radians(25.0),
+                                             .sweep_conversion_taper = 0.4};
+    CHECK(c["tail.mass_kg"] ==
+          Approx(weights::roskam_cessna_vertical_tail_mass_kg(
+                     {.take_off_mass_kg = mtom_kg,
+                      .area_m2 = c["tail.vertical_area_m2"],
+                      .aspect_ratio = 1.4,
+                      .root_thickness_m = 0.12 * c["tail.root_chord_m"],
+                      .sweep_quarter_chord_rad = tail::vertical_tail_sweep_rad(tail_shape, 0.25)}))
+              .epsilon(1e-9));
   }
 }
 
