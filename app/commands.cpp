@@ -90,9 +90,12 @@ int converge_command(const ConvergeOptions& options) {
   std::ostream& report = output && output->is_standard_output() ? std::cerr : std::cout;
   std::optional<nlohmann::json> warm;
   if (options.warm_start_path) warm = read_warm_start(*options.warm_start_path);
-  // The optimisation section is tandem optimize's; a converge run leaves it alone.
-  const Problem problem =
-      assemble_problem(registry, document, warm ? &(*warm)["outputs"] : nullptr, {"optimization"});
+  // The optimisation section is tandem optimize's; a converge run leaves it alone. The
+  // disciplines not assessed are read here, and then every key has been read.
+  const Problem problem = assemble_problem(registry, document, warm ? &(*warm)["outputs"] : nullptr,
+                                           {"optimization", kNotAssessedSection});
+  (void)read_not_assessed(registry, ConfigNode::root(document));
+  document->check_unknown_keys({"optimization"});
   if (warm) warn_if_other_config(*warm, *options.warm_start_path, problem);
   spdlog::debug("assembled {} components, {} variables, {} parameters, {} coupling variables",
                 problem.model->components().size(), problem.model->variables().size(),

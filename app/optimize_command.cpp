@@ -8,6 +8,7 @@
 #include "app/json_file.hpp"
 #include "core/errors.hpp"
 #include "core/problem.hpp"
+#include "core/summary.hpp"
 #include "core/text.hpp"
 #include "disciplines/all.hpp"
 #include "optimizers/config_reader.hpp"
@@ -44,7 +45,10 @@ int optimize_command(const std::string& config_path,
   if (output_path) output.emplace("-o/--output", *output_path, inputs, StandardOutput::allowed);
   // With -o - the result JSON alone goes to standard output; the summary to standard error.
   std::ostream& report = output && output->is_standard_output() ? std::cerr : std::cout;
-  const Problem problem = assemble_problem(registry, document, nullptr, {kSection});
+  const Problem problem =
+      assemble_problem(registry, document, nullptr, {kSection, kNotAssessedSection});
+  (void)read_not_assessed(registry, ConfigNode::root(document));
+  document->check_unknown_keys({kSection});  // the optimisation section is checked below
   const ConfigNode root = ConfigNode::root(document);
   if (!root.has(kSection)) {
     throw InputError("/" + std::string(kSection),

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "core/summary.hpp"
+
 namespace tandem {
 
 namespace {
@@ -80,6 +82,14 @@ nlohmann::json result_json(const Problem& problem, const RunResult& run) {
       run.constraints_evaluated() ? nlohmann::json(run.all_constraints_hold()) : nlohmann::json();
   result["constraints"] = constraints_json(run.constraints);
   result["outputs"] = outputs_json(*problem.model, run.values);
+  // Only when the config has the section, so that other results stay as they were.
+  if (problem.document && problem.document->json().contains(kNotAssessedSection)) {
+    nlohmann::json reasons = nlohmann::json::object();
+    for (const auto& entry : not_assessed_of(*problem.document)) {
+      reasons[entry.discipline] = entry.reason;
+    }
+    result["not_assessed"] = reasons;
+  }
   return result;
 }
 

@@ -7,6 +7,7 @@
 #include <limits>
 #include <utility>
 
+#include "core/errors.hpp"
 #include "core/text.hpp"
 
 namespace tandem {
@@ -124,6 +125,15 @@ std::string status_text(const Problem& problem, const RunResult& run) {
     text += "  hint: " + hint(run.solve, problem.options) + "\n";
   }
   return text + constraint_count_line(run);
+}
+
+std::string not_assessed_text(const Problem& problem) {
+  std::string text;
+  if (!problem.document) return text;  // a problem built in code, not from a config
+  for (const auto& entry : not_assessed_of(*problem.document)) {
+    text += "not assessed: " + entry.discipline + ": " + entry.reason + "\n";
+  }
+  return text;
 }
 
 std::string design_variables_text(const Model& model, std::span<const double> values,
@@ -286,9 +296,47 @@ std::vector<const ConstraintResult*> constraints_by_margin(
   return ordered;
 }
 
+std::vector<NotAssessed> read_not_assessed(const Registry& registry, const ConfigNode& root) {
+  if (!root.has(kNotAssessedSection)) return {};
+  const ConfigNode section = root.object(kNotAssessedSection);
+  std::vector<NotAssessed> entries;
+  for (const auto& [key, value] : section.json().items()) {
+    if (is_note_key(key)) continue;
+    const std::string pointer = section.pointer_of(key);
+    if (registry.find(key) == nullptr) {
+      throw InputError(pointer, "unknown discipline \"" + key + "\"" +
+                                    did_you_mean(key, registry.names()) +
+                                    " (tandem list shows them all)");
+    }
+    if (root.has(key)) {
+      throw InputError(pointer, "the config has a \"" + key +
+                                    "\" section, so the discipline is assessed: remove it "
+                                    "from not_assessed or remove the section");
+    }
+    const std::string reason = section.string(key);
+    if (reason.find_first_not_of(" \t\n") == std::string::npos) {
+      throw InputError(pointer, "give the reason why \"" + key + "\" is not assessed");
+    }
+    entries.push_back({key, reason});
+  }
+  section.mark_read();
+  return entries;
+}
+
+std::vector<NotAssessed> not_assessed_of(const ConfigDocument& document) {
+  const auto section = document.json().find(kNotAssessedSection);
+  if (section == document.json().end() || !section->is_object()) return {};
+  std::vector<NotAssessed> entries;
+  for (const auto& [key, value] : section->items()) {
+    if (!is_note_key(key) && value.is_string()) entries.push_back({key, value.get<std::string>()});
+  }
+  return entries;
+}
+
 std::string summary_text(const Problem& problem, const RunResult& run, SummaryDetail detail,
                          std::span<const std::string> design_variables) {
   std::string text = status_text(problem, run);
+  text += not_assessed_text(problem);
   text += design_variables_text(*problem.model, run.values, design_variables, detail);
   text += constraints_text(run, detail);
   text += detail == SummaryDetail::brief ? brief_outputs_text(problem, run)
