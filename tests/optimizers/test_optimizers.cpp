@@ -235,9 +235,10 @@ TEST_CASE("The evaluation log records every design convergence", "[optimizers][l
     CHECK_FALSE(result.success);  // stopped by the budget
     CHECK_FALSE(result.backend_converged);
     CHECK_THAT(result.termination, Catch::Contains("max_evaluations (25) reached"));
-    // The budget is a hard limit, the final convergence of the returned design included.
-    CHECK(result.evaluations.size() >= 24);
-    CHECK(result.evaluations.size() <= 25);
+    // The budget is a hard limit, the final convergence of the returned design included; from
+    // this start COBYLA spends all of it (pinned: the returned design's convergence is one of
+    // the 25, not a 26th).
+    CHECK(result.evaluations.size() == 25);
     const Evaluation& first = result.evaluations.front();
     CHECK(first.design == std::vector<double>{5.0, 2.0, 1.0});
     CHECK(first.objective == Approx(28.588308).epsilon(1e-6));
