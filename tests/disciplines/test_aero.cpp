@@ -92,12 +92,12 @@ TEST_CASE("Trapezoidal planform", "[aero][planform]") {
   SECTION("the Wigeon wing reproduces reference section 1") {
     const Planform p = trapezoidal_planform(kWingArea_m2, kWingAspectRatio, kWingTaper, 0.0);
     // Published to 7 digits: relative 1e-6.
-    CHECK(p.span_m == Approx(8.209297).epsilon(1e-6));
-    CHECK(p.root_chord_m == Approx(1.665172).epsilon(1e-6));
-    CHECK(p.mac_m == Approx(1.265148).epsilon(1e-6));
-    CHECK(p.tip_chord_m == Approx(0.45 * 1.665172).epsilon(1e-6));
+    CHECK(p.span_m == Approx(kWingSpan_m).epsilon(1e-6));
+    CHECK(p.root_chord_m == Approx(kWingRootChord_m).epsilon(1e-6));
+    CHECK(p.mac_m == Approx(kWingMac_m).epsilon(1e-6));
+    CHECK(p.tip_chord_m == Approx(0.45 * kWingRootChord_m).epsilon(1e-6));
     // Hand values: y_MAC = b/6 (1 + 2 l)/(1 + l); tan L_LE = 4/6.8 0.25 0.55/1.45.
-    CHECK(p.y_mac_m == Approx(8.209297 / 6.0 * 1.9 / 1.45).epsilon(1e-6));
+    CHECK(p.y_mac_m == Approx(kWingSpan_m / 6.0 * 1.9 / 1.45).epsilon(1e-6));
     CHECK(p.x_lemac_m == Approx(p.y_mac_m * 4.0 / 6.8 * 0.25 * 0.55 / 1.45).epsilon(1e-12));
     CHECK(sweep_at_rad(0.0, 0.25, 0.5, kWingAspectRatio, kWingTaper) / kDeg ==
           Approx(-3.193).epsilon(1e-4));  // reference section 1, printed to 4 digits
@@ -129,7 +129,7 @@ TEST_CASE("Trapezoidal planform", "[aero][planform]") {
 TEST_CASE("Lift slope, Eq 10 with erratum 1", "[aero][lift_slope]") {
   SECTION("the Wigeon: CL_alpha = 4.416021 /rad per wing (reference section 1)") {
     // The inputs are published to 5-7 digits (Mach 0.21458): relative 2e-6.
-    CHECK(wigeon_lift_slope() == Approx(4.416021).epsilon(2e-6));
+    CHECK(wigeon_lift_slope() == Approx(kWingLiftSlope_per_rad).epsilon(2e-6));
   }
   SECTION("Prandtl-Glauert") {
     CHECK(prandtl_glauert_beta(0.0) == 1.0);
@@ -190,7 +190,7 @@ TEST_CASE("Downwash, Eq 6 and Eq 7", "[aero][downwash]") {
     // Printed to 5 decimals: margin half a unit of the last digit.
     CHECK(d.wing == Approx(0.15016).margin(5e-6));
     CHECK(d.propeller == Approx(0.22146).margin(5e-6));
-    CHECK(d.total == Approx(0.37162).margin(5e-6));
+    CHECK(d.total == Approx(kDownwashGradient).margin(5e-6));
     CHECK(d.total == d.wing + d.propeller);
   }
   SECTION("at the paper's 2790.1 kg the propeller term gives 0.37184 (reference section 2)") {
@@ -248,9 +248,9 @@ TEST_CASE("Drag polar and Eq 8", "[aero][drag]") {
     CHECK(drag_slope_per_rad(4.0, 0.5, 8.0, 0.8) == Approx(4.0 / (kPi * 6.4)).epsilon(1e-14));
   }
   SECTION("Eq 8 is the derivative of the polar along the lift curve") {
-    const double slope = 4.416021, alpha = 0.02, h = 1e-6;
+    const double slope = kWingLiftSlope_per_rad, alpha = 0.02, h = 1e-6;
     const auto cd = [&](double a) {
-      return wing_drag_coefficient(0.0085589, 0.3 + slope * a, kWingAspectRatio, e);
+      return wing_drag_coefficient(kWingZeroLiftDrag, 0.3 + slope * a, kWingAspectRatio, e);
     };
     const double numeric = (cd(alpha + h) - cd(alpha - h)) / (2.0 * h);
     CHECK(drag_slope_per_rad(slope, 0.3 + slope * alpha, kWingAspectRatio, e) ==
@@ -391,15 +391,15 @@ TEST_CASE("Tandem pitching moment, Eq 1, 4, 5, 9", "[aero][pitching_moment]") {
   SECTION("the Wigeon at stall with full elevons: limit about 2.22 m (reference section 1)") {
     // CL_max 1.90449 / 1.25697, Delta CL = tau_e b_e/b CL_alpha delta_e (Eq 30-31) =
     // 0.449666 * 0.868 * 4.416021 * 10 deg = 0.300828 up on the front wing, down on the rear.
-    const double delta = 0.449666 * 0.868 * 4.416021 * 10.0 * kDeg;
-    const double cl_f = 1.90449 + delta, cl_r = 1.25697 - delta;
+    const double delta = 0.449666 * 0.868 * kWingLiftSlope_per_rad * 10.0 * kDeg;
+    const double cl_f = kFrontMaxLiftCoefficient + delta, cl_r = kRearMaxLiftCoefficient - delta;
     const WingCoefficients front{
         .lift = cl_f,
-        .drag = wing_drag_coefficient(0.0085589, cl_f, kWingAspectRatio, kOswaldFactor),
+        .drag = wing_drag_coefficient(kWingZeroLiftDrag, cl_f, kWingAspectRatio, kOswaldFactor),
         .moment_ac = kWingMomentCoefficientAc};
     const WingCoefficients rear{
         .lift = cl_r,
-        .drag = wing_drag_coefficient(0.0085589, cl_r, kWingAspectRatio, kOswaldFactor),
+        .drag = wing_drag_coefficient(kWingZeroLiftDrag, cl_r, kWingAspectRatio, kOswaldFactor),
         .moment_ac = kWingMomentCoefficientAc};
     CHECK(controllability_limit_x_m(g, front, rear) == Approx(2.22).margin(0.005));
   }

@@ -148,9 +148,10 @@ TEST_CASE("Eq 1 at stall with full elevon", "[tail][elevon]") {
   // CL_max - dCL, drag of the polar at those C_L.
   const double dcl = 0.3;
   const double x_cg = 2.5;
-  const double cl_f = 1.90449 + dcl, cl_r = 1.25697 - dcl;
+  const double cl_f = kFrontMaxLiftCoefficient + dcl, cl_r = kRearMaxLiftCoefficient - dcl;
   const double k = 1.0 / (std::numbers::pi * 6.8 * 0.65);
-  const double cd_f = 0.0085589 + cl_f * cl_f * k, cd_r = 0.0085589 + cl_r * cl_r * k;
+  const double cd_f = kWingZeroLiftDrag + cl_f * cl_f * k,
+               cd_r = kWingZeroLiftDrag + cl_r * cl_r * k;
   const double s = 0.5 / kWingMac_m;  // S_i / (S c)
   const double by_hand = -0.002867 * 0.5 - cd_f * 0.40 * s + cl_f * (x_cg - 0.5) * s +
                          cd_r * 1.005 * s - cl_r * (6.1 - x_cg) * s - 0.002867 * 0.5;
@@ -270,8 +271,8 @@ TEST_CASE("Eq 34-36 strip theory for the Wigeon", "[tail][aileron]") {
   // Eq 35 by hand: -(6.028232 + 0.00347) c_r b (1 + 3 x 0.45) / (24 S) = -0.8146 (reference
   // section 4 item 3).
   const double damping = wing_roll_damping(kWing);
-  CHECK(damping == Approx(-(6.028232 + 0.00347) * kWingRootChord_m * kWingSpan_m * 2.35 /
-                          (24.0 * kWingArea_m2))
+  CHECK(damping == Approx(-(kAirfoilLiftSlope_per_rad + 0.00347) * kWingRootChord_m * kWingSpan_m *
+                          2.35 / (24.0 * kWingArea_m2))
                        .epsilon(1e-14));
   CHECK(damping == Approx(-0.8146).epsilon(1e-4));
   // Eq 36 with equal wings: each counts half.

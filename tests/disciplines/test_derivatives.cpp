@@ -5,11 +5,11 @@
 #include <numbers>
 
 #include "core/problem.hpp"
+#include "disciplines/common/derivative_keys.hpp"
 #include "disciplines/derivatives/derivatives_component.hpp"
 #include "disciplines/derivatives/lateral_criteria.hpp"
 #include "disciplines/derivatives/stability_axes.hpp"
 #include "disciplines/derivatives/stability_derivatives.hpp"
-#include "disciplines/dynamics/derivative_keys.hpp"
 #include "tests/support/run_cli.hpp"
 #include "tests/support/wigeon.hpp"
 
@@ -166,7 +166,7 @@ TEST_CASE("Limits: no downwash, no dihedral, no tail", "[derivatives]") {
   CHECK(s.CZadot == 0.0);
   CHECK(s.Cmadot == 0.0);
   // Without downwash the aircraft lift slope is the area-weighted mean of the wings'.
-  CHECK(aircraft_lift_slope_per_rad(a) == Approx(4.416021));
+  CHECK(aircraft_lift_slope_per_rad(a) == Approx(kWingLiftSlope_per_rad));
   a.tail.area_m2 = 0.0;
   const auto l = asymmetric_derivatives(a);
   CHECK(l.CYb == 0.0);

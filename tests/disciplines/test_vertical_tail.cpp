@@ -103,7 +103,7 @@ TEST_CASE("The tail is a half wing (erratum 12)", "[tail][vertical_tail]") {
 TEST_CASE("Eq 10 tail lift slope and the C_n_beta parts", "[tail][vertical_tail]") {
   // Reference section 4 items 4 and 7: 1.86590 /rad with 2 pi, eta 0.95, cruise Mach 0.21458.
   const double slope =
-      vertical_tail_lift_slope_per_rad(kShape, 2.0 * std::numbers::pi, 0.21458, 0.95);
+      vertical_tail_lift_slope_per_rad(kShape, 2.0 * std::numbers::pi, kCruiseMach, 0.95);
   CHECK(slope == Approx(1.86590).epsilon(1e-5));  // printed to 6 digits
   // Erratum 2: nu = pi w^2 l / 24, C_n_beta,fus = -0.02252 (reference section 3).
   const double nu = fuselage_effective_volume_m3(kFuselageLength_m, 1.38);
@@ -111,8 +111,10 @@ TEST_CASE("Eq 10 tail lift slope and the C_n_beta parts", "[tail][vertical_tail]
   CHECK(fuselage_yaw_stiffness_per_rad(nu, kReference) == Approx(-0.02252).epsilon(2e-4));
   // Eq 17 by hand: CL^2 / (4 pi AR) S_w b_w / (S b) with AR = b^2/S = 6.8 and S_w/S = 1/2.
   const double ar = kWingSpan_m * kWingSpan_m / kWingArea_m2;
-  CHECK(wing_yaw_stiffness_per_rad(0.515839, kWingArea_m2, kWingSpan_m, kReference) ==
-        Approx(0.515839 * 0.515839 / (4.0 * std::numbers::pi * ar) * 0.5).epsilon(1e-14));
+  CHECK(
+      wing_yaw_stiffness_per_rad(kCruiseLiftCoefficient, kWingArea_m2, kWingSpan_m, kReference) ==
+      Approx(kCruiseLiftCoefficient * kCruiseLiftCoefficient / (4.0 * std::numbers::pi * ar) * 0.5)
+          .epsilon(1e-14));
   // Eq 21 inverts Eq 20.
   const double per_volume = tail_yaw_stiffness_per_volume(slope, {0.0, 1.0}, kReference);
   const double volume = stability_tail_volume_m3(0.0571, -0.01, per_volume);
@@ -140,21 +142,22 @@ TEST_CASE("The arm solved with the sized tail is a fixed point of Eq 14 and 21",
           "[tail][vertical_tail]") {
   const TailPlacement placement{.shape = kShape,
                                 .fuselage_length_m = kFuselageLength_m,
-                                .x_cg_m = 2.604,
+                                .x_cg_m = kTable5XCg_m,
                                 .arm_chord = ArmChord::mac};
   const double required = 6.8;
   const SizedTail sized = area_with_own_arm(required, placement);
   REQUIRE(sized.meets);
   const double arm =
       vertical_tail_geometry(sized.area_m2, kShape, kFuselageLength_m, ArmChord::mac).x_ac_m -
-      2.604;
+      kTable5XCg_m;
   CHECK(sized.arm_m == arm);
   CHECK(sized.volume_m3 == sized.area_m2 * arm);
   CHECK(sized.volume_m3 >= required);  // exactly, not within rounding
   // The smallest such area: one double less misses the requirement.
   const double smaller = std::nextafter(sized.area_m2, 0.0);
   const double smaller_arm =
-      vertical_tail_geometry(smaller, kShape, kFuselageLength_m, ArmChord::mac).x_ac_m - 2.604;
+      vertical_tail_geometry(smaller, kShape, kFuselageLength_m, ArmChord::mac).x_ac_m -
+      kTable5XCg_m;
   CHECK(smaller * smaller_arm < required);
   // No tail needed.
   CHECK(area_with_own_arm(-1.0, placement).area_m2 == 0.0);
@@ -201,7 +204,7 @@ TEST_CASE("Wigeon tail, printed equations with the arm solved (reference section
   CHECK(e["tail.root_chord_m"] == Approx(1.534).epsilon(5e-3));
   CHECK(e["tail.tip_chord_m"] == Approx(0.613).epsilon(5e-3));
   // The solved arm is the sized tail's own: x_ac - x_cg.
-  CHECK(e["tail.arm_m"] == Approx(e["tail.x_ac_m"] - 2.604).epsilon(1e-14));
+  CHECK(e["tail.arm_m"] == Approx(e["tail.x_ac_m"] - kTable5XCg_m).epsilon(1e-14));
   // Rudder over the whole span, chord 0.24 of the MAC.
   CHECK(e["tail.rudder_span_m"] == e["tail.span_m"]);
   CHECK(e["tail.rudder_chord_m"] == Approx(0.24 * e["tail.mac_m"]).epsilon(1e-15));
@@ -239,7 +242,7 @@ TEST_CASE("Wigeon tail, class-I arm and the design code's choices (reference sec
     CHECK(e["tail.span_m"] == Approx(1.503).epsilon(5e-3));  // paper Fig 9
     // Eq 11 with x_v = l_fus.
     CHECK(e["tail.class_one_area_m2"] ==
-          Approx(0.04 * 2.0 * kWingArea_m2 * kWingSpan_m / (kFuselageLength_m - 2.604))
+          Approx(0.04 * 2.0 * kWingArea_m2 * kWingSpan_m / (kFuselageLength_m - kTable5XCg_m))
               .epsilon(1e-14));
   }
   SECTION("the 2021 design code: class-I arm, mean chord in Eq 14, the wing's taper in the sweep") {
@@ -253,7 +256,7 @@ TEST_CASE("Wigeon tail, class-I arm and the design code's choices (reference sec
     // Reference section 1: l_v = 4.17703 m (x_ac 6.78103 m of the class-I tail) and the MAC height
     // above the CG z_v = h_fus + y_MAC - z_cg = 1.6492 m with z_cg = 0.70 m.
     CHECK(e["tail.arm_m"] == Approx(4.17703).epsilon(1e-5));
-    CHECK(2.604 + e["tail.arm_m"] == Approx(6.78103).epsilon(1e-6));
+    CHECK(kTable5XCg_m + e["tail.arm_m"] == Approx(6.78103).epsilon(1e-6));
     CHECK(e["tail.z_mac_m"] - 0.70 == Approx(1.6492).epsilon(1e-4));
   }
 }

@@ -100,7 +100,7 @@ TEST_CASE("Flight condition of the Wigeon", "[flight_condition][wigeon]") {
   CHECK(e["flight.speed_of_sound_m_s"] == Approx(336.434).epsilon(1e-6));
   // Reference section 1 prints Mach 0.21458 (the design code's a = sqrt(1.4 287 T)); the
   // standard gas constant gives 0.214564: relative 1e-4.
-  CHECK(e["flight.mach"] == Approx(0.21458).epsilon(1e-4));
+  CHECK(e["flight.mach"] == Approx(kCruiseMach).epsilon(1e-4));
   CHECK(e["flight.mach"] == Approx(72.18676 / 336.43397).epsilon(1e-7));
   CHECK(e["flight.cruise_dynamic_pressure_pa"] ==
         Approx(0.5 * 1.1116425 * 72.18676 * 72.18676).epsilon(1e-7));
@@ -137,53 +137,57 @@ TEST_CASE("Wing sizing relations by hand", "[wing_placement]") {
   CHECK(a.rear_m2 == Approx(12.0).epsilon(1e-14));
   CHECK(equal_lift_coefficient(10000.0, 2000.0, 10.0) == Approx(0.5).epsilon(1e-14));
   // Reference section 1: 311.99 kg per 9.910671 m2 wing.
-  CHECK(wing_mass_kg(9.910671, 311.99 / 9.910671) == Approx(311.99).epsilon(1e-12));
+  CHECK(wing_mass_kg(kWingArea_m2, 311.99 / kWingArea_m2) == Approx(311.99).epsilon(1e-12));
 }
 
 TEST_CASE("Wigeon wing placement reproduces the published values", "[wing_placement][wigeon]") {
   const Evaluated e = evaluate(kWingEntry, wigeon_section());
   // Geometry, reference section 1 (7 digits: relative 1e-6).
-  CHECK(e["wing.front_area_m2"] == Approx(9.910671).epsilon(1e-6));
-  CHECK(e["wing.rear_area_m2"] == Approx(9.910671).epsilon(1e-6));
-  CHECK(e["wing.front_span_m"] == Approx(8.209297).epsilon(1e-6));
-  CHECK(e["wing.rear_span_m"] == Approx(8.209297).epsilon(1e-6));
-  CHECK(e["wing.front_root_chord_m"] == Approx(1.665172).epsilon(1e-6));
-  CHECK(e["wing.front_tip_chord_m"] == Approx(0.45 * 1.665172).epsilon(1e-6));
-  CHECK(e["wing.front_mac_m"] == Approx(1.265148).epsilon(1e-6));
+  CHECK(e["wing.front_area_m2"] == Approx(kWingArea_m2).epsilon(1e-6));
+  CHECK(e["wing.rear_area_m2"] == Approx(kWingArea_m2).epsilon(1e-6));
+  CHECK(e["wing.front_span_m"] == Approx(kWingSpan_m).epsilon(1e-6));
+  CHECK(e["wing.rear_span_m"] == Approx(kWingSpan_m).epsilon(1e-6));
+  CHECK(e["wing.front_root_chord_m"] == Approx(kWingRootChord_m).epsilon(1e-6));
+  CHECK(e["wing.front_tip_chord_m"] == Approx(0.45 * kWingRootChord_m).epsilon(1e-6));
+  CHECK(e["wing.front_mac_m"] == Approx(kWingMac_m).epsilon(1e-6));
   CHECK(e["wing.mac_m"] == Approx(1.26515).epsilon(1e-5));  // c-bar, Eq 3
   // Eq 10: CL_alpha = 4.416021 /rad per wing (reference section 1; inputs to 5-7 digits).
-  CHECK(e["wing.front_cl_alpha_per_rad"] == Approx(4.416021).epsilon(2e-6));
-  CHECK(e["wing.rear_cl_alpha_per_rad"] == Approx(4.416021).epsilon(2e-6));
+  CHECK(e["wing.front_cl_alpha_per_rad"] == Approx(kWingLiftSlope_per_rad).epsilon(2e-6));
+  CHECK(e["wing.rear_cl_alpha_per_rad"] == Approx(kWingLiftSlope_per_rad).epsilon(2e-6));
   // Eq 6 + Eq 7 at W = 2793.79 kg (reference section 2): printed to 5 decimals.
   CHECK(e["wing.downwash_gradient_wing"] == Approx(0.15016).margin(5e-6));
   CHECK(e["wing.downwash_gradient_propeller"] == Approx(0.22146).margin(5e-6));
-  CHECK(e["wing.downwash_gradient"] == Approx(0.37162).margin(5e-6));
+  CHECK(e["wing.downwash_gradient"] == Approx(kDownwashGradient).margin(5e-6));
   // Eq 5 at x_cg = 2.604 m: C_m_alpha = -0.1320 (paper Table 5, 4 digits: relative 5e-4).
   CHECK(e["wing.cm_alpha_aft_cg_per_rad"] == Approx(-0.1320).epsilon(5e-4));
   // Eq 8 hand value: 2 CL_alpha CL / (pi AR e).
   CHECK(e["wing.front_cd_alpha_per_rad"] ==
-        Approx(2.0 * 4.416021 * 0.515839 / (M_PI * 6.8 * 0.65)).epsilon(2e-6));
+        Approx(2.0 * kWingLiftSlope_per_rad * kCruiseLiftCoefficient / (M_PI * 6.8 * 0.65))
+            .epsilon(2e-6));
   // Static margin definition: (x_np - x_cg,aft) / c-bar.
   CHECK(e["wing.static_margin"] ==
-        Approx((e["wing.neutral_point_x_m"] - 2.604) / e["wing.mac_m"]).epsilon(1e-12));
+        Approx((e["wing.neutral_point_x_m"] - kTable5XCg_m) / e["wing.mac_m"]).epsilon(1e-12));
   // dC_m_alpha/dx_cg = (CL_a,f S_f + CL_a,r (1 - eps') S_r) / (S c-bar), so the neutral point
   // lies -C_m_alpha / that behind 2.604 m: 2.6504 m (hand value from the published numbers).
-  const double per_m = 4.416021 * (2.0 - 0.37162) / 2.0 / 1.265148;
-  CHECK(e["wing.neutral_point_x_m"] == Approx(2.604 + 0.1320 / per_m).margin(1e-3));
+  const double per_m = kWingLiftSlope_per_rad * (2.0 - kDownwashGradient) / 2.0 / kWingMac_m;
+  CHECK(e["wing.neutral_point_x_m"] == Approx(kTable5XCg_m + 0.1320 / per_m).margin(1e-3));
   // Eq 4 at stall with full elevons: about 2.22 m (reference section 1).
   CHECK(e["wing.cg_limit_fwd_x_m"] == Approx(2.22).margin(0.005));
-  CHECK(e["wing.front_stall_cl"] == Approx(1.90449 + 0.300828).epsilon(1e-12));
-  CHECK(e["wing.rear_stall_cl"] == Approx(1.25697 - 0.300828).epsilon(1e-12));
+  CHECK(e["wing.front_stall_cl"] == Approx(kFrontMaxLiftCoefficient + 0.300828).epsilon(1e-12));
+  CHECK(e["wing.rear_stall_cl"] == Approx(kRearMaxLiftCoefficient - 0.300828).epsilon(1e-12));
   // Wing masses: the areal mass of 311.99 kg per 9.910671 m2 (reference section 1).
   CHECK(e["wing.front_mass_kg"] == Approx(311.99).epsilon(1e-6));
   CHECK(e["wing.rear_mass_kg"] == Approx(311.99).epsilon(1e-6));
   CHECK(e["wing.front_dihedral_rad"] == Approx(-0.5 * M_PI / 180.0).epsilon(1e-12));
   CHECK(e["wing.rear_dihedral_rad"] == Approx(-4.0 * M_PI / 180.0).epsilon(1e-12));
   // Induced drag of the equal wings: CL^2 / (pi AR e) each.
-  CHECK(e["wing.cruise_induced_drag_coefficient"] ==
-        Approx(0.515839 * 0.515839 / (M_PI * 6.8 * 0.65)).epsilon(1e-12));
+  CHECK(
+      e["wing.cruise_induced_drag_coefficient"] ==
+      Approx(kCruiseLiftCoefficient * kCruiseLiftCoefficient / (M_PI * 6.8 * 0.65)).epsilon(1e-12));
   CHECK(e["wing.cruise_drag_coefficient"] ==
-        Approx(0.0085589 + 0.515839 * 0.515839 / (M_PI * 6.8 * 0.65)).epsilon(1e-12));
+        Approx(kWingZeroLiftDrag +
+               kCruiseLiftCoefficient * kCruiseLiftCoefficient / (M_PI * 6.8 * 0.65))
+            .epsilon(1e-12));
   // Both constraints hold at the calibrated envelope's forward end 2.541 m.
   for (const auto& c : e.constraints()) {
     INFO(c.name);
@@ -240,7 +244,7 @@ TEST_CASE("Neutral point moves aft with S_rear/S_fwd and with a lower AR_fwd (Fi
       const WingPlacementResult r = analyse_wing_placement(in);
       CHECK(r.neutral_point_x_m > previous);
       CHECK(r.cg_limit_fwd_x_m > previous_limit);  // controllability gets harder too
-      CHECK(r.front.planform.area_m2 + r.rear.planform.area_m2 == Approx(19.821342));
+      CHECK(r.front.planform.area_m2 + r.rear.planform.area_m2 == Approx(kTotalWingArea_m2));
       previous = r.neutral_point_x_m;
       previous_limit = r.cg_limit_fwd_x_m;
     }
@@ -289,7 +293,7 @@ TEST_CASE("Cruise lift from the weight", "[wing_placement]") {
   CHECK(e["wing.rear_cruise_cl"] == Approx(cl).epsilon(1e-12));
   // A smaller C_L than the design code's 0.515839 gives a smaller propeller downwash (C_L^(3/4)).
   CHECK(e["wing.downwash_gradient_propeller"] ==
-        Approx(0.221457 * std::pow(cl / 0.515839, 0.75)).epsilon(1e-5));
+        Approx(0.221457 * std::pow(cl / kCruiseLiftCoefficient, 0.75)).epsilon(1e-5));
   SECTION("a weight the wings cannot carry below CL_max is an analysis failure") {
     section["coupled"]["flight.cruise_dynamic_pressure_pa"] = 500.0;  // CL = 2.76 > 1.90
     Problem problem = assemble_single(kWingEntry, ConfigDocument::from_json(section, "test"));
@@ -369,7 +373,8 @@ TEST_CASE("tandem eval wing_placement and flight_condition from the command line
   const auto wing = run_tandem("eval wing_placement " + eval_path("wing_placement"));
   REQUIRE(wing.exit_code == 0);
   const json result = json::parse(wing.out);
-  CHECK(result["outputs"]["wing.downwash_gradient"].get<double>() == Approx(0.37162).margin(5e-6));
+  CHECK(result["outputs"]["wing.downwash_gradient"].get<double>() ==
+        Approx(kDownwashGradient).margin(5e-6));
   CHECK(result["outputs"]["wing.cm_alpha_aft_cg_per_rad"].get<double>() ==
         Approx(-0.1320).epsilon(5e-4));
   CHECK(result["constraints"].size() == 2);
