@@ -2,7 +2,8 @@
 
 #include <cmath>
 #include <limits>
-#include <numbers>
+
+#include "core/units.hpp"
 
 namespace tandem::control {
 
@@ -64,7 +65,7 @@ Margins stability_margins(const LinearSystem& loop, const MarginGrid& grid) {
     if (std::isfinite(g0) && std::isfinite(g1) && (g0 < 0.0) != (g1 < 0.0) &&
         std::max(std::abs(g0), std::abs(g1)) > kFlat) {
       const double wc = bisect(log_gain, prev_log, cur_log);
-      const double pm = wrap_degrees(180.0 + std::arg(response(wc)) * 180.0 / std::numbers::pi);
+      const double pm = wrap_degrees(180.0 + degrees(std::arg(response(wc))));
       if (std::abs(pm) < std::abs(m.phase_margin_deg)) {
         m.phase_margin_deg = pm;
         m.gain_crossover_rad_s = wc;

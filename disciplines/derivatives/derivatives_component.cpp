@@ -1,10 +1,10 @@
 #include "disciplines/derivatives/derivatives_component.hpp"
 
 #include "core/units.hpp"
+#include "disciplines/common/derivative_keys.hpp"
 #include "disciplines/derivatives/lateral_criteria.hpp"
 #include "disciplines/derivatives/stability_axes.hpp"
 #include "disciplines/derivatives/stability_derivatives.hpp"
-#include "disciplines/dynamics/derivative_keys.hpp"
 
 namespace tandem::derivatives {
 
@@ -317,8 +317,8 @@ class DerivativesComponent final : public Component {
     out[routh_] = criteria.routh_discriminant;
     const DihedralChoice dihedral = dihedral_for_dutch_roll(
         a, r, in[front_limit_] * kRadPerDeg, in[rear_limit_] * kRadPerDeg, in[dihedral_damping_]);
-    out[dihedral_front_] = dihedral.front_rad / kRadPerDeg;
-    out[dihedral_rear_] = dihedral.rear_rad / kRadPerDeg;
+    out[dihedral_front_] = degrees(dihedral.front_rad);
+    out[dihedral_rear_] = degrees(dihedral.rear_rad);
     out[dihedral_reached_] = dihedral.dutch_roll_damping;
     out[dihedral_feasible_] = dihedral.feasible ? 1.0 : 0.0;
     out[dihedral_limit_damping_] = dihedral.limit_damping;

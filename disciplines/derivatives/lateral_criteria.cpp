@@ -41,7 +41,7 @@ double dutch_roll_damping(const Aircraft& aircraft, const dynamics::ReferenceQua
   const auto roots = dynamics::eigenvalues(dynamics::asymmetric_state_space(a, r).A);
   for (const auto& mode :
        dynamics::classify_modes(roots, dynamics::Motion::asymmetric, r.span_m / r.V0_m_s)) {
-    if (mode.name.rfind("Dutch roll", 0) == 0 && mode.oscillatory) return mode.damping_ratio;
+    if (mode.kind == dynamics::ModeKind::dutch_roll && mode.oscillatory) return mode.damping_ratio;
   }
   return 1.0;
 }

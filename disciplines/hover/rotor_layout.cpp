@@ -1,17 +1,16 @@
 #include "disciplines/hover/rotor_layout.hpp"
 
 #include <cmath>
-#include <numbers>
 
 #include "core/errors.hpp"
 #include "core/text.hpp"
+#include "core/units.hpp"
 #include "disciplines/hover/acai.hpp"
 
 namespace tandem::hover {
 
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr long kMaxRotorsPerHalfWing = static_cast<long>(kMaxRotors / 4);
 
 // Spin of a rotor in a config: +1 or -1 (see Rotor).

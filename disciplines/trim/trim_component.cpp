@@ -236,8 +236,8 @@ class CruiseTrimComponent final : public Component {
   }
 
   void write_state(Outputs& out, const StateIds& ids, const TrimState& s) const {
-    out[ids.alpha_deg] = s.alpha_rad / kRadPerDeg;
-    out[ids.elevon_deg] = s.elevon_rad / kRadPerDeg;
+    out[ids.alpha_deg] = degrees(s.alpha_rad);
+    out[ids.elevon_deg] = degrees(s.elevon_rad);
   }
 
   void do_compute(const Inputs& in, Outputs& out) const override {
@@ -271,7 +271,7 @@ class CruiseTrimComponent final : public Component {
     out[power_] = shaft_power_w(mtom.thrust_n / split.engine_count, in[speed_], in[efficiency_]);
     out[front_ct_] = mtom.front_thrust_coefficient;
     out[rear_ct_] = mtom.rear_thrust_coefficient;
-    out[downwash_zero_out_] = a.downwash_zero_alpha_rad / kRadPerDeg;
+    out[downwash_zero_out_] = degrees(a.downwash_zero_alpha_rad);
     write_state(out, mtom_state_, mtom);
     write_state(out, fwd_state_, fwd);
     write_state(out, aft_state_, aft);
