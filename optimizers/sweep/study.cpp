@@ -5,6 +5,7 @@
 
 #include "core/errors.hpp"
 #include "core/parameters.hpp"
+#include "core/summary.hpp"
 #include "core/text.hpp"
 #include "optimizers/sweep/study_reading.hpp"
 
@@ -180,8 +181,10 @@ SectionLayout assemble_base(const ConfigNode& root, const Registry& registry,
   (void)root.choice("run", {"converge"}, "converge");  // the only string form of "run"
   if (root.has("without")) leave_out_sections(root, registry, base);
   study.base_json = base;
-  study.problem = std::make_shared<const Problem>(
-      assemble_problem(registry, ConfigDocument::from_json(base, study.base_path.string())));
+  // A base config's not_assessed section is checked (and so read) before the assembly.
+  const auto resolved = ConfigDocument::from_json(base, study.base_path.string());
+  (void)read_not_assessed(registry, ConfigNode::root(resolved));
+  study.problem = std::make_shared<const Problem>(assemble_problem(registry, resolved));
   return SectionLayout::nested;
 }
 

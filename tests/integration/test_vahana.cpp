@@ -4,8 +4,11 @@
 // models, D derived (ref section 3), E our estimate. Only the 745 kg take-off mass is P; the
 // inputs themselves (areas, aspect ratios, k_mu) test nothing when pinned, so the tests pin what
 // follows from them. Also the config's not_assessed section and its refusals (issue 16).
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -275,4 +278,38 @@ TEST_CASE("tandem converge configs/vahana.json from the CLI: exit 0, the not-ass
   CHECK(cli.exit_code == 0);
   CHECK(cli.out.find("vahana: converged") == 0);
   CHECK(cli.out.find("not assessed: cruise_control:") != std::string::npos);
+}
+
+TEST_CASE("tandem sweep and tandem optimize take a base config with not_assessed",
+          "[vahana][cli]") {
+  // A small Latin hypercube on the Vahana (area ratio, AR_fwd, total area): every case converges.
+  const auto database = std::filesystem::temp_directory_path() /
+                        ("tandem_vahana_lhs_" + std::to_string(::getpid()) + ".sqlite");
+  std::filesystem::remove(database);
+  const nlohmann::json study = {
+      {"description", "Vahana LHS (test)"},
+      {"base_config", vahana_path()},
+      {"run", "converge"},
+      {"design", {{"type", "latin_hypercube"}, {"samples", 6}, {"seed", 1}}},
+      {"inputs",
+       {{{"name", "wing.area_ratio"}, {"lower", 1.0}, {"upper", 1.6}},
+        {{"name", "wing.front_aspect_ratio"}, {"lower", 7.0}, {"upper", 11.0}},
+        {{"name", "wing.total_area_m2"}, {"lower", 7.5}, {"upper", 9.5}}}},
+      {"outputs", {"mass.mtom_kg", "wing.static_margin", "trim.front_cl"}},
+      {"database", database.string()}};
+  const auto sweep = run_tandem("sweep " + write_temp(study.dump()));
+  CHECK(sweep.exit_code == 0);
+  CHECK(sweep.out.find("6 run now, 0 of them failed") != std::string::npos);
+  std::filesystem::remove(database);
+  std::filesystem::remove(database.string() + ".lock");
+
+  // The Wigeon optimisation with a section it does not assess: accepted (3 evaluations only, so
+  // not converged, exit 3; a refusal would be exit 2).
+  const std::string optimize = write_temp(
+      "{\"extends\": \"" + source_path("configs/wigeon_optimize.json") +
+      "\", \"not_assessed\": {\"cruise_control\": \"not needed here\"}, \"optimization\": "
+      "{\"max_evaluations\": 3}}");
+  const auto run = run_tandem("optimize " + optimize);
+  CHECK(run.exit_code != 2);
+  CHECK(run.err.find("not_assessed") == std::string::npos);
 }
