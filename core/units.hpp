@@ -9,10 +9,6 @@ namespace tandem {
 inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 [[nodiscard]] constexpr double radians(double degrees) { return degrees * kRadPerDeg; }
-// (radians * 180 / pi: the phase margins subtract 180 deg from it, where the rounding of the
-// product shows.)
-[[nodiscard]] constexpr double degrees(double radians) {
-  return radians * 180.0 / std::numbers::pi;
-}
+[[nodiscard]] constexpr double degrees(double radians) { return radians / kRadPerDeg; }
 
 }  // namespace tandem

@@ -205,20 +205,36 @@ bool shear_facets(const FacetTable& table, double cg_shift_x_m, double cg_shift_
   return true;
 }
 
-double acai(const FacetTable& table, const FacetFrame& frame, double weight_n, double thrust_scale,
-            RotorMask failed) {
-  double min_distance = kInfinity, min_abs_distance = kInfinity;
+namespace {
+
+// Calls visit(positive, negative, g) for every facet that no failed rotor spans, with its
+// support values without the failed rotors (supports_without) and n.G at weight_n; returns how
+// many facets it visited.
+template <typename Visit>
+std::size_t for_each_surviving_facet(const FacetTable& table, const FacetFrame& frame,
+                                     double weight_n, RotorMask failed, Visit&& visit) {
   std::size_t used = 0;
   for (std::size_t j = 0; j < table.facet_count; ++j) {
     if ((table.members[j] & failed) != 0U) continue;
     double positive = 0.0, negative = 0.0;
     supports_without(table, frame, j, failed, positive, negative);
-    const double g = frame.thrust_normal[j] * weight_n;
-    const double distance = std::min(thrust_scale * positive - g, thrust_scale * negative + g);
-    min_distance = std::min(min_distance, distance);
-    min_abs_distance = std::min(min_abs_distance, std::abs(distance));
+    visit(positive, negative, frame.thrust_normal[j] * weight_n);
     ++used;
   }
+  return used;
+}
+
+}  // namespace
+
+double acai(const FacetTable& table, const FacetFrame& frame, double weight_n, double thrust_scale,
+            RotorMask failed) {
+  double min_distance = kInfinity, min_abs_distance = kInfinity;
+  const std::size_t used = for_each_surviving_facet(
+      table, frame, weight_n, failed, [&](double positive, double negative, double g) {
+        const double distance = std::min(thrust_scale * positive - g, thrust_scale * negative + g);
+        min_distance = std::min(min_distance, distance);
+        min_abs_distance = std::min(min_abs_distance, std::abs(distance));
+      });
   const double scale = weight_n + thrust_scale * frame.generator_norm_sum;
   return du_index(used, min_distance, min_abs_distance, kZeroTolerance * scale);
 }
@@ -296,17 +312,12 @@ double required_thrust_scale(const FacetTable& table, const FacetFrame& frame, d
                              double threshold, RotorMask failed) {
   assert(threshold > 0.0);
   double scale = 0.0;
-  std::size_t used = 0;
-  for (std::size_t j = 0; j < table.facet_count; ++j) {
-    if ((table.members[j] & failed) != 0U) continue;
-    double positive = 0.0, negative = 0.0;
-    supports_without(table, frame, j, failed, positive, negative);
-    const double g = frame.thrust_normal[j] * weight_n;
-    // min(s h+ - g, s h- + g) >= threshold, one linear condition per side of the slab.
-    raise_to_lower_bound(positive, threshold + g, scale);
-    raise_to_lower_bound(negative, threshold - g, scale);
-    ++used;
-  }
+  const std::size_t used = for_each_surviving_facet(
+      table, frame, weight_n, failed, [&](double positive, double negative, double g) {
+        // min(s h+ - g, s h- + g) >= threshold, one linear condition per side of the slab.
+        raise_to_lower_bound(positive, threshold + g, scale);
+        raise_to_lower_bound(negative, threshold - g, scale);
+      });
   return used == 0 ? kInfinity : scale;
 }
 
