@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "app/json_file.hpp"
+#include "core/config.hpp"
 #include "core/errors.hpp"
 #include "core/parameters.hpp"
 #include "core/problem.hpp"

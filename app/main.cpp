@@ -12,6 +12,7 @@
 #include "app/commands.hpp"
 #include "app/optimize_command.hpp"
 #include "app/sweep_command.hpp"
+#include "core/config.hpp"
 #include "core/errors.hpp"
 #include "core/text.hpp"
 #include "core/version.hpp"

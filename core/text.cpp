@@ -44,9 +44,4 @@ std::string closest_match(std::string_view key, std::span<const std::string> can
   return best;
 }
 
-std::string did_you_mean(std::string_view key, std::span<const std::string> candidates) {
-  const std::string suggestion = closest_match(key, candidates);
-  return suggestion.empty() ? std::string() : "; did you mean \"" + suggestion + "\"?";
-}
-
 }  // namespace tandem

@@ -16,9 +16,4 @@ namespace tandem {
 [[nodiscard]] std::string closest_match(std::string_view key,
                                         std::span<const std::string> candidates);
 
-// The one "did you mean" of the engine's messages: "; did you mean \"<closest>\"?", or "" when
-// no candidate is close to `key`.
-[[nodiscard]] std::string did_you_mean(std::string_view key,
-                                       std::span<const std::string> candidates);
-
 }  // namespace tandem

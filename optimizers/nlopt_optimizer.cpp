@@ -10,6 +10,7 @@
 #include <limits>
 #include <nlopt.hpp>
 
+#include "core/config.hpp"
 #include "core/text.hpp"
 #include "optimizers/backends.hpp"
 #include "optimizers/evaluator.hpp"

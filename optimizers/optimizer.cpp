@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/config.hpp"
 #include "core/errors.hpp"
 #include "core/text.hpp"
 #include "optimizers/backends.hpp"

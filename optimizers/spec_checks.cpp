@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/config.hpp"
 #include "core/text.hpp"
 
 namespace tandem {

@@ -14,7 +14,9 @@
 `compare` says, per file, whether the two captures are identical. Two differences are allowed
 and reported separately (issue 20): an infinite margin written as a sentinel (999, 1e12) in one
 and as the new representation in the other, and numbers that differ by at most 1e-15 relative
-(one degree conversion instead of several). Anything else is a difference, and the exit status
+(one degree conversion instead of several). A result JSON is compared value by value, and a
+constraint's margin (value - bound) relative to the larger of its value and bound, the numbers it
+is the difference of. Anything else is a difference, and the exit status
 is 1.
 """
 import argparse
@@ -90,6 +92,63 @@ def numbers_close(a, b):
     return None
 
 
+def compare_json(ta, tb):
+    """A result JSON compared value by value: numbers within REL_TOL relative, a constraint's
+    margin (value - bound) within REL_TOL of the larger of its value and bound, whose difference
+    it is. None when the captures are not result JSON."""
+    try:
+        ea, ja = ta.split("\n", 1)
+        eb, jb = tb.split("\n", 1)
+        da, db = json.loads(ja), json.loads(jb)
+    except (ValueError, json.JSONDecodeError):
+        return None
+    if ea != eb:
+        return False, 0, 0.0, f"{ea} -> {eb}"
+    state = {"rounding": 0, "worst": 0.0}
+
+    def close(x, y, scale, where):
+        if x == y:
+            return None
+        if isinstance(x, (int, float)) and isinstance(y, (int, float)) and not isinstance(x, bool):
+            if math.isfinite(x) and math.isfinite(y) and abs(x - y) <= REL_TOL * scale:
+                state["rounding"] += 1
+                state["worst"] = max(state["worst"], abs(x - y) / scale)
+                return None
+        return f"{where}: {x!r} -> {y!r}"
+
+    def walk(x, y, where):
+        if isinstance(x, dict) and isinstance(y, dict):
+            if x.keys() != y.keys():
+                return f"{where}: keys differ"
+            if {"margin", "value"} <= x.keys():
+                bounds = [abs(v) for v in (x.get("lower"), x.get("upper"), x["value"])
+                          if isinstance(v, (int, float)) and math.isfinite(v)]
+                scale = max(bounds + [abs(x["margin"])]) or 1.0
+                bad = close(x["margin"], y["margin"], scale, where + "/margin")
+                if bad:
+                    return bad
+                x = {k: v for k, v in x.items() if k != "margin"}
+                y = {k: v for k, v in y.items() if k != "margin"}
+            for k in x:
+                bad = walk(x[k], y[k], f"{where}/{k}")
+                if bad:
+                    return bad
+            return None
+        if isinstance(x, list) and isinstance(y, list):
+            if len(x) != len(y):
+                return f"{where}: lengths differ"
+            for i, (u, v) in enumerate(zip(x, y)):
+                bad = walk(u, v, f"{where}/{i}")
+                if bad:
+                    return bad
+            return None
+        scale = max(abs(x), abs(y)) if isinstance(x, (int, float)) and isinstance(y, (int, float)) else 1.0
+        return close(x, y, scale or 1.0, where)
+
+    where = walk(da, db, "")
+    return where is None, state["rounding"], state["worst"], where
+
+
 def tokens(text):
     """Splits a capture into number and non-number tokens, so numbers compare as numbers."""
     out, word = [], ""
@@ -120,6 +179,17 @@ def compare(base, new):
         ta, tb = a.read_text(), b.read_text()
         if ta == tb:
             print(f"identical {a.name}")
+            continue
+        structured = compare_json(ta, tb)
+        if structured is not None:
+            ok, rounding, worst, where = structured
+            if ok:
+                print(f"equivalent {a.name}: {rounding} numbers within {worst:.1e} relative "
+                      f"(a constraint margin relative to its value and bound)")
+            else:
+                print(f"  {a.name}: {where}")
+                print(f"DIFFERENT {a.name}")
+                failures += 1
             continue
         xa, xb = tokens(ta), tokens(tb)
         kinds = {"rounding": 0, "infinite": 0}

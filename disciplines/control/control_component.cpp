@@ -1,7 +1,11 @@
 #include "disciplines/control/control_component.hpp"
 
 #include <cmath>
+#include <memory>
+#include <nlohmann/json.hpp>
 
+#include "core/component.hpp"
+#include "core/config.hpp"
 #include "core/text.hpp"
 #include "disciplines/common/derivative_keys.hpp"
 #include "disciplines/control/analysis.hpp"
@@ -14,6 +18,11 @@
 namespace tandem::control {
 
 namespace {
+
+constexpr const char* kName = "cruise_control";
+constexpr const char* kDescription =
+    "cruise pitch-attitude and heading controllers: tuning, margins, closed-loop poles and step "
+    "responses (paper III.F)";
 
 using dynamics::AsymmetricDerivatives;
 using dynamics::kAsymmetricKeys;
@@ -206,11 +215,13 @@ class ControlComponent final : public Component {
   LoopOutputs pitch_{}, heading_{};
 };
 
-}  // namespace
-
 std::unique_ptr<Component> make_control_component(const ConfigNode& section) {
   return std::make_unique<ControlComponent>(section);
 }
+
+nlohmann::json example_section() { return {{"tune", false}}; }
+
+}  // namespace
 
 DisciplineEntry discipline() {
   return {.name = kName,
@@ -220,7 +231,5 @@ DisciplineEntry discipline() {
           .post_convergence = true,
           .example = example_section()};
 }
-
-nlohmann::json example_section() { return {{"tune", false}}; }
 
 }  // namespace tandem::control

@@ -1,5 +1,10 @@
 #include "disciplines/derivatives/derivatives_component.hpp"
 
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "core/component.hpp"
+#include "core/config.hpp"
 #include "core/units.hpp"
 #include "disciplines/common/derivative_keys.hpp"
 #include "disciplines/derivatives/lateral_criteria.hpp"
@@ -352,11 +357,13 @@ class DerivativesComponent final : public Component {
       dihedral_limit_damping_;
 };
 
-}  // namespace
-
 std::unique_ptr<Component> make_derivatives_component(const ConfigNode& section) {
   return std::make_unique<DerivativesComponent>(section);
 }
+
+nlohmann::json example_section() { return {{"cruise_drag_coefficient", 0.05}}; }
+
+}  // namespace
 
 DisciplineEntry discipline() {
   return {.name = kName,
@@ -366,7 +373,5 @@ DisciplineEntry discipline() {
           .post_convergence = true,
           .example = example_section()};
 }
-
-nlohmann::json example_section() { return {{"cruise_drag_coefficient", 0.05}}; }
 
 }  // namespace tandem::derivatives

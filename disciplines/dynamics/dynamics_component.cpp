@@ -4,7 +4,11 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
 
+#include "core/component.hpp"
+#include "core/config.hpp"
 #include "core/errors.hpp"
 #include "disciplines/common/derivative_keys.hpp"
 #include "disciplines/dynamics/modes.hpp"
@@ -15,6 +19,10 @@
 namespace tandem::dynamics {
 
 namespace {
+
+constexpr const char* kName = "cruise_dynamics";
+constexpr const char* kDescription =
+    "open-loop cruise eigenmotions, zeros and responses (paper III.E)";
 
 // Zeros of input -> state (Fig 16): the channel's invariant zeros without the rounding of its
 // infinite ones. A zero beyond 1e4 times the fastest pole (and 1 1/s) is such a rounding: the
@@ -323,11 +331,18 @@ class DynamicsComponent final : public Component {
       worst_, spiral_limit_;
 };
 
-}  // namespace
-
 std::unique_ptr<Component> make_dynamics_component(const ConfigNode& section) {
   return std::make_unique<DynamicsComponent>(section);
 }
+
+nlohmann::json example_section() {
+  return {{"Cma", -0.5}, {"Cmq", -10.0}, {"CZa", -4.0},  {"CXu", -0.1},     {"CZ0", -0.5},
+          {"CYb", -0.3}, {"Clb", -0.05}, {"Clp", -0.5},  {"Cnb", 0.05},     {"Cnr", -0.1},
+          {"muc", 100},  {"mub", 15},    {"KX2", 0.02},  {"KY2", 1.0},      {"KZ2", 0.04},
+          {"KXZ", 0.0},  {"CL", 0.5},    {"V0_m_s", 70}, {"chord_m", 1.25}, {"span_m", 8.2}};
+}
+
+}  // namespace
 
 DisciplineEntry discipline() {
   return {.name = kName,
@@ -336,13 +351,6 @@ DisciplineEntry discipline() {
           .make = make_dynamics_component,
           .post_convergence = true,
           .example = example_section()};
-}
-
-nlohmann::json example_section() {
-  return {{"Cma", -0.5}, {"Cmq", -10.0}, {"CZa", -4.0},  {"CXu", -0.1},     {"CZ0", -0.5},
-          {"CYb", -0.3}, {"Clb", -0.05}, {"Clp", -0.5},  {"Cnb", 0.05},     {"Cnr", -0.1},
-          {"muc", 100},  {"mub", 15},    {"KX2", 0.02},  {"KY2", 1.0},      {"KZ2", 0.04},
-          {"KXZ", 0.0},  {"CL", 0.5},    {"V0_m_s", 70}, {"chord_m", 1.25}, {"span_m", 8.2}};
 }
 
 }  // namespace tandem::dynamics

@@ -1,22 +1,8 @@
 #pragma once
 
-#include <memory>
-#include <nlohmann/json.hpp>
-
-#include "core/component.hpp"
-#include "core/config.hpp"
 #include "core/registry.hpp"
 
 namespace tandem::dynamics {
-
-// The discipline's name (also its config section) and its one description.
-inline constexpr const char* kName = "cruise_dynamics";
-inline constexpr const char* kDescription =
-    "open-loop cruise eigenmotions, zeros and responses (paper III.E)";
-
-// Its registry entry: run position 130 (after stability_derivatives, whose outputs it reads),
-// post-convergence.
-[[nodiscard]] DisciplineEntry discipline();
 
 // Open-loop cruise dynamics from given stability and control derivatives (paper III.E): the
 // "cruise_dynamics" section holds the derivatives by their Table 5 names (missing ones are 0; in
@@ -24,9 +10,8 @@ inline constexpr const char* kDescription =
 // KZ2, KXZ, CL, V0_m_s, chord_m, span_m. Outputs: eigenvalues of both motions, the asymmetric
 // modes, the zeros of every input -> state channel, and with "responses" the Fig 17-19 time
 // responses. `tandem eval cruise_dynamics` runs this component on such a section.
-[[nodiscard]] std::unique_ptr<Component> make_dynamics_component(const ConfigNode& section);
-
-
-[[nodiscard]] nlohmann::json example_section();
+// Its registry entry: run position 130 (after stability_derivatives, whose outputs it reads),
+// post-convergence.
+[[nodiscard]] DisciplineEntry discipline();
 
 }  // namespace tandem::dynamics

@@ -1,8 +1,12 @@
 #include "disciplines/fuselage/fuselage_component.hpp"
 
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
+#include "core/component.hpp"
+#include "core/config.hpp"
 #include "disciplines/weights/fuselage_mass.hpp"
 
 namespace tandem::fuselage {
@@ -81,11 +85,15 @@ class FuselageComponent final : public Component {
   OutputId mass_out_, x_cg_, z_cg_, perimeter_out_;
 };
 
-}  // namespace
-
 std::unique_ptr<Component> make_fuselage_component(const ConfigNode& section) {
   return std::make_unique<FuselageComponent>(section);
 }
+
+nlohmann::json example_section() {
+  return {{"length_m", 7.348879}, {"width_m", 1.38}, {"height_m", 1.705}, {"occupants", 5}};
+}
+
+}  // namespace
 
 DisciplineEntry discipline() {
   return {.name = kName,
@@ -93,10 +101,6 @@ DisciplineEntry discipline() {
           .run_position = 20,
           .make = make_fuselage_component,
           .example = example_section()};
-}
-
-nlohmann::json example_section() {
-  return {{"length_m", 7.348879}, {"width_m", 1.38}, {"height_m", 1.705}, {"occupants", 5}};
 }
 
 }  // namespace tandem::fuselage

@@ -1,10 +1,14 @@
 #include "disciplines/gear/gear_component.hpp"
 
 #include <cmath>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/component.hpp"
+#include "core/config.hpp"
 #include "core/errors.hpp"
 #include "core/units.hpp"
 #include "disciplines/gear/gear_config_checks.hpp"
@@ -366,18 +370,8 @@ class LandingGearComponent final : public Component {
       main_item_x_, item_x_, item_z_;
 };
 
-}  // namespace
-
 std::unique_ptr<Component> make_landing_gear_component(const ConfigNode& section) {
   return std::make_unique<LandingGearComponent>(section);
-}
-
-DisciplineEntry discipline() {
-  return {.name = kName,
-          .description = kDescription,
-          .run_position = 70,
-          .make = make_landing_gear_component,
-          .example = example_section()};
 }
 
 nlohmann::json example_section() {
@@ -393,6 +387,16 @@ nlohmann::json example_section() {
           {"rear_rotors", {{{"y_m", 1.0}}, {{"y_m", 2.55}}, {{"y_m", 4.1}}}},
           {"mtom_fraction", 0.04},
           {"nose_mass_fraction", 0.2602941}};
+}
+
+}  // namespace
+
+DisciplineEntry discipline() {
+  return {.name = kName,
+          .description = kDescription,
+          .run_position = 70,
+          .make = make_landing_gear_component,
+          .example = example_section()};
 }
 
 }  // namespace tandem::gear

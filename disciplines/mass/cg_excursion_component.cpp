@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 
+#include "core/component.hpp"
+#include "core/config.hpp"
 #include "core/errors.hpp"
 #include "disciplines/mass/mass_component.hpp"
 #include "disciplines/mass/mass_items.hpp"
@@ -384,11 +388,19 @@ class CgExcursionComponent final : public Component {
   OutputId hover_x_mtom_, hover_z_mtom_, hover_x_fwd_, hover_x_aft_, hover_z_max_;
 };
 
-}  // namespace
-
 std::unique_ptr<Component> make_cg_excursion_component(const ConfigNode& section) {
   return std::make_unique<CgExcursionComponent>(section);
 }
+
+nlohmann::json cg_excursion_example() {
+  // The mass discipline's example items, standing alone, with the loading orders.
+  nlohmann::json section = mass_discipline().example;
+  section["loading_order"] = {"luggage", "pilot", "passengers"};
+  section["boarding_orders"] = {"front_to_back", "back_to_front"};
+  return section;
+}
+
+}  // namespace
 
 // After the mass build-up, whose item list and positions it reads (paper section VII).
 DisciplineEntry cg_excursion_discipline() {
@@ -397,14 +409,6 @@ DisciplineEntry cg_excursion_discipline() {
           .run_position = 60,
           .make = make_cg_excursion_component,
           .example = cg_excursion_example()};
-}
-
-nlohmann::json cg_excursion_example() {
-  // The mass discipline's example items, standing alone, with the loading orders.
-  nlohmann::json section = example_section();
-  section["loading_order"] = {"luggage", "pilot", "passengers"};
-  section["boarding_orders"] = {"front_to_back", "back_to_front"};
-  return section;
 }
 
 }  // namespace tandem::mass

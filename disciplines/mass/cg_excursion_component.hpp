@@ -1,10 +1,5 @@
 #pragma once
 
-#include <memory>
-#include <nlohmann/json.hpp>
-
-#include "core/component.hpp"
-#include "core/config.hpp"
 #include "core/registry.hpp"
 
 namespace tandem::mass {
@@ -15,12 +10,8 @@ namespace tandem::mass {
 // those of the "mass" section (names, categories and rows read from it at assembly; masses and
 // positions from the mass discipline's mass.items.* outputs), unless the section gives its own
 // "items" with mass and position (a stand-alone evaluation, `tandem eval cg_excursion`).
-[[nodiscard]] std::unique_ptr<Component> make_cg_excursion_component(const ConfigNode& section);
-
-// A small valid stand-alone "cg_excursion" section (its own items) for listings.
-[[nodiscard]] nlohmann::json cg_excursion_example();
-
-// The "cg_excursion" discipline: its name, description, run position (60) and factory.
+// Its registry entry: name "cg_excursion" (also its config section), description, run position
+// (60), factory and example section.
 [[nodiscard]] DisciplineEntry cg_excursion_discipline();
 
 }  // namespace tandem::mass

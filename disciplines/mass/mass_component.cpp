@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <array>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
 
+#include "core/component.hpp"
+#include "core/config.hpp"
 #include "core/errors.hpp"
 #include "disciplines/mass/mass_items.hpp"
 #include "disciplines/mass/mass_properties.hpp"
@@ -297,18 +301,8 @@ class MassComponent final : public Component {
   std::array<OutputId, 3> hover_, cruise_;
 };
 
-}  // namespace
-
 std::unique_ptr<Component> make_mass_component(const ConfigNode& section) {
   return std::make_unique<MassComponent>(section);
-}
-
-DisciplineEntry mass_discipline() {
-  return {.name = kName,
-          .description = kDescription,
-          .run_position = 50,
-          .make = make_mass_component,
-          .example = example_section()};
 }
 
 nlohmann::json example_section() {
@@ -321,6 +315,16 @@ nlohmann::json example_section() {
   return {{"items",
            {item("structure", "empty", 1000.0, 3.0), item("battery", "battery", 500.0, 2.0),
             item("pilot", "pilot", 88.0, 1.75), passenger, item("luggage", "luggage", 35.0, 6.5)}}};
+}
+
+}  // namespace
+
+DisciplineEntry mass_discipline() {
+  return {.name = kName,
+          .description = kDescription,
+          .run_position = 50,
+          .make = make_mass_component,
+          .example = example_section()};
 }
 
 }  // namespace tandem::mass

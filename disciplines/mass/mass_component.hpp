@@ -1,10 +1,5 @@
 #pragma once
 
-#include <memory>
-#include <nlohmann/json.hpp>
-
-#include "core/component.hpp"
-#include "core/config.hpp"
 #include "core/registry.hpp"
 
 namespace tandem::mass {
@@ -15,12 +10,8 @@ namespace tandem::mass {
 // payload, MTOM and the inertia about the cruise CG at MTOM. Publishes the item list as vectors in
 // item order (mass.items.mass_kg, mass.items.hover_x_m ..., mass.items.cruise_x_m ...), which the
 // CG excursion (cg_excursion_component.hpp) turns into the loading diagram and the CG envelope.
-[[nodiscard]] std::unique_ptr<Component> make_mass_component(const ConfigNode& section);
-
-// A small valid "mass" section (one empty item, a pilot, a passenger row, luggage) for listings.
-[[nodiscard]] nlohmann::json example_section();
-
-// The "mass" discipline: its name, description, run position (50) and factory.
+// Its registry entry: name "mass" (also its config section), description, run position (50),
+// factory and example section.
 [[nodiscard]] DisciplineEntry mass_discipline();
 
 }  // namespace tandem::mass

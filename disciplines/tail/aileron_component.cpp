@@ -1,7 +1,11 @@
 #include <algorithm>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
+#include "core/component.hpp"
+#include "core/config.hpp"
 #include "core/text.hpp"
 #include "disciplines/tail/aileron.hpp"
 #include "disciplines/tail/components.hpp"
@@ -313,11 +317,15 @@ class AileronComponent final : public Component {
   OutputId roll_rate_, required_rate_, area_in_elevon_;
 };
 
-}  // namespace
-
 std::unique_ptr<Component> make_aileron_component(const ConfigNode& section) {
   return std::make_unique<AileronComponent>(section);
 }
+
+nlohmann::json aileron_example_section() {
+  return {{"front_airfoil_cd0", 0.00347}, {"rear_airfoil_cd0", 0.00347}};
+}
+
+}  // namespace
 
 DisciplineEntry aileron_discipline() {
   return {.name = kName,
@@ -325,10 +333,6 @@ DisciplineEntry aileron_discipline() {
           .run_position = 110,
           .make = make_aileron_component,
           .example = aileron_example_section()};
-}
-
-nlohmann::json aileron_example_section() {
-  return {{"front_airfoil_cd0", 0.00347}, {"rear_airfoil_cd0", 0.00347}};
 }
 
 }  // namespace tandem::tail

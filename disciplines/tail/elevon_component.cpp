@@ -1,6 +1,10 @@
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
+#include "core/component.hpp"
+#include "core/config.hpp"
 #include "disciplines/tail/components.hpp"
 #include "disciplines/tail/effectiveness.hpp"
 #include "disciplines/tail/elevon.hpp"
@@ -207,11 +211,13 @@ class ElevonComponent final : public Component {
   OutputId chord_ratio_out_, stall_cm_;
 };
 
-}  // namespace
-
 std::unique_ptr<Component> make_elevon_component(const ConfigNode& section) {
   return std::make_unique<ElevonComponent>(section);
 }
+
+nlohmann::json elevon_example_section() { return nlohmann::json::object(); }
+
+}  // namespace
 
 DisciplineEntry elevon_discipline() {
   return {.name = kName,
@@ -220,7 +226,5 @@ DisciplineEntry elevon_discipline() {
           .make = make_elevon_component,
           .example = elevon_example_section()};
 }
-
-nlohmann::json elevon_example_section() { return nlohmann::json::object(); }
 
 }  // namespace tandem::tail

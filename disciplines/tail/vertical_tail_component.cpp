@@ -1,8 +1,12 @@
 #include <algorithm>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <optional>
 #include <string>
 
+#include "core/component.hpp"
+#include "core/config.hpp"
 #include "disciplines/tail/components.hpp"
 #include "disciplines/tail/effectiveness.hpp"
 #include "disciplines/tail/vertical_tail.hpp"
@@ -343,11 +347,16 @@ class VerticalTailComponent final : public Component {
   OutputId cn_tail_, oei_moment_, rudder_moment_, dynamic_pressure_ratio_;
 };
 
-}  // namespace
-
 std::unique_ptr<Component> make_vertical_tail_component(const ConfigNode& section) {
   return std::make_unique<VerticalTailComponent>(section);
 }
+
+nlohmann::json vertical_tail_example_section() {
+  return {{"failed_engine_y_m", {4.1046485, 2.7987885, 1.4929285}},
+          {"failed_engine_thrust_n", 153.634}};
+}
+
+}  // namespace
 
 DisciplineEntry vertical_tail_discipline() {
   return {.name = kName,
@@ -355,11 +364,6 @@ DisciplineEntry vertical_tail_discipline() {
           .run_position = 80,
           .make = make_vertical_tail_component,
           .example = vertical_tail_example_section()};
-}
-
-nlohmann::json vertical_tail_example_section() {
-  return {{"failed_engine_y_m", {4.1046485, 2.7987885, 1.4929285}},
-          {"failed_engine_thrust_n", 153.634}};
 }
 
 }  // namespace tandem::tail

@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "core/component.hpp"
+#include "core/config.hpp"
 #include "core/errors.hpp"
 #include "core/text.hpp"
 #include "core/units.hpp"
@@ -308,20 +312,8 @@ class CruiseTrimComponent final : public Component {
   StateIds mtom_state_{}, fwd_state_{}, aft_state_{};
 };
 
-}  // namespace
-
 std::unique_ptr<Component> make_cruise_trim_component(const ConfigNode& section) {
   return std::make_unique<CruiseTrimComponent>(section);
-}
-
-// After the elevon, whose lift per radian it reads; the wing placement and the tail read its
-// cruise state in the next pass (starting values in solver.initial_values).
-DisciplineEntry discipline() {
-  return {.name = kName,
-          .description = kDescription,
-          .run_position = 100,
-          .make = make_cruise_trim_component,
-          .example = example_section()};
 }
 
 nlohmann::json example_section() {
@@ -332,6 +324,18 @@ nlohmann::json example_section() {
           {"thrust_split", "given"},
           {"front_thrust_share", 0.5},
           {"engine_count", 12}};
+}
+
+}  // namespace
+
+// After the elevon, whose lift per radian it reads; the wing placement and the tail read its
+// cruise state in the next pass (starting values in solver.initial_values).
+DisciplineEntry discipline() {
+  return {.name = kName,
+          .description = kDescription,
+          .run_position = 100,
+          .make = make_cruise_trim_component,
+          .example = example_section()};
 }
 
 }  // namespace tandem::trim

@@ -1,10 +1,5 @@
 #pragma once
 
-#include <memory>
-#include <nlohmann/json.hpp>
-
-#include "core/component.hpp"
-#include "core/config.hpp"
 #include "core/registry.hpp"
 
 namespace tandem::trim {
@@ -14,12 +9,8 @@ namespace tandem::trim {
 // that loading state's own mass. It owns the cruise lift split, the drag, the thrust per engine
 // and the cruise shaft power, which the wing placement (Eq 1, 5, 7, 9), the vertical tail
 // (Eq 17, 23) and the derivatives read by name.
-[[nodiscard]] std::unique_ptr<Component> make_cruise_trim_component(const ConfigNode& section);
-
-// A small valid "cruise_trim" section (per-wing polars), for `tandem list`.
-[[nodiscard]] nlohmann::json example_section();
-
-// The "cruise_trim" discipline: its name, description, run position (100) and factory.
+// Its registry entry: name "cruise_trim" (also its config section), description, run position
+// (100), factory and example section.
 [[nodiscard]] DisciplineEntry discipline();
 
 }  // namespace tandem::trim

@@ -1,5 +1,10 @@
 #include "disciplines/wing/flight_condition_component.hpp"
 
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "core/component.hpp"
+#include "core/config.hpp"
 #include "core/config_checks.hpp"
 #include "disciplines/aero/atmosphere.hpp"
 #include "disciplines/wing/flight_condition.hpp"
@@ -78,11 +83,15 @@ class FlightConditionComponent final : public Component {
   OutputId density_, temperature_, pressure_, sound_, mach_, dynamic_pressure_, min_control_speed_;
 };
 
-}  // namespace
-
 std::unique_ptr<Component> make_flight_condition_component(const ConfigNode& section) {
   return std::make_unique<FlightConditionComponent>(section);
 }
+
+nlohmann::json flight_condition_example() {
+  return {{"altitude_m", 1000.0}, {"cruise_speed_m_s", 72.18676}, {"stall_speed_m_s", 40.0}};
+}
+
+}  // namespace
 
 DisciplineEntry flight_condition_discipline() {
   return {.name = kName,
@@ -90,10 +99,6 @@ DisciplineEntry flight_condition_discipline() {
           .run_position = 10,
           .make = make_flight_condition_component,
           .example = flight_condition_example()};
-}
-
-nlohmann::json flight_condition_example() {
-  return {{"altitude_m", 1000.0}, {"cruise_speed_m_s", 72.18676}, {"stall_speed_m_s", 40.0}};
 }
 
 }  // namespace tandem::wing

@@ -1,10 +1,14 @@
 #include "disciplines/wing/wing_placement_component.hpp"
 
 #include <algorithm>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/component.hpp"
+#include "core/config.hpp"
 #include "core/config_checks.hpp"
 #include "core/text.hpp"
 #include "core/units.hpp"
@@ -358,18 +362,8 @@ class WingPlacementComponent final : public Component {
   OutputId static_margin_, cg_limit_, cruise_cm_, induced_drag_, drag_;
 };
 
-}  // namespace
-
 std::unique_ptr<Component> make_wing_placement_component(const ConfigNode& section) {
   return std::make_unique<WingPlacementComponent>(section);
-}
-
-DisciplineEntry wing_placement_discipline() {
-  return {.name = kName,
-          .description = kDescription,
-          .run_position = 30,
-          .make = make_wing_placement_component,
-          .example = wing_placement_example()};
 }
 
 nlohmann::json wing_placement_example() {
@@ -394,6 +388,16 @@ nlohmann::json wing_placement_example() {
     section["elevon_" + side + "_delta_cl"] = 0.300828;
   }
   return section;
+}
+
+}  // namespace
+
+DisciplineEntry wing_placement_discipline() {
+  return {.name = kName,
+          .description = kDescription,
+          .run_position = 30,
+          .make = make_wing_placement_component,
+          .example = wing_placement_example()};
 }
 
 }  // namespace tandem::wing

@@ -57,7 +57,7 @@ TEST_CASE("Elliptic perimeter: a circle and a flat ellipse", "[fuselage]") {
 }
 
 TEST_CASE("Fuselage discipline: geometry, mass centre and the mass law", "[fuselage]") {
-  nlohmann::json section = fuselage::example_section();
+  nlohmann::json section = fuselage::discipline().example;
   section["coupled"] = {{"mass.mtom_kg", kContingencyMass_kg}};
   const Evaluated e = evaluate(section);
   CHECK(e["fuselage.mass_kg"] == Approx(204.09).epsilon(1e-4));
