@@ -4,4 +4,6 @@ target_link_libraries(tandem_tail PUBLIC tandem_core tandem_aero tandem_weights)
 tandem_add_test(vertical_tail SOURCES ${PROJECT_SOURCE_DIR}/tests/disciplines/test_vertical_tail.cpp
   LIBS tandem_tail)
 tandem_add_test(control_surfaces
-  SOURCES ${PROJECT_SOURCE_DIR}/tests/disciplines/test_control_surfaces.cpp LIBS tandem_tail)
+  SOURCES ${PROJECT_SOURCE_DIR}/tests/disciplines/test_control_surfaces.cpp
+          ${PROJECT_SOURCE_DIR}/tests/disciplines/test_aileron.cpp
+  LIBS tandem_tail)
