@@ -24,6 +24,7 @@ endif()
 # Uncertainty studies (issue 24): distributions, statistics, Sobol indices; the bad-input and
 # Wigeon checks run the real `tandem sweep`.
 tandem_add_test(uncertainty SOURCES ${PROJECT_SOURCE_DIR}/tests/optimizers/test_uncertainty.cpp
+                ${PROJECT_SOURCE_DIR}/tests/optimizers/test_uncertainty_cli.cpp
                 LIBS tandem_sweep tandem_disciplines SQLite::SQLite3)
 if(TARGET test_uncertainty)
   add_dependencies(test_uncertainty tandem)
