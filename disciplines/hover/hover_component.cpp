@@ -5,9 +5,13 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "core/component.hpp"
+#include "core/config.hpp"
 #include "core/text.hpp"
 #include "disciplines/hover/acai.hpp"
 #include "disciplines/hover/facet_cache.hpp"
@@ -17,6 +21,10 @@
 namespace tandem::hover {
 
 namespace {
+
+constexpr const char* kName = "hover_controllability";
+constexpr const char* kDescription =
+    "hover ACAI with rotor failures, thrust-to-weight sizing (paper IV)";
 
 constexpr double kStandardGravity_m_s2 = 9.80665;
 
@@ -281,18 +289,8 @@ class HoverComponent final : public Component {
       front_rotor_mass_, rear_rotor_mass_;
 };
 
-}  // namespace
-
 std::unique_ptr<Component> make_hover_component(const ConfigNode& section) {
   return std::make_unique<HoverComponent>(section);
-}
-
-DisciplineEntry discipline() {
-  return {.name = kName,
-          .description = kDescription,
-          .run_position = 40,
-          .make = make_hover_component,
-          .example = example_section()};
 }
 
 nlohmann::json example_section() {
@@ -306,6 +304,16 @@ nlohmann::json example_section() {
           {"acai_threshold", 1.0},
           {"rotor_group_reference_mass_kg", 41.883},
           {"rotor_group_reference_thrust_n", 3745.0}};
+}
+
+}  // namespace
+
+DisciplineEntry discipline() {
+  return {.name = kName,
+          .description = kDescription,
+          .run_position = 40,
+          .make = make_hover_component,
+          .example = example_section()};
 }
 
 }  // namespace tandem::hover

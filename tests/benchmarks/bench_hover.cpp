@@ -180,14 +180,13 @@ BENCHMARK(BM_ShearedSingleFailuresByRotorCount)->Arg(4)->Arg(6)->Arg(8)->Arg(12)
 
 // One compute of the hover component inside a model (layout, sizing, failures, rank, masses).
 void BM_ComponentCompute(benchmark::State& state) {
-  nlohmann::json section = example_section();
+  nlohmann::json section = discipline().example;
   section["coupled"] = {{"mass.mtom_kg", 2790.1},       {"cg.hover_x_fwd_m", kCgFwdM},
                         {"cg.hover_x_aft_m", kCgAftM},  {"wing.front_x_ac_m", 0.5},
                         {"wing.rear_x_ac_m", 6.1},      {"wing.front_span_m", 8.209297},
                         {"wing.rear_span_m", 8.209297}, {"mass.ixx_kg_m2", 8223.42},
                         {"mass.iyy_kg_m2", 17849.35},   {"mass.izz_kg_m2", 32689.13}};
-  const DisciplineEntry entry{
-      .name = "hover_controllability", .description = "", .make = make_hover_component};
+  const DisciplineEntry entry = discipline();
   const Problem problem = assemble_single(entry, ConfigDocument::from_json(section, "bench"));
   std::vector<double> values = problem.start;
   for (auto _ : state) {

@@ -21,7 +21,7 @@ namespace {
 // The Wigeon section with the other disciplines' values in its "coupled" object (paper
 // Table 1, wigeon.md section 1; CG envelope 2.541-2.609 m of the calibrated config).
 nlohmann::json wigeon_section() {
-  nlohmann::json section = example_section();
+  nlohmann::json section = discipline().example;
   section["min_thrust_to_weight"] = 12.0 * kWigeonThrustN / (kWigeonMassKg * kG);
   section["coupled"] = {{"mass.mtom_kg", kWigeonMassKg},   {"cg.hover_x_fwd_m", 2.541},
                         {"cg.hover_x_aft_m", 2.609},       {"wing.front_x_ac_m", 0.5},
@@ -40,8 +40,7 @@ struct Evaluated {
 };
 
 Evaluated evaluate_section(const nlohmann::json& section) {
-  const DisciplineEntry entry{
-      .name = "hover_controllability", .description = "", .make = make_hover_component};
+  const DisciplineEntry entry = discipline();
   Evaluated e{assemble_single(entry, ConfigDocument::from_json(section, "test")), {}};
   e.values = e.problem.start;
   e.problem.model->run(e.values);

@@ -108,14 +108,13 @@ TEST_CASE("The one-pass single-failure sweeps equal one acai() per failure, bit 
 
 TEST_CASE("The hover component's results do not depend on what it evaluated before",
           "[hover][component][shear]") {
-  nlohmann::json section = example_section();
+  nlohmann::json section = discipline().example;
   section["coupled"] = {{"mass.mtom_kg", 2790.1},       {"cg.hover_x_fwd_m", 2.541},
                         {"cg.hover_x_aft_m", 2.609},    {"wing.front_x_ac_m", 0.5},
                         {"wing.rear_x_ac_m", 6.1},      {"wing.front_span_m", 8.209297},
                         {"wing.rear_span_m", 8.209297}, {"mass.ixx_kg_m2", 8223.42},
                         {"mass.iyy_kg_m2", 17849.35},   {"mass.izz_kg_m2", 32689.13}};
-  const DisciplineEntry entry{
-      .name = "hover_controllability", .description = "", .make = make_hover_component};
+  const DisciplineEntry entry = discipline();
   const Problem problem = assemble_single(entry, ConfigDocument::from_json(section, "test"));
   const Model& model = *problem.model;
   const std::size_t fwd = model.variable("cg.hover_x_fwd_m").start;
