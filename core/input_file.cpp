@@ -87,7 +87,8 @@ std::string read_input_file(const fs::path& path, std::string_view what,
   return text;
 }
 
-nlohmann::json read_json_file(const fs::path& path, std::string_view what, const std::string& pointer) {
+nlohmann::json read_json_file(const fs::path& path, std::string_view what,
+                              const std::string& pointer) {
   return parse_strict_json(read_input_file(path, what, pointer), path.string());
 }
 
