@@ -1,10 +1,12 @@
 #include "optimizers/spec_checks.hpp"
 
 #include <cmath>
+#include <variant>
 #include <vector>
 
 #include "core/config.hpp"
 #include "core/text.hpp"
+#include "optimizers/config_reader.hpp"
 
 namespace tandem {
 
@@ -119,22 +121,14 @@ std::string check_constraint_bounds(const OutputConstraint& constraint) {
 }
 
 std::string check_backend_options(const BackendOptions& options) {
-  if (options.max_evaluations < 1) return "max_evaluations must be at least 1";
-  if (!(options.x_relative_tolerance >= 0.0) || !(options.f_relative_tolerance >= 0.0)) {
-    return "x_relative_tolerance and f_relative_tolerance must be >= 0";
-  }
-  if (!(options.optimality_tolerance > 0.0)) return "optimality_tolerance must be > 0";
-  if (!(options.constraint_tolerance > 0.0)) return "constraint_tolerance must be > 0";
-  if (!kFiniteDifferenceStepRange.contains(options.finite_difference_step)) {
-    return "finite_difference_step = " + format_number(options.finite_difference_step) +
-           " must be in " + kFiniteDifferenceStepRange.describe();
-  }
-  if (!(options.initial_step > 0.0 && options.initial_step <= 1.0)) {
-    return "initial_step = " + format_number(options.initial_step) + " must be in (0, 1]";
-  }
-  if (options.limited_memory_history < 1) return "limited_memory_history must be at least 1";
-  if (!(options.penalty_weight > 0.0) || !std::isfinite(options.penalty_weight)) {
-    return "penalty_weight must be a finite number > 0";
+  // The ranges the config reader checks (kBackendOptions), for options set in code as well.
+  for (const BackendOption& option : kBackendOptions) {
+    const double value = std::visit(
+        [&](auto member) { return static_cast<double>(options.*member); }, option.member);
+    if (!option.bounds.contains(value)) {
+      return std::string(option.name) + " = " + format_number(value) + " is outside " +
+             option.bounds.describe();
+    }
   }
   return {};
 }

@@ -188,3 +188,22 @@ TEST_CASE("class 7: no success is claimed for a design worse than a feasible poi
     }
   }
 }
+
+TEST_CASE("Options set in code are checked against the ranges the config reader uses",
+          "[optimizers][options]") {
+  // kBackendOptions is the one table of the ranges: a spec built in code gets the same refusal,
+  // naming the option, its value and its range, as the config would.
+  const Problem problem = make_sellar();
+  OptimizationSpec spec = sellar_spec();
+  spec.options.initial_step = 2.0;
+  try {
+    (void)make_optimizer("nlopt")->optimize(problem, spec);
+    FAIL("an initial step of 2 was accepted");
+  } catch (const InputError& error) {
+    CHECK_THAT(std::string(error.what()), Catch::Contains("initial_step = 2 is outside (0, 1]"));
+  }
+  spec = sellar_spec();
+  spec.options.max_evaluations = 0;
+  CHECK_THROWS_WITH(make_optimizer("nlopt")->optimize(problem, spec),
+                    Catch::Contains("max_evaluations = 0 is outside"));
+}
