@@ -9,6 +9,9 @@ target_link_libraries(tandem_sweep PUBLIC tandem_core PRIVATE SQLite::SQLite3 Th
 
 # The tests run the real `tandem sweep` (app/), including the interruption tests.
 tandem_add_test(sweep SOURCES ${PROJECT_SOURCE_DIR}/tests/optimizers/test_sweep.cpp
+                ${PROJECT_SOURCE_DIR}/tests/optimizers/test_sweep_recorder.cpp
+                ${PROJECT_SOURCE_DIR}/tests/optimizers/test_sweep_outputs.cpp
+                ${PROJECT_SOURCE_DIR}/tests/optimizers/test_sweep_plots.cpp
                 LIBS tandem_sweep tandem_disciplines SQLite::SQLite3 Threads::Threads)
 if(TARGET test_sweep)
   add_dependencies(test_sweep tandem)
