@@ -1,32 +1,13 @@
 // Design-space sweeps (issue 10): every plot script draws its figure from a small study.
-#include <signal.h>
-#include <sqlite3.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
-#include <chrono>
-#include <cmath>
-#include <csignal>
-#include <cstring>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
-#include <set>
-#include <sstream>
-#include <thread>
 
-#include "core/errors.hpp"
-#include "core/output_file.hpp"
 #include "core/result.hpp"
-#include "core/version.hpp"
 #include "disciplines/all.hpp"
-#include "optimizers/sweep/recorder.hpp"
-#include "optimizers/sweep/runner.hpp"
-#include "optimizers/sweep/sampling.hpp"
 #include "optimizers/sweep/study.hpp"
-#include "tests/support/run_cli.hpp"
-#include "tests/support/study_fixtures.hpp"
 #include "tests/support/sweep_fixtures.hpp"
 
 using namespace tandem;

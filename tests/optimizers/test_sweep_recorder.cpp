@@ -5,29 +5,16 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
-#include <chrono>
-#include <cmath>
-#include <csignal>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
-#include <set>
 #include <sstream>
-#include <thread>
 
-#include "core/errors.hpp"
-#include "core/output_file.hpp"
-#include "core/result.hpp"
 #include "core/version.hpp"
-#include "disciplines/all.hpp"
 #include "optimizers/sweep/recorder.hpp"
 #include "optimizers/sweep/runner.hpp"
-#include "optimizers/sweep/sampling.hpp"
 #include "optimizers/sweep/study.hpp"
-#include "tests/support/run_cli.hpp"
-#include "tests/support/study_fixtures.hpp"
 #include "tests/support/sweep_fixtures.hpp"
 
 using namespace tandem;
