@@ -257,7 +257,8 @@ TEST_CASE("Responses are written in physical units when asked for", "[dynamics]"
   CHECK(e.vector("dynamics.response.rudder_pulse.r_rad_s").size() == 101);
   // Without dt_s and duration_s: the component's one set of defaults, 0.1 s for 60 s.
   input["responses"] = nlohmann::json::object();
-  const auto time = evaluate(input).vector("dynamics.response.time_s");
+  const Evaluated defaults = evaluate(input);  // alive while `time` views its values
+  const auto time = defaults.vector("dynamics.response.time_s");
   REQUIRE(time.size() == 601);
   CHECK(time[600] == Approx(60.0).epsilon(1e-12));
   // The one limit: 10^5 steps.
