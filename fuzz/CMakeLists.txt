@@ -6,9 +6,16 @@ endif()
 
 # Every library is built with coverage instrumentation for the fuzzer and with the sanitizers;
 # only the fuzz executables link libFuzzer's main. UBSan aborts on the first report, so that
-# libFuzzer counts it as a crash.
-set(tandem_fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all
-                           -fno-omit-frame-pointer)
+# libFuzzer counts it as a crash. With TANDEM_SANITIZE=ON (the sanitizer stage of
+# scripts/test.sh, which runs the tests and the fuzz targets from one build) every target already
+# has the same sanitizer flags, and the test executables link the libraries' coverage callbacks
+# from the ASan runtime (its default, empty ones), not from libFuzzer.
+if(TANDEM_SANITIZE)
+  set(tandem_fuzz_sanitizers)
+else()
+  set(tandem_fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all
+                             -fno-omit-frame-pointer)
+endif()
 function(tandem_fuzz_instrument dir)
   get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
   foreach(target ${targets})

@@ -11,6 +11,8 @@ packages=(
   # The fuzz stage of scripts/test.sh: -fsanitize=fuzzer,address,undefined needs clang's runtime
   # libraries (libclang-rt-14-dev), which clang does not pull in without recommends.
   clang libclang-rt-14-dev libfuzzer-14-dev
+  # Optional: scripts/test.sh and scripts/run.sh compile through it when it is there.
+  ccache
 )
 
 missing=()
