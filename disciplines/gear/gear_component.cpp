@@ -23,14 +23,30 @@ constexpr const char* kName = "landing_gear";
 constexpr const char* kDescription =
     "landing-gear placement: height and track width from turn-over (Eq 83), wing clearance (Eq "
     "84), rotor clearance, tip-back and nose-wheel load (paper VI, Fig 28)";
+constexpr const char* kSkidsDescription =
+    "landing-gear placement, skids (our extension of paper VI): height and skid track from "
+    "turn-over about the skid (Eq 83), wing clearance (Eq 84), rotor clearance, tip-back about the "
+    "rear and tip-forward about the front end of the skid contact; not applicable to skids: the "
+    "nose and main wheel load fractions (criterion 2), the nose track ratio and the nose/main "
+    "gear mass split";
+constexpr const char* kRegistryDescription =
+    "landing-gear placement: height and track width from turn-over (Eq 83), wing clearance (Eq "
+    "84), rotor clearance, tip-back and nose-wheel load (paper VI, Fig 28); \"type\": \"skids\" "
+    "for skids (no wheel loads; tip-forward about the skid front end)";
 
 const Bounds kAngleDeg = open(0.0, 90.0);
 
 class LandingGearComponent final : public Component {
  public:
   explicit LandingGearComponent(const ConfigNode& section)
-      : Component(kName, kDescription, kName, "gear.") {
-    check_given_relations(section);
+      : LandingGearComponent(section, read_gear_type(section)) {}
+
+ private:
+  LandingGearComponent(const ConfigNode& section, GearType type)
+      : Component(kName, type == GearType::skids ? kSkidsDescription : kDescription, kName,
+                  "gear."),
+        skids_(type == GearType::skids) {
+    check_given_relations(section, type);
     // The rotor discs come from the layout (hover_controllability owns it); given lists of
     // stations are for one-discipline evals that reproduce the paper's case.
     given_rotors_ = section.has("front_rotors") || section.has("rear_rotors");
@@ -45,17 +61,29 @@ class LandingGearComponent final : public Component {
     declare_constraints();
   }
 
- private:
   void declare_wheels(const ConfigNode& section) {
-    nose_x_ = parameter("nose_wheel_x_m", "m", "x of the two nose (steering) wheels", any_value());
-    main_x_ = parameter("main_wheel_x_m", "m", "x of the two main wheels", any_value());
-    track_ratio_ = parameter("nose_track_ratio", "-",
-                             "nose track width / main track width (1: one track width, paper VI; "
-                             "0: a single nose wheel)",
-                             non_negative(), 1.0);
-    max_track_ = parameter(
-        "max_track_width_m", "m",
-        "widest track width allowed (nose or main); beyond it no placement exists", positive());
+    if (skids_) {
+      // The skid contact's ends take the places of the nose and main wheel stations (a
+      // quadricycle with one track width, gear_placement.hpp).
+      nose_x_ = parameter("skid_front_x_m", "m", "x of the front end of the skids' ground contact",
+                          any_value());
+      main_x_ = parameter("skid_rear_x_m", "m", "x of the rear end of the skids' ground contact",
+                          any_value());
+      max_track_ =
+          parameter("max_track_width_m", "m",
+                    "widest skid track allowed; beyond it no placement exists", positive());
+    } else {
+      nose_x_ =
+          parameter("nose_wheel_x_m", "m", "x of the two nose (steering) wheels", any_value());
+      main_x_ = parameter("main_wheel_x_m", "m", "x of the two main wheels", any_value());
+      track_ratio_ = parameter("nose_track_ratio", "-",
+                               "nose track width / main track width (1: one track width, paper "
+                               "VI; 0: a single nose wheel)",
+                               non_negative(), 1.0);
+      max_track_ = parameter(
+          "max_track_width_m", "m",
+          "widest track width allowed (nose or main); beyond it no placement exists", positive());
+    }
     // The fuselage section owns these; an eval of the gear alone may give them.
     fuselage_width_ = owned_input({.name = "fuselage.width_m",
                                    .unit = "m",
@@ -75,13 +103,15 @@ class LandingGearComponent final : public Component {
   void declare_criteria() {
     max_turnover_ = parameter("max_turnover_angle_deg", "deg", "largest turn-over angle (Eq 83)",
                               kAngleDeg, 55.0);
-    min_nose_load_ = parameter("min_nose_load_fraction", "-",
-                               "smallest share of the weight on the steering (nose) wheels",
-                               unit_interval(), 0.08);
-    min_main_load_ =
-        parameter("min_main_load_fraction", "-",
-                  "smallest share of the weight on the main wheels (at the forward CG)",
-                  unit_interval(), 0.08);
+    if (!skids_) {
+      min_nose_load_ = parameter("min_nose_load_fraction", "-",
+                                 "smallest share of the weight on the steering (nose) wheels",
+                                 unit_interval(), 0.08);
+      min_main_load_ =
+          parameter("min_main_load_fraction", "-",
+                    "smallest share of the weight on the main wheels (at the forward CG)",
+                    unit_interval(), 0.08);
+    }
     wing_angle_ = parameter("min_wing_clearance_angle_deg", "deg",
                             "clearance angle phi_cl of the front wing rotated vertical (Eq 84)",
                             kAngleDeg, 5.0);
@@ -100,9 +130,19 @@ class LandingGearComponent final : public Component {
                   "height of the fuselage end above the fuselage bottom (the tail-strike point)",
                   any_value(), 0.0);
     min_tip_back_ = parameter("min_tip_back_angle_deg", "deg",
-                              "smallest tip-back angle (nose-up pitch about the main wheels before "
-                              "the tail strikes) and smallest CG angle from the vertical there",
+                              skids_ ? "smallest tip-back angle (nose-up pitch about the rear end "
+                                       "of the skid contact before the tail strikes) and smallest "
+                                       "CG angle from the vertical there"
+                                     : "smallest tip-back angle (nose-up pitch about the main "
+                                       "wheels before the tail strikes) and smallest CG angle "
+                                       "from the vertical there",
                               kAngleDeg, 15.0);
+    if (skids_) {
+      min_tip_forward_ = parameter("min_tip_forward_angle_deg", "deg",
+                                   "smallest angle from the vertical at the front end of the skid "
+                                   "contact to the forward, highest CG (our extension)",
+                                   kAngleDeg, 15.0);
+    }
   }
 
   void declare_bodies(const ConfigNode& section, std::size_t front_rotors,
@@ -155,6 +195,7 @@ class LandingGearComponent final : public Component {
   void declare_mass() {
     mtom_fraction_ = parameter("mtom_fraction", "-", "gear mass as a fraction of MTOM",
                                {.lower = 0.0, .upper = 1.0, .upper_open = true});
+    if (skids_) return;
     nose_mass_fraction_ = parameter("nose_mass_fraction", "-",
                                     "share of the gear mass in the nose gears", unit_interval());
   }
@@ -181,14 +222,71 @@ class LandingGearComponent final : public Component {
                       "x of the rear wing (its rotors; matters for unequal tracks)", any_value());
   }
 
+  OutputId out(const std::string& quantity, std::string unit, std::string description,
+               bool key = false) {
+    return add_output({.name = "gear." + quantity,
+                       .unit = std::move(unit),
+                       .description = std::move(description),
+                       .key = key});
+  }
+
+  // Skids: no nose track, no wheel loads, no nose/main split of the mass (not applicable); the
+  // tip-forward angle added.
+  void declare_skid_outputs() {
+    height_ =
+        out("height_m", "m", "gear height: fuselage bottom above the ground (skid height)", true);
+    track_ = out("track_width_m", "m", "skid track width (centreline to centreline)", true);
+    outboard_ =
+        out("outboard_m", "m", "how far the skids stand outboard of the fuselage side", true);
+    height_driver_ = out("height_driver", "-",
+                         "requirement setting the height: 0 none (fuselage on the ground), 1 wing "
+                         "clearance (Eq 84), 2 rotor clearance, 3 tail strike (tip-back angle)",
+                         true);
+    track_driver_ = out("track_driver", "-",
+                        "requirement setting the track: 1 turn-over (Eq 83), 2 tip-back or "
+                        "tip-forward (widened so a lower gear keeps the CG inside the skid "
+                        "contact), 3 maximum track (turn-over not met)",
+                        true);
+    feasible_ = out("placement_feasible", "-",
+                    "1 when the placement meets every criterion, 0 when no placement does", true);
+    cg_distance_ = out("cg_distance_m", "m", "CG distance inboard of the skid (half the track)");
+    turnover_distance_ = out("turnover_required_distance_m", "m",
+                             "distance the maximum turn-over angle needs, (z_cg + h) / tan(psi) "
+                             "(Eq 83)");
+    turnover_angle_ = out("turnover_angle_rad", "rad", "turn-over angle about the skid (Eq 83)");
+    wing_height_ = out("wing_clearance_height_m", "m",
+                       "gear height the front wing rotated vertical needs at this track (Eq 84)");
+    wing_outboard_ = out("wing_point_outboard_m", "m",
+                         "lowest point of the rotated wing outboard of the skid (<= 0: inboard, "
+                         "only its height counts)");
+    rotor_height_ = out("rotor_clearance_height_m", "m",
+                        "gear height the rotor discs need at this track, wings horizontal");
+    tail_height_ = out("tail_strike_height_m", "m", "gear height the minimum tip-back angle needs");
+    tip_back_ = out("tip_back_angle_rad", "rad",
+                    "tip-back angle: nose-up pitch about the rear end of the skid contact until "
+                    "the tail strikes");
+    cg_angle_ = out("cg_angle_from_vertical_rad", "rad",
+                    "angle from the vertical at the rear end of the skid contact to the aft, "
+                    "highest CG");
+    required_cg_angle_ = out("required_cg_angle_rad", "rad",
+                             "the larger of the tip-back angle and the minimum tip-back angle");
+    front_cg_angle_ = out("front_cg_angle_from_vertical_rad", "rad",
+                          "angle from the vertical at the front end of the skid contact to the "
+                          "forward, highest CG (tip-forward; negative: CG ahead of the contact)");
+    required_front_cg_angle_ =
+        out("required_front_cg_angle_rad", "rad", "min_tip_forward_angle_deg in radians");
+    mass_ = out("mass_kg", "kg", "skid mass (fraction of MTOM)", true);
+    item_x_ = out("x_m", "m", "x of the skids' mass centre: mid-contact (our assumption)");
+    item_z_ = out("z_m", "m",
+                  "z of the skids' mass centre: half the gear height below the fuselage bottom "
+                  "(our assumption)");
+  }
+
   void declare_outputs() {
-    const auto out = [&](const std::string& quantity, std::string unit, std::string description,
-                         bool key = false) {
-      return add_output({.name = "gear." + quantity,
-                         .unit = std::move(unit),
-                         .description = std::move(description),
-                         .key = key});
-    };
+    if (skids_) {
+      declare_skid_outputs();
+      return;
+    }
     height_ = out("height_m", "m", "gear height: fuselage bottom above the ground", true);
     track_ = out("track_width_m", "m", "main-wheel track width", true);
     nose_track_ = out("nose_track_width_m", "m", "nose-wheel track width");
@@ -248,12 +346,21 @@ class LandingGearComponent final : public Component {
   }
 
   void declare_constraints() {
-    for (ConstraintSpec& spec : gear_constraints()) add_constraint(std::move(spec));
+    for (ConstraintSpec& spec : gear_constraints(skids_ ? GearType::skids : GearType::wheels)) {
+      add_constraint(std::move(spec));
+    }
   }
 
   void do_compute(const Inputs& in, Outputs& out) const override {
-    const WheelBase wheels{
-        .nose_x_m = in[nose_x_], .main_x_m = in[main_x_], .nose_track_ratio = in[track_ratio_]};
+    // Skids: one track width, the contact's ends as the two stations (gear_placement.hpp).
+    const WheelBase wheels{.nose_x_m = in[nose_x_],
+                           .main_x_m = in[main_x_],
+                           .nose_track_ratio = skids_ ? 1.0 : in[track_ratio_]};
+    if (skids_ && !(wheels.nose_x_m < wheels.main_x_m)) {
+      fail("the front end of the skid contact (gear.skid_front_x_m = " + metres(wheels.nose_x_m) +
+           ") must lie ahead of its rear end (gear.skid_rear_x_m = " + metres(wheels.main_x_m) +
+           ")");
+    }
     if (!(wheels.nose_x_m < wheels.main_x_m)) {
       fail("the nose wheels (gear.nose_wheel_x_m = " + metres(wheels.nose_x_m) +
            ") must stand ahead of the main wheels (gear.main_wheel_x_m = " +
@@ -264,6 +371,10 @@ class LandingGearComponent final : public Component {
            " lies behind cg.x_aft_m = " + metres(in[x_aft_]));
     }
     const TailPoint tail{.x_m = in[fuselage_length_], .z_m = in[tail_z_]};
+    if (skids_ && !(tail.x_m > wheels.main_x_m)) {
+      fail("the fuselage (fuselage.length_m = " + metres(tail.x_m) +
+           ") must end behind the skids (gear.skid_rear_x_m = " + metres(wheels.main_x_m) + ")");
+    }
     if (!(tail.x_m > wheels.main_x_m)) {
       fail("the fuselage (fuselage.length_m = " + metres(tail.x_m) +
            ") must end behind the main wheels (gear.main_wheel_x_m = " + metres(wheels.main_x_m) +
@@ -301,20 +412,27 @@ class LandingGearComponent final : public Component {
       }
     }
 
-    const GearRequirements requirements{.wheels = wheels,
-                                        .x_cg_fwd_m = in[x_fwd_],
-                                        .x_cg_aft_m = in[x_aft_],
-                                        .z_cg_m = in[z_cg_],
-                                        .max_turnover_angle_rad = in[max_turnover_] * kRadPerDeg,
-                                        .min_nose_load_fraction = in[min_nose_load_],
-                                        .min_main_load_fraction = in[min_main_load_],
-                                        .wing = wing,
-                                        .rotors = rotors,
-                                        .tail = tail,
-                                        .min_tip_back_angle_rad = in[min_tip_back_] * kRadPerDeg,
-                                        .max_track_width_m = in[max_track_]};
+    const GearRequirements requirements{
+        .wheels = wheels,
+        .x_cg_fwd_m = in[x_fwd_],
+        .x_cg_aft_m = in[x_aft_],
+        .z_cg_m = in[z_cg_],
+        .max_turnover_angle_rad = in[max_turnover_] * kRadPerDeg,
+        .min_nose_load_fraction = skids_ ? 0.0 : in[min_nose_load_],
+        .min_main_load_fraction = skids_ ? 0.0 : in[min_main_load_],
+        .wing = wing,
+        .rotors = rotors,
+        .tail = tail,
+        .min_tip_back_angle_rad = in[min_tip_back_] * kRadPerDeg,
+        .max_track_width_m = in[max_track_],
+        .type = skids_ ? GearType::skids : GearType::wheels,
+        .min_tip_forward_angle_rad = skids_ ? in[min_tip_forward_] * kRadPerDeg : 0.0};
     const Placement placement = place_gear(requirements);
     const GearAssessment a = assess(requirements, placement);
+    if (skids_) {
+      write_skid_outputs(in, placement, a, out);
+      return;
+    }
 
     const double fuselage_half_width_m = 0.5 * in[fuselage_width_];
     out[height_] = placement.height_m;
@@ -329,9 +447,9 @@ class LandingGearComponent final : public Component {
     out[cg_distance_] = a.cg_distance_m;
     out[turnover_distance_] = a.turnover_required_distance_m;
     out[turnover_angle_] = a.turnover_angle_rad;
-    out[nose_load_min_] = a.nose_load_fraction_min;
-    out[nose_load_max_] = a.nose_load_fraction_max;
-    out[main_load_min_] = a.main_load_fraction_min;
+    out[nose_load_min_] = a.nose_load_fraction_min.value();
+    out[nose_load_max_] = a.nose_load_fraction_max.value();
+    out[main_load_min_] = a.main_load_fraction_min.value();
     out[wing_height_] = a.wing_clearance_height_m;
     out[wing_outboard_] = a.wing_point_distance_outboard_m;
     out[rotor_height_] = a.rotor_clearance_height_m;
@@ -352,9 +470,38 @@ class LandingGearComponent final : public Component {
     out[item_z_] = -0.5 * placement.height_m;
   }
 
+  // The skids' outputs: those of the wheels that apply, and tip-forward.
+  void write_skid_outputs(const Inputs& in, const Placement& placement, const GearAssessment& a,
+                          Outputs& out) const {
+    out[height_] = placement.height_m;
+    out[track_] = a.track_width_m;
+    out[outboard_] = 0.5 * a.track_width_m - 0.5 * in[fuselage_width_];
+    out[height_driver_] = static_cast<double>(placement.height_driver);
+    out[track_driver_] = static_cast<double>(placement.track_driver);
+    out[feasible_] = a.feasible ? 1.0 : 0.0;
+    out[cg_distance_] = a.cg_distance_m;
+    out[turnover_distance_] = a.turnover_required_distance_m;
+    out[turnover_angle_] = a.turnover_angle_rad;
+    out[wing_height_] = a.wing_clearance_height_m;
+    out[wing_outboard_] = a.wing_point_distance_outboard_m;
+    out[rotor_height_] = a.rotor_clearance_height_m;
+    out[tail_height_] = a.tail_strike_height_m;
+    out[tip_back_] = a.tip_back_angle_rad;
+    out[cg_angle_] = a.cg_angle_from_vertical_rad;
+    out[required_cg_angle_] = a.required_cg_angle_rad;
+    out[front_cg_angle_] = a.front_cg_angle_from_vertical_rad.value();
+    out[required_front_cg_angle_] = in[min_tip_forward_] * kRadPerDeg;
+    // Our assumption: the skids' mass (tubes and cross tubes) is uniform along the contact, so
+    // its centre lies mid-contact, half the gear height below the fuselage bottom as for wheels.
+    out[mass_] = in[mtom_fraction_] * in[mtom_];
+    out[item_x_] = 0.5 * (in[nose_x_] + in[main_x_]);
+    out[item_z_] = -0.5 * placement.height_m;
+  }
+
+  bool skids_ = false;
   InputId nose_x_, main_x_, track_ratio_, max_track_, fuselage_width_, fuselage_length_;
   InputId max_turnover_, min_nose_load_, min_main_load_, wing_angle_, wing_extra_, rotor_angle_,
-      rotor_ground_, tail_z_, min_tip_back_;
+      rotor_ground_, tail_z_, min_tip_back_, min_tip_forward_;
   std::optional<InputId> pivot_y_;
   InputId chord_behind_, rotor_radius_;
   bool given_rotors_ = false;
@@ -367,7 +514,7 @@ class LandingGearComponent final : public Component {
       track_driver_, feasible_, cg_distance_, turnover_distance_, turnover_angle_, nose_load_min_,
       nose_load_max_, main_load_min_, wing_height_, wing_outboard_, rotor_height_, tail_height_,
       tip_back_, cg_angle_, required_cg_angle_, mass_, nose_mass_, main_mass_, nose_item_x_,
-      main_item_x_, item_x_, item_z_;
+      main_item_x_, item_x_, item_z_, front_cg_angle_, required_front_cg_angle_;
 };
 
 std::unique_ptr<Component> make_landing_gear_component(const ConfigNode& section) {
@@ -393,7 +540,7 @@ nlohmann::json example_section() {
 
 DisciplineEntry discipline() {
   return {.name = kName,
-          .description = kDescription,
+          .description = kRegistryDescription,
           .run_position = 70,
           .make = make_landing_gear_component,
           .example = example_section()};

@@ -132,6 +132,11 @@ double cg_angle_from_vertical_rad(double height_m, double main_x_m, double x_cg_
   return std::atan2(main_x_m - x_cg_aft_m, z_cg_m + height_m);
 }
 
+double cg_angle_from_vertical_front_rad(double height_m, double front_x_m, double x_cg_fwd_m,
+                                        double z_cg_m) {
+  return std::atan2(x_cg_fwd_m - front_x_m, z_cg_m + height_m);
+}
+
 namespace {
 
 // The pieces of G(w), the gear height the requirements need at main half track w.
@@ -166,9 +171,17 @@ double required_cg_angle_at(const GearRequirements& r, double height_m) {
                   r.min_tip_back_angle_rad);
 }
 
+// Skids only: the forward CG behind the tip-forward line about the front end of the contact.
+bool keeps_cg_behind_front(const GearRequirements& r, double height_m) {
+  return cg_angle_from_vertical_front_rad(height_m, r.wheels.nose_x_m, r.x_cg_fwd_m, r.z_cg_m) >=
+         r.min_tip_forward_angle_rad;
+}
+
+// Criterion 5(b), and for skids tip-forward: both bound the height from above.
 bool keeps_cg_ahead(const GearRequirements& r, double height_m) {
-  return cg_angle_from_vertical_rad(height_m, r.wheels.main_x_m, r.x_cg_aft_m, r.z_cg_m) >=
-         required_cg_angle_at(r, height_m);
+  const bool behind_front = r.type != GearType::skids || keeps_cg_behind_front(r, height_m);
+  return behind_front && cg_angle_from_vertical_rad(height_m, r.wheels.main_x_m, r.x_cg_aft_m,
+                                                    r.z_cg_m) >= required_cg_angle_at(r, height_m);
 }
 
 double widest_track_factor(const WheelBase& wheels) {
@@ -234,9 +247,17 @@ GearAssessment assess(const GearRequirements& r, const Placement& placement) {
       turnover_required_distance_m(r.z_cg_m + h, r.max_turnover_angle_rad);
   a.turnover_angle_rad = turnover_angle_rad(r.z_cg_m + h, a.cg_distance_m);
 
-  a.nose_load_fraction_min = nose_load_fraction(r.wheels, r.x_cg_aft_m);
-  a.nose_load_fraction_max = nose_load_fraction(r.wheels, r.x_cg_fwd_m);
-  a.main_load_fraction_min = 1.0 - a.nose_load_fraction_max;
+  const bool wheels = r.type == GearType::wheels;
+  bool loads_hold = true;
+  if (wheels) {
+    const double nose_min = nose_load_fraction(r.wheels, r.x_cg_aft_m);
+    const double nose_max = nose_load_fraction(r.wheels, r.x_cg_fwd_m);
+    const double main_min = 1.0 - nose_max;
+    a.nose_load_fraction_min = nose_min;
+    a.nose_load_fraction_max = nose_max;
+    a.main_load_fraction_min = main_min;
+    loads_hold = nose_min >= r.min_nose_load_fraction && main_min >= r.min_main_load_fraction;
+  }
 
   const HeightNeeds needs = height_needs(r, w);
   a.wing_clearance_height_m = needs.wing_m;
@@ -249,10 +270,15 @@ GearAssessment assess(const GearRequirements& r, const Placement& placement) {
   a.cg_angle_from_vertical_rad =
       cg_angle_from_vertical_rad(h, r.wheels.main_x_m, r.x_cg_aft_m, r.z_cg_m);
   a.required_cg_angle_rad = required_cg_angle_at(r, h);
+  bool front_holds = true;
+  if (!wheels) {
+    const double front_rad =
+        cg_angle_from_vertical_front_rad(h, r.wheels.nose_x_m, r.x_cg_fwd_m, r.z_cg_m);
+    a.front_cg_angle_from_vertical_rad = front_rad;
+    front_holds = front_rad >= r.min_tip_forward_angle_rad;
+  }
 
-  a.feasible = a.cg_distance_m >= a.turnover_required_distance_m &&
-               a.nose_load_fraction_min >= r.min_nose_load_fraction &&
-               a.main_load_fraction_min >= r.min_main_load_fraction &&
+  a.feasible = a.cg_distance_m >= a.turnover_required_distance_m && loads_hold && front_holds &&
                h >= a.wing_clearance_height_m && h >= a.rotor_clearance_height_m &&
                h >= a.tail_strike_height_m &&
                a.cg_angle_from_vertical_rad >= a.required_cg_angle_rad &&

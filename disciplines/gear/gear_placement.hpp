@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <span>
 
 // Landing-gear placement for ground stability (paper section VI, Eq 83-84, Fig 28).
@@ -10,8 +11,20 @@
 // ground. Quadricycle gear: two nose wheels at x_nose, two main wheels at x_main. The tipping line
 // of the starboard side runs through the starboard nose- and main-wheel ground contacts (Fig 28);
 // everything is symmetric, so starboard bodies (y >= 0) and that line cover both sides.
+//
+// Skids (our extension; the paper places wheels only): two skids, each touching the ground along
+// a straight contact from x_front to x_rear, half a track from the centreline. They are the
+// quadricycle with one track width (nose_track_ratio = 1) whose "nose" and "main" stations are
+// the front and rear ends of the contact: the starboard skid is the tipping line of criterion 1
+// (Eq 83, d = tw / 2), the clearance criteria 3 and 4 roll about it, and the aircraft pitches
+// nose-up about the rear end (criterion 5) and nose-down about the front end (tip-forward, ours).
+// Criterion 2 (nose and main wheel load shares) does not apply: a skid has no steering wheel and
+// carries the weight along its contact.
 // SI units, angles in radians.
 namespace tandem::gear {
+
+// What the aircraft stands on.
+enum class GearType { wheels, skids };
 
 struct WheelBase {
   double nose_x_m = 0.0;
@@ -129,8 +142,16 @@ struct TailPoint {
 [[nodiscard]] double cg_angle_from_vertical_rad(double height_m, double main_x_m, double x_cg_aft_m,
                                                 double z_cg_m);
 
+// Skids, tip-forward (our extension, the mirror of criterion 5(b) about the front end of the skid
+// contact): the angle from the vertical at the front end to the forward, highest CG,
+// atan((x_cg_fwd - x_front) / (z_cg + h)); negative when the CG lies ahead of the contact.
+[[nodiscard]] double cg_angle_from_vertical_front_rad(double height_m, double front_x_m,
+                                                      double x_cg_fwd_m, double z_cg_m);
+
 // Everything the placement depends on.
 struct GearRequirements {
+  // Skids: nose_x_m and main_x_m are the front and rear ends of the skid contact,
+  // nose_track_ratio 1.
   WheelBase wheels;
   double x_cg_fwd_m = 0.0;
   double x_cg_aft_m = 0.0;
@@ -146,6 +167,11 @@ struct GearRequirements {
   double min_tip_back_angle_rad = 0.0;
   // The widest track (nose or main) allowed.
   double max_track_width_m = 0.0;
+  // Wheels: criteria 1-5. Skids: criteria 1, 3, 4, 5 and tip-forward; the load fractions
+  // (min_nose_load_fraction, min_main_load_fraction) are not read.
+  GearType type = GearType::wheels;
+  // Skids only: the smallest angle cg_angle_from_vertical_front_rad must reach.
+  double min_tip_forward_angle_rad = 0.0;
 };
 
 // Which requirement sets the gear height (numbered as in the component's output).
@@ -167,8 +193,9 @@ struct Placement {
 // track (capped at the maximum) and G the largest height requirement at that track. h - G(w(h))
 // increases strictly, so bisection on it converges to the double-precision root; with one track
 // width every piece is linear and this is the closed-form solution of Eq 83 and 84.
-// If the aft CG would then fall behind the tip-back line (criterion 5), the track is widened (a
-// second monotone bisection) until a lower gear keeps it ahead, when the maximum track allows.
+// If the aft CG would then fall behind the tip-back line (criterion 5), or for skids the forward
+// CG ahead of the tip-forward line, the track is widened (a second monotone bisection) until a
+// lower gear keeps it inside, when the maximum track allows.
 // Every requirement the returned placement meets holds in floating point as `assess` checks it;
 // when no placement meets them all, the narrowest-track solution is returned and `assess` flags it.
 [[nodiscard]] Placement place_gear(const GearRequirements& requirements);
@@ -182,10 +209,10 @@ struct GearAssessment {
   double cg_distance_m = 0.0;
   double turnover_required_distance_m = 0.0;
   double turnover_angle_rad = 0.0;
-  // Criterion 2
-  double nose_load_fraction_min = 0.0;
-  double nose_load_fraction_max = 0.0;
-  double main_load_fraction_min = 0.0;
+  // Criterion 2 (wheels only; empty for skids: not applicable)
+  std::optional<double> nose_load_fraction_min;
+  std::optional<double> nose_load_fraction_max;
+  std::optional<double> main_load_fraction_min;
   // Criteria 3 and 4: the gear height each needs at this track
   double wing_clearance_height_m = 0.0;
   double wing_point_distance_outboard_m = 0.0;
@@ -195,6 +222,8 @@ struct GearAssessment {
   double tip_back_angle_rad = 0.0;
   double cg_angle_from_vertical_rad = 0.0;
   double required_cg_angle_rad = 0.0;
+  // Tip-forward (skids only; empty for wheels)
+  std::optional<double> front_cg_angle_from_vertical_rad;
   // All of the above hold, and the widest track is within the maximum.
   bool feasible = false;
 };

@@ -1,17 +1,21 @@
 // Landing-gear placement (paper VI, Eq 83-84, Fig 28): each criterion alone against hand
-// calculations, the joint solve of Eq 83 and 84, the paper's track width and monotonicity. The
-// component, `tandem eval` and bad input are in test_landing_gear_component.cpp.
+// calculations, the joint solve of Eq 83 and 84, the paper's track width and monotonicity, and
+// skids (our extension) with a CG outside the skid contact. The component, `tandem eval`, bad
+// input and the skid case checked by hand are in test_landing_gear_component.cpp.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include "core/constraint.hpp"
 #include "core/errors.hpp"
 #include "core/problem.hpp"
 #include "disciplines/gear/gear_component.hpp"
+#include "disciplines/gear/gear_constraints.hpp"
 #include "disciplines/gear/gear_placement.hpp"
 #include "tests/support/gear_fixtures.hpp"
 #include "tests/support/run_cli.hpp"
@@ -129,7 +133,7 @@ TEST_CASE("criterion 2: load fractions", "[gear]") {
   Case c = quiet_case();
   c.requirements.x_cg_aft_m = 4.6;  // nose share (4.76 - 4.6) / 3.4 = 0.047 < 0.08
   const GearAssessment a = assess(c.requirements, solve(c));
-  CHECK(a.nose_load_fraction_min == Approx(0.16 / 3.4).epsilon(1e-12));
+  CHECK(a.nose_load_fraction_min.value() == Approx(0.16 / 3.4).epsilon(1e-12));
   CHECK_FALSE(a.feasible);
 }
 
@@ -312,4 +316,85 @@ TEST_CASE("monotonicity: higher CG, wider track; larger clearance angle, taller 
   const double low_angle_m = solve(c).height_m;
   c.requirements.wing.roll_angle_rad = 20.0 * kDeg;
   CHECK(solve(c).height_m == low_angle_m);
+}
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Skids whose only possible height requirement is none (everything high above the ground, the
+// tail far aft with a 1 deg tip-back angle): the gear height is 0, so angles follow by hand.
+GearRequirements quiet_skids(double x_cg_fwd_m, double x_cg_aft_m) {
+  return {
+      .wheels = {.nose_x_m = 1.0, .main_x_m = 4.0, .nose_track_ratio = 1.0},
+      .x_cg_fwd_m = x_cg_fwd_m,
+      .x_cg_aft_m = x_cg_aft_m,
+      .z_cg_m = 0.6,
+      .max_turnover_angle_rad = 55.0 * kDeg,
+      .min_nose_load_fraction = 0.0,
+      .min_main_load_fraction = 0.0,
+      .wing = {.x_m = 0.5, .y_m = 0.5, .z_m = 5.0, .radius_m = 0.0, .roll_angle_rad = 5.0 * kDeg},
+      .rotors = {},
+      .tail = {.x_m = 24.0, .z_m = 0.5},
+      .min_tip_back_angle_rad = 1.0 * kDeg,
+      .max_track_width_m = 100.0,
+      .type = GearType::skids,
+      .min_tip_forward_angle_rad = 15.0 * kDeg};
+}
+
+GearAssessment assess_skids(double x_cg_fwd_m, double x_cg_aft_m) {
+  const GearRequirements r = quiet_skids(x_cg_fwd_m, x_cg_aft_m);
+  return assess(r, place_gear(r));
+}
+
+// A skid constraint's margin at an assessed value and lower bound.
+double skid_margin(const std::string& name, double value, double lower) {
+  for (ConstraintSpec& spec : gear_constraints(GearType::skids)) {
+    if (spec.name == name) return evaluate_constraint(spec, "rad", value, lower, kInfinity).margin;
+  }
+  FAIL("no skid constraint " << name);
+  return 0.0;
+}
+
+}  // namespace
+
+TEST_CASE("skids: a CG outside the skid contact violates tip-forward or tip-back",
+          "[gear][skids]") {
+  // h = 0 (no height requirement is positive), z_cg 0.6 m, contact from x 1 to 4 m. Hand values
+  // to 10 significant digits, hence 1e-9 relative.
+  const double min_forward_rad = 15.0 * kDeg;
+  SECTION("inside: both hold, and criterion 2 is not computed") {
+    const GearAssessment a = assess_skids(2.0, 2.5);
+    CHECK(a.feasible);
+    CHECK_FALSE(a.nose_load_fraction_min.has_value());
+    CHECK_FALSE(a.main_load_fraction_min.has_value());
+    CHECK(a.front_cg_angle_from_vertical_rad.has_value());
+  }
+  SECTION("forward CG ahead of the front end") {
+    // atan2(0.8 - 1.0, 0.6) = -0.3217505544 rad; margin against 15 deg (0.2617993878 rad):
+    // -0.5835499422 rad, negative: violated.
+    REQUIRE(place_gear(quiet_skids(0.8, 2.5)).height_m == 0.0);
+    const GearAssessment a = assess_skids(0.8, 2.5);
+    CHECK_FALSE(a.feasible);
+    const double margin = skid_margin("gear.tip_forward",
+                                      a.front_cg_angle_from_vertical_rad.value(), min_forward_rad);
+    CHECK(margin == Approx(-0.5835499422).epsilon(1e-9));
+    CHECK(a.cg_angle_from_vertical_rad >= a.required_cg_angle_rad);  // the aft CG is inside
+  }
+  SECTION("aft CG behind the rear end") {
+    // atan2(4.0 - 4.3, 0.6) = -0.4636476090 rad against the tip-back angle of the tail (x 24,
+    // z 0.5), atan(0.5 / 20) = 0.02499479361 rad (above the 1 deg minimum): -0.4886424026 rad.
+    const GearAssessment a = assess_skids(2.0, 4.3);
+    CHECK_FALSE(a.feasible);
+    CHECK(a.required_cg_angle_rad == Approx(0.02499479361).epsilon(1e-9));
+    CHECK(skid_margin("gear.tip_back", a.cg_angle_from_vertical_rad, a.required_cg_angle_rad) ==
+          Approx(-0.4886424026).epsilon(1e-9));
+    CHECK(a.front_cg_angle_from_vertical_rad.value() >= min_forward_rad);
+  }
+  SECTION("the angle criterion keeps the CG inside by more than the contact's end") {
+    // The edge: 15 deg behind the front end, x = 1 + 0.6 tan 15 deg = 1.160769 m.
+    const double edge_m = 1.0 + 0.6 * std::tan(min_forward_rad);
+    CHECK(assess_skids(edge_m + 1e-3, 2.5).feasible);
+    CHECK_FALSE(assess_skids(edge_m - 1e-3, 2.5).feasible);
+  }
 }
