@@ -14,6 +14,7 @@
 #include "core/problem.hpp"
 #include "disciplines/gear/gear_component.hpp"
 #include "disciplines/gear/gear_placement.hpp"
+#include "tests/support/config_doc_tables.hpp"
 #include "tests/support/gear_fixtures.hpp"
 #include "tests/support/input_error.hpp"
 #include "tests/support/run_cli.hpp"
@@ -344,4 +345,31 @@ TEST_CASE("skids: bad input names the key, the value, the unit and the range", "
   section.erase("type");
   CHECK_THAT(message(section),
              Catch::Contains("skid_front_x_m applies to \"type\": \"skids\" only"));
+}
+
+TEST_CASE("skids: docs/config.md documents every skid key with its default and range",
+          "[gear][skids][docs]") {
+  // test_config_docs checks the Wigeon's (wheeled) gear; this checks the keys of the skids.
+  std::map<std::string, std::string> prose;
+  const auto& rows = testing::doc_sections(prose)["landing_gear"];
+  const Problem problem =
+      assemble_single(discipline(), ConfigDocument::from_json(skid_section(), "test"));
+  std::size_t checked = 0;
+  for (const auto& spec : problem.model->components().front()->inputs()) {
+    if (spec.config_key.empty()) continue;
+    const std::string key = spec.config_key.substr(0, spec.config_key.find('/'));
+    INFO(key);
+    const testing::DocRow* row = testing::find_row(rows, key);
+    REQUIRE(row != nullptr);
+    ++checked;
+    const auto documented_default = testing::leading_number(testing::cell(*row, {"default"}));
+    if (spec.default_value && documented_default) {
+      CHECK(testing::same_number(*documented_default, *spec.default_value));
+    }
+    CHECK(spec.default_value.has_value() == documented_default.has_value());
+    const auto range = testing::documented_range(testing::cell(*row, {"allowed"}));
+    if (range) CHECK(testing::same_bounds(*range, spec.bounds));
+  }
+  CHECK(checked >= 3);
+  CHECK(testing::find_row(rows, "type") != nullptr);
 }
