@@ -398,3 +398,22 @@ TEST_CASE("skids: a CG outside the skid contact violates tip-forward or tip-back
     CHECK_FALSE(assess_skids(edge_m - 1e-3, 2.5).feasible);
   }
 }
+
+TEST_CASE("skids: tip-forward widens the track so that a lower gear keeps the CG behind the front",
+          "[gear][skids]") {
+  // A rotor disc (hub y 3 m, z 0.3 m, R 0.6 m, 5 deg roll) sets h = 0.4975 m at the turn-over
+  // track; the forward CG 0.27 m behind the front end then sits 13.8 deg from the vertical, short
+  // of 15 deg. Tip-forward allows h <= 0.27 / tan 15 deg - 0.6 = 0.4076537180 m, which the disc
+  // allows from (0.6 + (3 - w) sin 5 deg) / cos 5 deg - 0.3 = h: w = 1.795708938 m, track
+  // 3.591417876 m (hand values to 10 digits).
+  GearRequirements r = quiet_skids(1.27, 2.5);
+  const std::vector<ClearanceBody> rotors = {rotor_disc(0.5, 3.0, 0.3, 0.0, 0.6, 5.0 * kDeg)};
+  r.rotors = rotors;
+  const Placement p = place_gear(r);
+  CHECK(p.track_driver == TrackDriver::tip_back);
+  CHECK(p.height_m == Approx(0.4076537180).epsilon(1e-9));
+  CHECK(2.0 * p.main_half_track_m == Approx(3.591417876).epsilon(1e-9));
+  const GearAssessment a = assess(r, p);
+  CHECK(a.feasible);
+  CHECK(a.front_cg_angle_from_vertical_rad.value() == Approx(15.0 * kDeg).epsilon(1e-9));
+}
