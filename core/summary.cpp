@@ -303,12 +303,21 @@ std::vector<NotAssessed> read_not_assessed(const Registry& registry, const Confi
   for (const auto& [key, value] : section.json().items()) {
     if (is_note_key(key)) continue;
     const std::string pointer = section.pointer_of(key);
-    if (registry.find(key) == nullptr) {
-      throw InputError(pointer, "unknown discipline \"" + key + "\"" +
-                                    did_you_mean(key, registry.names()) +
+    // "<discipline>.<part>": one requirement of an assessed discipline that its model cannot
+    // judge for this aircraft; "<discipline>": a whole discipline left out.
+    const std::size_t dot = key.find('.');
+    const bool part = dot != std::string::npos;
+    const std::string discipline = key.substr(0, dot);
+    if (registry.find(discipline) == nullptr) {
+      throw InputError(pointer, "unknown discipline \"" + discipline + "\"" +
+                                    did_you_mean(discipline, registry.names()) +
                                     " (tandem list shows them all)");
     }
-    if (root.has(key)) {
+    if (part && (dot + 1 == key.size() || !root.has(discipline))) {
+      throw InputError(pointer, "\"" + key + "\" names a part of the discipline \"" + discipline +
+                                    "\", whose section the config must then have");
+    }
+    if (!part && root.has(key)) {
       throw InputError(pointer, "the config has a \"" + key +
                                     "\" section, so the discipline is assessed: remove it "
                                     "from not_assessed or remove the section");

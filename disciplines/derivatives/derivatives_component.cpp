@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "core/component.hpp"
 #include "core/config.hpp"
@@ -43,6 +44,10 @@ class DerivativesComponent final : public Component {
     tail_x_ac_ = coupled("tail.x_ac_m", "m", "x of the tail's aerodynamic centre");
     tail_z_mac_ = coupled("tail.z_mac_m", "m", "z of the tail's MAC");
     tail_slope_ = coupled("tail.lift_slope_per_rad", "1/rad", "tail lift slope CL_alpha,v");
+    tail_cant_ = coupled("tail.fin_cant_rad", "rad",
+                         "cant of the vertical fins from the vertical (tip fins; 0, the paper's "
+                         "centreline fin, when no discipline gives it)",
+                         {.lower = 0.0, .upper = 0.5 * std::numbers::pi, .upper_open = true}, 0.0);
     rudder_tau_ = coupled("tail.rudder_effectiveness", "-", "rudder effectiveness tau_r");
     rudder_span_ = coupled("tail.rudder_span_ratio", "-", "rudder span ratio b_r / b_v");
     aileron_tau_ = coupled("aileron.effectiveness", "-", "aileron effectiveness tau_a");
@@ -274,6 +279,7 @@ class DerivativesComponent final : public Component {
               .arm_m = in[tail_x_ac_] - x_cg_m,      // erratum 11
               .height_m = in[tail_z_mac_] - z_cg_m,  // section 4 item 10
               .lift_slope_per_rad = in[tail_slope_],
+              .cant_rad = in[tail_cant_],
               .dynamic_pressure_ratio = in[tail_q_],
               .rudder_effectiveness = in[rudder_tau_],
               .rudder_span_ratio = in[rudder_span_]};
@@ -346,8 +352,8 @@ class DerivativesComponent final : public Component {
   WingInputs front_{}, rear_{};
   InputId downwash_, rear_velocity_ratio_, mach_, density_, speed_, gravity_, fuselage_length_,
       fuselage_width_, fuselage_height_, tail_area_, tail_span_, tail_x_ac_, tail_z_mac_,
-      tail_slope_, rudder_tau_, rudder_span_, aileron_tau_, aileron_outer_, mass_, x_cg_, z_cg_,
-      drag_, tail_q_, theta0_, front_limit_, rear_limit_, dihedral_damping_;
+      tail_slope_, tail_cant_, rudder_tau_, rudder_span_, aileron_tau_, aileron_outer_, mass_,
+      x_cg_, z_cg_, drag_, tail_q_, theta0_, front_limit_, rear_limit_, dihedral_damping_;
   std::vector<InputId> inertia_;
   std::size_t boundary_points_ = 0;
   double max_minus_clb_ = 0.0, max_cnb_ = 0.0;

@@ -54,8 +54,16 @@ double lateral_share(const Wing& w, const Reference& r) {
 // M^2 / (1 - M^2) C_L.
 double mach_lift_factor(double mach) { return mach * mach / (1.0 - mach * mach); }
 
-// The tail's side-force slope with its dynamic pressure: CL_alpha,v (V_v/V)^2.
-double tail_slope(const Tail& t) { return t.lift_slope_per_rad * t.dynamic_pressure_ratio; }
+// The fins' side-force slope, CL_alpha,v cos^2(cant) (CL_alpha,v for a centreline fin).
+double side_force_slope(const Tail& t) {
+  return tail::canted_side_force_slope_per_rad(t.lift_slope_per_rad, t.cant_rad);
+}
+
+// The fins' height above their root, b_v cos(cant): the arm of the side load in roll (Eq 59).
+double projected_span(const Tail& t) { return t.span_m * std::cos(t.cant_rad); }
+
+// The tail's side-force slope with its dynamic pressure: CL_alpha,v cos^2(cant) (V_v/V)^2.
+double tail_slope(const Tail& t) { return side_force_slope(t) * t.dynamic_pressure_ratio; }
 
 }  // namespace
 
@@ -157,7 +165,8 @@ dynamics::AsymmetricDerivatives asymmetric_derivatives(const Aircraft& a) {
   const double cl = aircraft_lift_coefficient(a);
 
   dynamics::AsymmetricDerivatives d;
-  // Eq 57: side force of the tail, with C_Y_v_alpha = -CL_alpha,v (sidewash 0).
+  // Eq 57: side force of the tail, with C_Y_v_alpha = -CL_alpha,v (sidewash 0), cos^2(cant) for
+  // tip fins.
   d.CYb = -tail_slope(t) * t.area_m2 / r.area_m2;
   // Eq 17 (each wing), 18-19 (fuselage, erratum 2) and 20 (tail).
   d.Cnb =
@@ -180,9 +189,10 @@ dynamics::AsymmetricDerivatives asymmetric_derivatives(const Aircraft& a) {
           d.CYb * t.height_m / b;
   d.CYbdot = 0.0;
   d.Cnbdot = 0.0;
-  // Eq 59: elliptical side-force distribution on the tail.
-  d.CYp = -8.0 / (3.0 * std::numbers::pi) * t.dynamic_pressure_ratio * t.span_m * t.area_m2 /
-          (b * r.area_m2) * t.lift_slope_per_rad;
+  // Eq 59: elliptical side-force distribution on the tail (of a canted fin: its height and its
+  // side-force slope).
+  d.CYp = -8.0 / (3.0 * std::numbers::pi) * t.dynamic_pressure_ratio * projected_span(t) *
+          t.area_m2 / (b * r.area_m2) * side_force_slope(t);
   // Eq 35 per wing, combined by Eq 36; the front wing counts its exposed span only (section 4
   // item 3).
   d.Clp = tail::tandem_roll_coefficient(

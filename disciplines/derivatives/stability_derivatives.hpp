@@ -44,6 +44,10 @@ struct Tail {
   double arm_m = 0;               // l_v = x_ac,v - x_cg
   double height_m = 0;            // z_v: its MAC above the CG
   double lift_slope_per_rad = 0;  // CL_alpha,v (Eq 10 for the tail)
+  // Cant of the fins from the vertical: 0 for the paper's centreline fin; a pair of tip fins
+  // canted by it has the side-force slope CL_alpha,v cos^2(cant) and the height b_v cos(cant)
+  // (docs/equations.md). Only a centreline fin carries a rudder.
+  double cant_rad = 0;
   // (V_v/V)^2 of Eq 20, 57, 59, 61 and of the rudder terms of Table 4.
   double dynamic_pressure_ratio = 1;
   double rudder_effectiveness = 0;  // tau_r (Eq 27)

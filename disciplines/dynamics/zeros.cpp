@@ -8,6 +8,9 @@ namespace tandem::dynamics {
 
 std::vector<std::complex<double>> channel_zeros(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
                                                 std::size_t output) {
+  // An input that does not act (b = 0: no rudder) has no transfer function; its pencil is
+  // singular for every s and its generalised eigenvalues would be rounding noise.
+  if (b.isZero(0.0)) return {};
   const Eigen::Index n = a.rows();
   Eigen::MatrixXd pencil = Eigen::MatrixXd::Zero(n + 1, n + 1);
   pencil.topLeftCorner(n, n) = a;

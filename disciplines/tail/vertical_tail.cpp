@@ -11,6 +11,15 @@
 
 namespace tandem::tail {
 
+WingTip wing_tip(const aero::Planform& wing, double x_ac_m, double z_m, double dihedral_rad) {
+  const double half_span_m = 0.5 * wing.span_m;
+  return {.y_m = half_span_m,
+          .leading_edge_x_m =
+              x_ac_m + (half_span_m - wing.y_mac_m) * std::tan(wing.sweep_quarter_chord_rad) -
+              0.25 * wing.tip_chord_m,
+          .z_m = z_m + half_span_m * std::tan(dihedral_rad)};
+}
+
 double vertical_tail_sweep_rad(const VerticalTailShape& shape, double chord_fraction) {
   // A half wing of aspect ratio AR_v converts like a full wing of aspect ratio 2 AR_v.
   return aero::sweep_at_rad(shape.sweep_trailing_edge_rad, 1.0, chord_fraction,
@@ -18,7 +27,7 @@ double vertical_tail_sweep_rad(const VerticalTailShape& shape, double chord_frac
 }
 
 VerticalTailGeometry vertical_tail_geometry(double area_m2, const VerticalTailShape& shape,
-                                            double fuselage_length_m, ArmChord arm_chord) {
+                                            FinRoot root, ArmChord arm_chord) {
   const aero::Planform mirrored = aero::trapezoidal_planform(
       2.0 * area_m2, 2.0 * shape.aspect_ratio, shape.taper, vertical_tail_sweep_rad(shape, 0.25));
   const double sweep_leading_edge_rad = vertical_tail_sweep_rad(shape, 0.0);
@@ -26,6 +35,8 @@ VerticalTailGeometry vertical_tail_geometry(double area_m2, const VerticalTailSh
   const double chord_m = arm_chord == ArmChord::mac
                              ? mirrored.mac_m
                              : 0.5 * (mirrored.root_chord_m + mirrored.tip_chord_m);
+  const double root_leading_edge_x_m =
+      root.edge == RootEdge::trailing ? root.x_m - mirrored.root_chord_m : root.x_m;
   return {.area_m2 = area_m2,
           .span_m = 0.5 * mirrored.span_m,
           .root_chord_m = mirrored.root_chord_m,
@@ -35,7 +46,12 @@ VerticalTailGeometry vertical_tail_geometry(double area_m2, const VerticalTailSh
           .sweep_leading_edge_rad = sweep_leading_edge_rad,
           .sweep_half_chord_rad = vertical_tail_sweep_rad(shape, 0.5),
           .x_lemac_m = x_lemac_m,
-          .x_ac_m = fuselage_length_m - mirrored.root_chord_m + x_lemac_m + 0.25 * chord_m};
+          .x_ac_m = root_leading_edge_x_m + x_lemac_m + 0.25 * chord_m};
+}
+
+double canted_side_force_slope_per_rad(double lift_slope_per_rad, double cant_rad) {
+  const double cos_cant = std::cos(cant_rad);
+  return lift_slope_per_rad * cos_cant * cos_cant;
 }
 
 double vertical_tail_lift_slope_per_rad(const VerticalTailShape& shape,
@@ -124,14 +140,13 @@ SizedTail area_at_fixed_arm(double required_volume_m3, double arm_m) {
 }
 
 SizedTail area_with_own_arm(double required_volume_m3, const TailPlacement& placement) {
-  const double fuselage_arm_m = placement.fuselage_length_m - placement.x_cg_m;
-  assert(fuselage_arm_m > 0.0);
+  const double root_arm_m = placement.root.x_m - placement.x_cg_m;
+  assert(root_arm_m > 0.0);
   if (required_volume_m3 <= 0.0) {
-    return {.area_m2 = 0.0, .arm_m = fuselage_arm_m, .volume_m3 = 0.0, .meets = true};
+    return {.area_m2 = 0.0, .arm_m = root_arm_m, .volume_m3 = 0.0, .meets = true};
   }
   const auto arm_m = [&](double area_m2) {
-    return vertical_tail_geometry(area_m2, placement.shape, placement.fuselage_length_m,
-                                  placement.arm_chord)
+    return vertical_tail_geometry(area_m2, placement.shape, placement.root, placement.arm_chord)
                .x_ac_m -
            placement.x_cg_m;
   };
@@ -139,12 +154,12 @@ SizedTail area_with_own_arm(double required_volume_m3, const TailPlacement& plac
     const double arm = arm_m(area_m2);
     return {.area_m2 = area_m2, .arm_m = arm, .volume_m3 = area_m2 * arm, .meets = meets};
   };
-  // Every length of the tail scales with sqrt(S_v): x_ac = l_fus + g sqrt(S_v), so the volume
-  // S_v (L + g sqrt(S_v)), L = l_fus - x_cg, peaks at sqrt(S_v) = 2 L / (3 |g|) when g < 0.
-  const double shift_per_root_area = arm_m(1.0) - fuselage_arm_m;  // g, m per sqrt(m2)
-  double upper_m2 = 2.0 * required_volume_m3 / fuselage_arm_m;     // enough when g >= 0
+  // Every length of the tail scales with sqrt(S_v): x_ac = x_root + g sqrt(S_v), so the volume
+  // S_v (L + g sqrt(S_v)), L = x_root - x_cg, peaks at sqrt(S_v) = 2 L / (3 |g|) when g < 0.
+  const double shift_per_root_area = arm_m(1.0) - root_arm_m;  // g, m per sqrt(m2)
+  double upper_m2 = 2.0 * required_volume_m3 / root_arm_m;     // enough when g >= 0
   if (shift_per_root_area < 0.0) {
-    const double root = 2.0 * fuselage_arm_m / (3.0 * -shift_per_root_area);
+    const double root = 2.0 * root_arm_m / (3.0 * -shift_per_root_area);
     const SizedTail largest = sized(root * root, false);
     if (largest.volume_m3 < required_volume_m3) return largest;
     upper_m2 = largest.area_m2;

@@ -2,10 +2,24 @@
 
 #include <span>
 
+#include "disciplines/aero/planform.hpp"
+
 // Vertical tail and rudder sizing (paper III.C.1, Eq 11-28). x from the nose, positive aft;
 // lengths in m, areas in m2, angles in rad, yaw moments in N m, yaw derivatives per rad of
 // sideslip (or of rudder deflection).
 namespace tandem::tail {
+
+// The tip of one half of a wing, where a tip fin stands: the y of the tip, the x of its leading
+// edge and its z. The quarter-chord line runs through the aerodynamic centre (the quarter chord of
+// the MAC, at y_MAC), so x_LE,tip = x_ac + (b/2 - y_MAC) tan L_c/4 - c_t/4, and
+// z_tip = z + b/2 tan(dihedral), z up (our extension for tip fins).
+struct WingTip {
+  double y_m;
+  double leading_edge_x_m;
+  double z_m;
+};
+[[nodiscard]] WingTip wing_tip(const aero::Planform& wing, double x_ac_m, double z_m,
+                               double dihedral_rad);
 
 // Planform parameters of the vertical tail. It is a half wing (erratum 12): AR_v = b_v^2 / S_v.
 struct VerticalTailShape {
@@ -20,6 +34,15 @@ struct VerticalTailShape {
 // The chord whose quarter Eq 14 adds: the MAC as printed, or the mean chord (c_r + c_t) / 2 the
 // design code took (reference section 4 item 7).
 enum class ArmChord { mac, mean_chord };
+
+// Where a fin's root chord sits. A centreline fin on the fuselage has its root trailing edge at
+// the fuselage end (Eq 14); a tip fin (a winglet) has its root leading edge at the leading edge
+// of the wing tip it stands on (our extension, docs/equations.md).
+enum class RootEdge { trailing, leading };
+struct FinRoot {
+  RootEdge edge;
+  double x_m;  // x of that edge of the root chord
+};
 
 struct VerticalTailGeometry {
   double area_m2;
@@ -39,14 +62,19 @@ struct VerticalTailGeometry {
 // tan L_n = tan L_TE - (2/AR_v)(n - 1)(1 - l)/(1 + l).
 [[nodiscard]] double vertical_tail_sweep_rad(const VerticalTailShape& shape, double chord_fraction);
 
-// Eq 12-16 with errata 11 and 12, for a tail of `area_m2` > 0 whose root chord sits entirely on
-// the fuselage with its trailing edge at the fuselage end: the tail is one half of a symmetric
-// trapezoidal wing of area 2 S_v and aspect ratio 2 AR_v, and
-// x_ac = l_fus - c_r + X_LEMAC + 0.25 c (Eq 14), c the MAC or the mean chord.
+// Eq 12-16 with errata 11 and 12, for one fin of `area_m2` > 0: the fin is one half of a
+// symmetric trapezoidal wing of area 2 S_v and aspect ratio 2 AR_v, and its aerodynamic centre
+// lies X_LEMAC + 0.25 c behind its root leading edge, c the MAC or the mean chord. With the root
+// trailing edge at the fuselage end that is Eq 14, x_ac = l_fus - c_r + X_LEMAC + 0.25 c.
 [[nodiscard]] VerticalTailGeometry vertical_tail_geometry(double area_m2,
                                                           const VerticalTailShape& shape,
-                                                          double fuselage_length_m,
-                                                          ArmChord arm_chord);
+                                                          FinRoot root, ArmChord arm_chord);
+
+// The side-force slope of a fin canted by `cant_rad` from the vertical, per rad of sideslip:
+// CL_alpha_v cos^2(cant). A sideslip beta meets the fin's plane at beta cos(cant), and of the
+// normal force that makes, cos(cant) is side force (our extension for tip fins; 0 cant is the
+// paper's fin, Eq 20 and 57).
+[[nodiscard]] double canted_side_force_slope_per_rad(double lift_slope_per_rad, double cant_rad);
 
 // Eq 10 for the tail (AR_v, half-chord sweep, Mach) with its aerofoil lift slope: 2 pi for a
 // thin symmetric section, as the design code (reference section 4 item 4): 1.86590 /rad for the
@@ -145,19 +173,20 @@ struct SizedTail {
 // 0 for a requirement that needs no tail (volume <= 0).
 [[nodiscard]] SizedTail area_at_fixed_arm(double required_volume_m3, double arm_m);
 
-// Where a tail of some area sits: its shape, the fuselage end and the CG it is sized about.
+// Where a tail of some area sits: its shape, its root and the CG it is sized about.
 struct TailPlacement {
   VerticalTailShape shape;
-  double fuselage_length_m;
+  FinRoot root;
   double x_cg_m;
   ArmChord arm_chord;
 };
 
 // Eq 21 or 28 with the arm of the tail being sized, l_v(S_v) = x_ac(S_v) - x_cg (Eq 14): the
 // smallest S_v with S_v l_v(S_v) >= the required volume, a 1-D fixed point solved by bisection.
-// Since the tail's chords grow with sqrt(S_v) and move its aerodynamic centre forward, the
-// volume has a maximum; a requirement beyond it cannot be met at the fuselage end and gives the
-// tail of largest volume with meets = false. Area 0 for a volume <= 0. Requires x_cg < l_fus.
+// When the tail's chords, growing with sqrt(S_v), move its aerodynamic centre forward (a root
+// trailing edge at the fuselage end), the volume has a maximum; a requirement beyond it cannot be
+// met and gives the tail of largest volume with meets = false. Area 0 for a volume <= 0.
+// Requires x_cg < root.x_m. For a pair of tip fins, S_v is the area of one fin.
 [[nodiscard]] SizedTail area_with_own_arm(double required_volume_m3,
                                           const TailPlacement& placement);
 

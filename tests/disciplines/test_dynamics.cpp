@@ -228,6 +228,10 @@ TEST_CASE("Channel zeros of a system with known transfer functions", "[dynamics]
   const auto decoupling = channel_zeros(diagonal, ones, 0);
   REQUIRE(decoupling.size() == 1);
   CHECK(decoupling[0].real() == Approx(-2.0));
+  // An input that does not act (a rudder the aircraft lacks, b = 0) has no transfer function:
+  // no zeros, rather than the noise of a pencil that is singular for every s.
+  CHECK(channel_zeros(a, Eigen::VectorXd::Zero(2), 0).empty());
+  CHECK(channel_zeros(a, Eigen::VectorXd::Zero(2), 1).empty());
 }
 
 TEST_CASE("Step response by exact discretisation matches the analytic first-order answer",

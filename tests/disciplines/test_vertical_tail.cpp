@@ -24,6 +24,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 const LateralReference kReference{.area_m2 = 2.0 * kWingArea_m2, .span_m = kWingSpan_m};
+constexpr FinRoot kFuselageEnd{.edge = RootEdge::trailing, .x_m = kFuselageLength_m};
 const VerticalTailShape kShape{.aspect_ratio = 1.4,
                                .taper = 0.4,
                                .sweep_trailing_edge_rad = 25.0 * kDeg,
@@ -81,7 +82,7 @@ TEST_CASE("The tail is a half wing (erratum 12)", "[tail][vertical_tail]") {
   // S_v = 1.61615 m2: b_v = sqrt(1.4 S_v), c_r = 2 S_v / (1.4 b_v), MAC of Eq 12, y_MAC =
   // b_v/3 (1.8/1.4); LE sweep tan = tan 25 + (2/1.4)(0.6/1.4) by hand.
   const double area = 1.61615;
-  const auto g = vertical_tail_geometry(area, kShape, kFuselageLength_m, ArmChord::mac);
+  const auto g = vertical_tail_geometry(area, kShape, kFuselageEnd, ArmChord::mac);
   const double span = std::sqrt(1.4 * area);
   const double root = 2.0 * area / (1.4 * span);
   CHECK(g.span_m == Approx(span).epsilon(1e-14));
@@ -96,7 +97,7 @@ TEST_CASE("The tail is a half wing (erratum 12)", "[tail][vertical_tail]") {
   CHECK(g.x_lemac_m == Approx(g.y_mac_m * tan_le).epsilon(1e-13));
   // Eq 14 with erratum 11: x of the aerodynamic centre from the nose.
   CHECK(g.x_ac_m == Approx(kFuselageLength_m - root + g.x_lemac_m + 0.25 * g.mac_m).epsilon(1e-14));
-  const auto mean = vertical_tail_geometry(area, kShape, kFuselageLength_m, ArmChord::mean_chord);
+  const auto mean = vertical_tail_geometry(area, kShape, kFuselageEnd, ArmChord::mean_chord);
   CHECK(mean.x_ac_m - g.x_ac_m == Approx(0.25 * (0.7 * root - g.mac_m)).epsilon(1e-10));
 }
 
@@ -140,15 +141,13 @@ TEST_CASE("Eq 22-24 and 28: engine-out yaw moment and control volume", "[tail][v
 
 TEST_CASE("The arm solved with the sized tail is a fixed point of Eq 14 and 21",
           "[tail][vertical_tail]") {
-  const TailPlacement placement{.shape = kShape,
-                                .fuselage_length_m = kFuselageLength_m,
-                                .x_cg_m = kTable5XCg_m,
-                                .arm_chord = ArmChord::mac};
+  const TailPlacement placement{
+      .shape = kShape, .root = kFuselageEnd, .x_cg_m = kTable5XCg_m, .arm_chord = ArmChord::mac};
   const double required = 6.8;
   const SizedTail sized = area_with_own_arm(required, placement);
   REQUIRE(sized.meets);
   const double arm =
-      vertical_tail_geometry(sized.area_m2, kShape, kFuselageLength_m, ArmChord::mac).x_ac_m -
+      vertical_tail_geometry(sized.area_m2, kShape, kFuselageEnd, ArmChord::mac).x_ac_m -
       kTable5XCg_m;
   CHECK(sized.arm_m == arm);
   CHECK(sized.volume_m3 == sized.area_m2 * arm);
@@ -156,8 +155,7 @@ TEST_CASE("The arm solved with the sized tail is a fixed point of Eq 14 and 21",
   // The smallest such area: one double less misses the requirement.
   const double smaller = std::nextafter(sized.area_m2, 0.0);
   const double smaller_arm =
-      vertical_tail_geometry(smaller, kShape, kFuselageLength_m, ArmChord::mac).x_ac_m -
-      kTable5XCg_m;
+      vertical_tail_geometry(smaller, kShape, kFuselageEnd, ArmChord::mac).x_ac_m - kTable5XCg_m;
   CHECK(smaller * smaller_arm < required);
   // No tail needed.
   CHECK(area_with_own_arm(-1.0, placement).area_m2 == 0.0);
@@ -170,7 +168,7 @@ TEST_CASE("The arm solved with the sized tail is a fixed point of Eq 14 and 21",
 TEST_CASE("A requirement beyond the largest tail at the fuselage end", "[tail][vertical_tail]") {
   // With x_cg 1 m ahead of the fuselage end the tail volume peaks at a finite area.
   const TailPlacement placement{.shape = kShape,
-                                .fuselage_length_m = kFuselageLength_m,
+                                .root = kFuselageEnd,
                                 .x_cg_m = kFuselageLength_m - 1.0,
                                 .arm_chord = ArmChord::mac};
   const SizedTail largest = area_with_own_arm(100.0, placement);
@@ -179,8 +177,7 @@ TEST_CASE("A requirement beyond the largest tail at the fuselage end", "[tail][v
   for (const double factor : {0.9, 1.1}) {
     const double area = factor * largest.area_m2;
     const double arm =
-        vertical_tail_geometry(area, kShape, kFuselageLength_m, ArmChord::mac).x_ac_m -
-        placement.x_cg_m;
+        vertical_tail_geometry(area, kShape, kFuselageEnd, ArmChord::mac).x_ac_m - placement.x_cg_m;
     CHECK(area * arm < largest.volume_m3);  // it is the peak
   }
 }

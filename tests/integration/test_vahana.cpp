@@ -10,6 +10,8 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <numbers>
+#include <set>
 #include <string>
 
 #include "core/errors.hpp"
@@ -99,19 +101,56 @@ TEST_CASE("the Vahana and the Wigeon converge from one registry", "[vahana]") {
   REQUIRE(wigeon.run.solve.converged());
   REQUIRE(vahana.run.solve.converged());
   CHECK(vahana.run.solve.iterations <= 10);
-  // Every constraint the Vahana's model has holds (ref caveat 5.1: the static margin is small,
-  // 0.044 c-bar at the aft CG, with the Eq 7 term).
+  // Every constraint holds but the three of the lateral dynamics: with the paper's C_n_beta
+  // target the tip fins are small and the Dutch roll diverges (docs/verification.md, Vahana).
+  const std::set<std::string> violated = {"derivatives.dihedral_within_limits",
+                                          "dynamics.modes_stable_but_spiral",
+                                          "dynamics.dutch_roll_damping_minimum"};
   for (const auto& c : vahana.run.constraints) {
     INFO(c.name << " margin " << c.margin);
-    CHECK(c.holds);
+    CHECK(c.holds == !violated.contains(c.name));
   }
   // Two aircraft, two rotor counts, from one binary: 12 and 8 rotors.
   CHECK(wigeon.problem.model->variable("hover.rotor_y_m").spec.size == 12);
   CHECK(vahana.problem.model->variable("hover.rotor_y_m").spec.size == 8);
-  // No tail, gear or derivatives in the Vahana's model: they are not assessed.
-  CHECK_FALSE(vahana.problem.model->find("tail.vertical_area_m2"));
-  CHECK_FALSE(vahana.problem.model->find("gear.mass_kg"));
-  CHECK_FALSE(vahana.problem.model->find("derivatives.Cnb"));
+  // The Vahana's tip fins and derivatives are in its model; the controller is not assessed.
+  CHECK(vahana.problem.model->find("tail.vertical_area_m2"));
+  CHECK(vahana.problem.model->find("derivatives.Cnb"));
+  CHECK_FALSE(vahana.problem.model->find("control.pitch_kp"));
+  CHECK_FALSE(vahana.problem.model->find("tail.oei_yaw_moment_n_m"));
+}
+
+TEST_CASE("Vahana tip fins: the winglets sized to the C_n_beta target, cos^2 of their cant",
+          "[vahana][tip_fins]") {
+  const Converged& v = vahana();
+  // Regression goldens of this commit's engine (E inputs: AR 3 and cant 15 deg from
+  // FLOWUnsteady, T; the paper's target 0.0571): both fins 0.516 m2, each 0.88 m tall, against
+  // FLOWUnsteady's winglets of 1.465 m (ref 2.5).
+  CHECK(v["tail.vertical_area_m2"] == Approx(0.5162916227659825).epsilon(kConverged));
+  CHECK(v["tail.span_m"] == Approx(0.8800212691457938).epsilon(kConverged));
+  CHECK(v["tail.cn_beta_per_rad"] == Approx(0.0571).epsilon(1e-13));
+  const double cos_cant = std::cos(15.0 * std::numbers::pi / 180.0);
+  CHECK(v["tail.side_force_slope_per_rad"] ==
+        Approx(v["tail.lift_slope_per_rad"] * cos_cant * cos_cant).epsilon(1e-15));
+  // Rooted at the rectangular rear wing's tip leading edge, x_ac - c/4 (D), on the fuselage top
+  // (1.65 m, E) raised by the 5 deg dihedral (T) over the half span.
+  const double tip_z_m =
+      1.65 + v["wing.rear_span_m"] / 2.0 * std::tan(5.0 * std::numbers::pi / 180.0);
+  CHECK(v["tail.z_mac_m"] > tip_z_m);
+  CHECK(v["tail.x_ac_m"] > v["wing.rear_x_ac_m"] - 0.25 * v["wing.rear_mac_m"]);
+  CHECK(v["tail.arm_m"] == Approx(v["tail.x_ac_m"] - v["cg.x_aft_m"]).epsilon(1e-14));
+  // The derivatives see the canted fins (Eq 57 with cos^2) and no rudder (Table 4 rows 0).
+  CHECK(v["derivatives.CYb"] == Approx(-v["tail.side_force_slope_per_rad"] *
+                                       v["tail.vertical_area_m2"] / v["wing.total_area_m2"])
+                                    .epsilon(1e-14));
+  CHECK(v["derivatives.CYdr"] == 0.0);
+  CHECK(v["derivatives.Cndr"] == 0.0);
+  CHECK(v["dynamics.zeros.rudder.r.count"] == 0.0);
+  // The lateral dynamics (goldens): a divergent Dutch roll, zeta -0.077 at 2.03 rad/s, and a
+  // convergent spiral.
+  CHECK(v["dynamics.dutch_roll_damping"] == Approx(-0.07681587940941716).epsilon(1e-6));
+  CHECK(v["dynamics.dutch_roll_frequency_rad_s"] == Approx(2.026093153914643).epsilon(1e-6));
+  CHECK(v["dynamics.spiral_eigenvalue_per_s"] < 0.0);
 }
 
 TEST_CASE("Vahana planform: spans and chords from the HYDRA areas and aspect ratios (D)",
@@ -220,16 +259,17 @@ TEST_CASE("not_assessed: the summary and the result name each discipline with it
           "[vahana][not_assessed]") {
   const Converged& v = vahana();
   const std::string summary = summary_text(v.problem, v.run);
-  CHECK(summary.find("not assessed: vertical_tail: the Vahana has no fuselage fin") !=
+  CHECK(summary.find("not assessed: vertical_tail.engine_out: the Vahana has no rudder") !=
         std::string::npos);
+  CHECK(summary.find("not assessed: cruise_control: the heading controller") != std::string::npos);
   CHECK(summary.find("not assessed: landing_gear: the Vahana stands on skids") !=
         std::string::npos);
   // Right after the status lines, before the design variables.
   CHECK(summary.find("not assessed:") < summary.find("Design variables"));
   const nlohmann::json result = result_json(v.problem, v.run);
   REQUIRE(result.contains("not_assessed"));
-  CHECK(result["not_assessed"].size() == 5);
-  CHECK(result["not_assessed"].contains("stability_derivatives"));
+  CHECK(result["not_assessed"].size() == 3);
+  CHECK(result["not_assessed"].contains("vertical_tail.engine_out"));
   CHECK_FALSE(result["not_assessed"].contains("note"));
   // A config without the section: no key in the result, no line in the summary.
   const Converged wigeon = converge_json(make_registry(), tandem::testing::wigeon::config());
@@ -257,11 +297,20 @@ TEST_CASE("not_assessed refuses what is not a discipline left out, naming the po
   CHECK(refused({{"wing_placement", "x"}})
             .starts_with(
                 "/not_assessed/wing_placement: the config has a \"wing_placement\" section"));
-  CHECK(refused({{"vertical_tail", " "}}) ==
-        "/not_assessed/vertical_tail: give the reason why \"vertical_tail\" is not assessed");
-  CHECK(refused({{"vertical_tail", 3}}).starts_with("/not_assessed/vertical_tail: expected a"));
+  CHECK(refused({{"cruise_control", " "}}) ==
+        "/not_assessed/cruise_control: give the reason why \"cruise_control\" is not assessed");
+  CHECK(refused({{"cruise_control", 3}}).starts_with("/not_assessed/cruise_control: expected a"));
   CHECK(refused("no tail").starts_with("/not_assessed: expected an object"));
-  CHECK(refused({{"note", "free text"}, {"vertical_tail", "fins"}}) == "accepted");
+  CHECK(refused({{"note", "free text"}, {"cruise_control", "no rudder"}}) == "accepted");
+  // A part of an assessed discipline: its section must be there, and the part named.
+  CHECK(refused({{"vertical_tail.engine_out", "no rudder"}}) == "accepted");
+  CHECK(refused({{"cruise_control.heading", "no rudder"}}) ==
+        "/not_assessed/cruise_control.heading: \"cruise_control.heading\" names a part of the "
+        "discipline \"cruise_control\", whose section the config must then have");
+  CHECK(refused({{"vertical_tail.", "x"}}).starts_with("/not_assessed/vertical_tail.: "));
+  CHECK(refused({{"vertical_tial.engine_out", "x"}})
+            .starts_with("/not_assessed/vertical_tial.engine_out: unknown discipline "
+                         "\"vertical_tial\"; did you mean \"vertical_tail\"?"));
 
   // Through the CLI: exit 2, the pointer and the closest name on standard error.
   const std::string path = write_temp("{\"extends\": \"" + vahana_path() +
@@ -272,11 +321,13 @@ TEST_CASE("not_assessed refuses what is not a discipline left out, naming the po
                      "mean \"landing_gear\"?") != std::string::npos);
 }
 
-TEST_CASE("tandem converge configs/vahana.json from the CLI: exit 0, the not-assessed lines",
+TEST_CASE("tandem converge configs/vahana.json from the CLI: exit 4, the violated requirements",
           "[vahana][cli]") {
   const auto cli = run_tandem("converge " + vahana_path());
-  CHECK(cli.exit_code == 0);
+  // Converged, with the lateral-dynamics requirements violated: exit 4, each named.
+  CHECK(cli.exit_code == 4);
   CHECK(cli.out.find("vahana: converged") == 0);
+  CHECK(cli.out.find("VIOLATED dynamics.dutch_roll_damping_minimum") != std::string::npos);
   CHECK(cli.out.find("not assessed: cruise_control:") != std::string::npos);
 }
 
