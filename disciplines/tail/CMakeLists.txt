@@ -8,4 +8,5 @@ tandem_add_test(vertical_tail
 tandem_add_test(control_surfaces
   SOURCES ${PROJECT_SOURCE_DIR}/tests/disciplines/test_control_surfaces.cpp
           ${PROJECT_SOURCE_DIR}/tests/disciplines/test_aileron.cpp
+          ${PROJECT_SOURCE_DIR}/tests/disciplines/test_aileron_shared.cpp
   LIBS tandem_tail)

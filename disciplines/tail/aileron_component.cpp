@@ -20,7 +20,7 @@ namespace {
 constexpr const char* kName = "aileron";
 constexpr const char* kDescription =
     "aileron sizing inside the elevon: inner edge and area ratio for 60 deg of bank in 1.3 s at "
-    "V_MC (paper III.C.3, Eq 32-38)";
+    "V_MC (paper III.C.3, Eq 32-38), or the roll check of elevons that are also the ailerons";
 
 // How S_a/S_i is found (config key `sizing`).
 enum class AileronSizing {
@@ -31,6 +31,11 @@ enum class AileronSizing {
   kConstantChordIntersection,
   // S_a/S_i given; Eq 38 (tapered elevon) is the constraint aileron.inside_elevon.
   kGivenAreaRatio,
+  // Each elevon is also its half wing's aileron (four surfaces, the Vahana; our extension): the
+  // aileron is the whole elevon, b1 at its inner edge, and it rolls with the travel the pitch
+  // trim leaves, (1 - s_max) delta_e,max, s_max the share the cruise trim may use
+  // (trim.max_elevon_travel_share). Nothing is sized: Eq 33 is checked.
+  kSharedElevon,
 };
 
 struct AileronWing {
@@ -59,14 +64,17 @@ class AileronComponent final : public Component {
  public:
   explicit AileronComponent(const ConfigNode& section)
       : Component(kName, kDescription, kName, "aileron.") {
-    const std::string sizing = section.choice(
-        "sizing",
-        {"tapered_elevon_intersection", "constant_chord_intersection", "given_area_ratio"},
-        "tapered_elevon_intersection");
+    const std::string sizing =
+        section.choice("sizing",
+                       {"tapered_elevon_intersection", "constant_chord_intersection",
+                        "given_area_ratio", "shared_elevon"},
+                       "tapered_elevon_intersection");
     sizing_ = sizing == "given_area_ratio"              ? AileronSizing::kGivenAreaRatio
               : sizing == "constant_chord_intersection" ? AileronSizing::kConstantChordIntersection
+              : sizing == "shared_elevon"               ? AileronSizing::kSharedElevon
                                                         : AileronSizing::kTaperedElevonIntersection;
     given_area_ = sizing_ == AileronSizing::kGivenAreaRatio;
+    shared_ = sizing_ == AileronSizing::kSharedElevon;
     exposed_front_ = section.choice("front_roll_damping", {"exposed_span", "full_span"},
                                     "exposed_span") == "exposed_span";
     if (given_area_) {
@@ -77,7 +85,7 @@ class AileronComponent final : public Component {
                                .config_key = "area_ratio",
                                .default_value = std::nullopt});
     }
-    if (section.has("inner_edge_fraction")) {
+    if (!shared_ && section.has("inner_edge_fraction")) {
       inner_edge_given_ = parameter(
           {.name = "aileron.given_inner_edge_fraction",
            .unit = "-",
@@ -87,9 +95,18 @@ class AileronComponent final : public Component {
            .config_key = "inner_edge_fraction",
            .default_value = std::nullopt});
     }
-    max_deflection_ =
-        parameter("max_deflection_deg", "deg", "maximum aileron deflection (30 deg, paper III.C.3)",
-                  open(0.0, 90.0), 30.0);
+    if (shared_) {
+      max_deflection_ = coupled("elevon.max_deflection_deg", "deg",
+                                "maximum deflection of the shared surface", open(0.0, 90.0));
+      trim_share_ = coupled("trim.max_elevon_travel_share", "-",
+                            "share of the surface's travel the cruise trim may use; the rest "
+                            "rolls",
+                            {.lower = 0.0, .upper = 1.0, .upper_open = true});
+    } else {
+      max_deflection_ = parameter("max_deflection_deg", "deg",
+                                  "maximum aileron deflection (the Wigeon's 30 deg, paper III.C.3)",
+                                  open(0.0, 90.0));
+    }
     bank_angle_ =
         parameter("bank_angle_deg", "deg", "bank angle of the roll requirement (60 deg, Eq 33)",
                   {.lower = 0.0, .upper = 180.0, .lower_open = true}, 60.0);
@@ -171,11 +188,16 @@ class AileronComponent final : public Component {
                                 "elevon chord at the tip on the " + side +
                                     " wing: the aileron's tip chord c_a,t (Eq 38)");
     }
+    if (shared_) {
+      roll_deflection_ = out("roll_deflection_deg", "deg",
+                             "deflection the shared surface has for roll: (1 - s_max) delta_e,max");
+    }
     add_constraint({.name = "aileron.roll_rate",
                     .variable = "aileron.roll_rate_rad_s",
                     .description = "rolls through the bank angle in the time at V_MC (Eq 33)",
                     .lower = limit("aileron.required_roll_rate_rad_s"),
-                    .sized = !given_area_});
+                    .sized = !given_area_ && !shared_});
+    if (shared_) return;  // the aileron is the elevon: Eq 38 holds by definition
     // The intersection puts the aileron on the Eq 38 curve, the largest S_a/S_i of its b1.
     add_constraint({.name = "aileron.inside_elevon",
                     .variable = "aileron.area_ratio",
@@ -214,7 +236,9 @@ class AileronComponent final : public Component {
         tandem_roll_coefficient(front_exposed * wing_roll_damping(front), front,
                                 wing_roll_damping(rear), rear, in[velocity_ratio_]);
     const double required = required_roll_rate_rad_s(in[bank_angle_] * kRadPerDeg, in[bank_time_]);
-    const double max_deflection_rad = in[max_deflection_] * kRadPerDeg;
+    const double roll_deflection_deg =
+        shared_ ? (1.0 - in[trim_share_]) * in[max_deflection_] : in[max_deflection_];
+    const double max_deflection_rad = roll_deflection_deg * kRadPerDeg;
 
     const auto at = [&](double inner) {
       AileronPoint p{};
@@ -232,7 +256,8 @@ class AileronComponent final : public Component {
                                                  max_deflection_rad);
       return p;
     };
-    const double inner = inner_edge_given_
+    const double inner = shared_ ? innermost
+                         : inner_edge_given_
                              ? given_inner_edge(in[*inner_edge_given_], innermost, outer)
                              : solved_inner_edge(at, required, innermost, outer);
     const AileronPoint p = at(inner);
@@ -245,6 +270,7 @@ class AileronComponent final : public Component {
     out[roll_rate_] = p.roll_rate_rad_s;
     out[required_rate_] = required;
     out[area_in_elevon_] = p.area_in_elevon;
+    if (shared_) out[roll_deflection_] = roll_deflection_deg;
     for (const auto& [wing, w] : {std::pair{front, front_}, std::pair{rear, rear_}}) {
       const ElevonOffer chords = offer(in, wing, w, inner);
       out[w.inner_edge_y] = inner * wing.span_m / 2.0;
@@ -308,13 +334,14 @@ class AileronComponent final : public Component {
 
   AileronSizing sizing_ = AileronSizing::kTaperedElevonIntersection;
   bool given_area_ = false;
+  bool shared_ = false;
   bool exposed_front_ = true;
   std::optional<InputId> area_ratio_, inner_edge_given_;
   InputId max_deflection_, bank_angle_, bank_time_, velocity_ratio_, fuselage_width_, speed_;
-  InputId outer_edge_, clearance_;
+  InputId outer_edge_, clearance_, trim_share_;
   AileronWing front_{}, rear_{};
   OutputId area_ratio_out_, inner_edge_, outer_edge_out_, effectiveness_, derivative_, damping_;
-  OutputId roll_rate_, required_rate_, area_in_elevon_;
+  OutputId roll_rate_, required_rate_, area_in_elevon_, roll_deflection_;
 };
 
 std::unique_ptr<Component> make_aileron_component(const ConfigNode& section) {
@@ -322,7 +349,8 @@ std::unique_ptr<Component> make_aileron_component(const ConfigNode& section) {
 }
 
 nlohmann::json aileron_example_section() {
-  return {{"front_airfoil_cd0", 0.00347}, {"rear_airfoil_cd0", 0.00347}};
+  return {
+      {"max_deflection_deg", 30.0}, {"front_airfoil_cd0", 0.00347}, {"rear_airfoil_cd0", 0.00347}};
 }
 
 }  // namespace

@@ -101,9 +101,10 @@ TEST_CASE("the Vahana and the Wigeon converge from one registry", "[vahana]") {
   REQUIRE(wigeon.run.solve.converged());
   REQUIRE(vahana.run.solve.converged());
   CHECK(vahana.run.solve.iterations <= 10);
-  // Every constraint holds but the three of the lateral dynamics: with the paper's C_n_beta
-  // target the tip fins are small and the Dutch roll diverges (docs/verification.md, Vahana).
-  const std::set<std::string> violated = {"derivatives.dihedral_within_limits",
+  // Every constraint holds but the three of the lateral dynamics (with the paper's C_n_beta
+  // target the tip fins are small and the Dutch roll diverges) and the roll rate of the shared
+  // surfaces (docs/verification.md, Vahana).
+  const std::set<std::string> violated = {"aileron.roll_rate", "derivatives.dihedral_within_limits",
                                           "dynamics.modes_stable_but_spiral",
                                           "dynamics.dutch_roll_damping_minimum"};
   for (const auto& c : vahana.run.constraints) {
@@ -118,6 +119,24 @@ TEST_CASE("the Vahana and the Wigeon converge from one registry", "[vahana]") {
   CHECK(vahana.problem.model->find("derivatives.Cnb"));
   CHECK_FALSE(vahana.problem.model->find("control.pitch_kp"));
   CHECK_FALSE(vahana.problem.model->find("tail.oei_yaw_moment_n_m"));
+  // Skids, placed by landing_gear (the skids' mass from it, 2 % MTOM, M).
+  CHECK(vahana["gear.mass_kg"] == Approx(0.02 * vahana["mass.mtom_kg"]).epsilon(1e-12));
+}
+
+TEST_CASE("Vahana's four surfaces, elevons and ailerons at once, roll with what the trim leaves",
+          "[vahana][shared_elevon]") {
+  const Converged& v = vahana();
+  // The whole elevon rolls, from its inner edge (0.5 m, D: half the fuselage width) out, with
+  // (1 - 0.5) x 15 deg (E) of travel.
+  CHECK(v["aileron.roll_deflection_deg"] == Approx(7.5).epsilon(1e-15));
+  // One b1 over the half span for both wings: the rear wing's, whose span is the shorter.
+  CHECK(v["aileron.rear_inner_edge_y_m"] == Approx(0.5).epsilon(1e-12));
+  CHECK(v["aileron.front_inner_edge_y_m"] ==
+        Approx(0.5 * v["wing.front_span_m"] / v["wing.rear_span_m"]).epsilon(1e-12));
+  CHECK(v["aileron.area_ratio"] == v["aileron.max_area_ratio_in_elevon"]);
+  // Golden of this commit's engine: 0.416 rad/s at V_MC against the 0.806 of 60 deg in 1.3 s.
+  CHECK(v["aileron.roll_rate_rad_s"] == Approx(0.4163).epsilon(1e-3));
+  CHECK(v["aileron.roll_rate_rad_s"] < v["aileron.required_roll_rate_rad_s"]);
 }
 
 TEST_CASE("Vahana tip fins: the winglets sized to the C_n_beta target, cos^2 of their cant",
@@ -126,8 +145,8 @@ TEST_CASE("Vahana tip fins: the winglets sized to the C_n_beta target, cos^2 of 
   // Regression goldens of this commit's engine (E inputs: AR 3 and cant 15 deg from
   // FLOWUnsteady, T; the paper's target 0.0571): both fins 0.516 m2, each 0.88 m tall, against
   // FLOWUnsteady's winglets of 1.465 m (ref 2.5).
-  CHECK(v["tail.vertical_area_m2"] == Approx(0.5162916227659825).epsilon(kConverged));
-  CHECK(v["tail.span_m"] == Approx(0.8800212691457938).epsilon(kConverged));
+  CHECK(v["tail.vertical_area_m2"] == Approx(0.5162906741454342).epsilon(kConverged));
+  CHECK(v["tail.span_m"] == Approx(0.8800204606815407).epsilon(kConverged));
   CHECK(v["tail.cn_beta_per_rad"] == Approx(0.0571).epsilon(1e-13));
   const double cos_cant = std::cos(15.0 * std::numbers::pi / 180.0);
   CHECK(v["tail.side_force_slope_per_rad"] ==
@@ -148,8 +167,8 @@ TEST_CASE("Vahana tip fins: the winglets sized to the C_n_beta target, cos^2 of 
   CHECK(v["dynamics.zeros.rudder.r.count"] == 0.0);
   // The lateral dynamics (goldens): a divergent Dutch roll, zeta -0.077 at 2.03 rad/s, and a
   // convergent spiral.
-  CHECK(v["dynamics.dutch_roll_damping"] == Approx(-0.07681587940941716).epsilon(1e-6));
-  CHECK(v["dynamics.dutch_roll_frequency_rad_s"] == Approx(2.026093153914643).epsilon(1e-6));
+  CHECK(v["dynamics.dutch_roll_damping"] == Approx(-0.07679942339041687).epsilon(1e-6));
+  CHECK(v["dynamics.dutch_roll_frequency_rad_s"] == Approx(2.025699778115463).epsilon(1e-6));
   CHECK(v["dynamics.spiral_eigenvalue_per_s"] < 0.0);
 }
 
@@ -199,11 +218,11 @@ TEST_CASE("Vahana downwash and neutral point, with and without the Eq 7 propelle
   CHECK(v["wing.downwash_gradient_wing"] == Approx(kRefWingDownwash).epsilon(5e-3));
   // The engine's values from the Vahana's inputs (regression goldens of this commit's engine; ref
   // 5.1 estimated the Eq 7 term at 0.287-0.325 for 7.3 kW, the trim gives 7.41 kW).
-  CHECK(v["wing.downwash_gradient_propeller"] == Approx(0.3411646380896902).epsilon(kConverged));
-  CHECK(v["wing.downwash_gradient"] == Approx(0.44117102978492373).epsilon(kConverged));
-  CHECK(v["wing.neutral_point_x_m"] == Approx(2.292010739703325).epsilon(kConverged));
-  CHECK(v["wing.static_margin"] == Approx(0.04354665840791369).epsilon(1e-6));
-  CHECK(v["trim.shaft_power_per_engine_w"] == Approx(7411.688363305294).epsilon(kConverged));
+  CHECK(v["wing.downwash_gradient_propeller"] == Approx(0.3411889783048494).epsilon(kConverged));
+  CHECK(v["wing.downwash_gradient"] == Approx(0.4411953700000829).epsilon(kConverged));
+  CHECK(v["wing.neutral_point_x_m"] == Approx(2.2917823426669166).epsilon(kConverged));
+  CHECK(v["wing.static_margin"] == Approx(0.043239979493607576).epsilon(1e-6));
+  CHECK(v["trim.shaft_power_per_engine_w"] == Approx(7411.7742485689005).epsilon(kConverged));
 
   // Without Eq 7: shaft power 0, the wings at the trim's C_L and thrust coefficients.
   nlohmann::json config = vahana_json();
@@ -221,11 +240,11 @@ TEST_CASE("Vahana downwash and neutral point, with and without the Eq 7 propelle
   REQUIRE(without.run.solve.converged());
   CHECK(without["wing.downwash_gradient_propeller"] == 0.0);
   CHECK(without["wing.downwash_gradient"] == Approx(v["wing.downwash_gradient_wing"]));
-  CHECK(without["wing.neutral_point_x_m"] == Approx(2.8158622879885766).epsilon(kConverged));
+  CHECK(without["wing.neutral_point_x_m"] == Approx(2.8156916012).epsilon(kConverged));
   // ref 5.1 (D): without the term the static margin would be about 0.77 (two digits, at its
   // aft CG 2.2547 m); 0.75 here, at the converged aft CG 2.2596 m.
   CHECK(without["wing.static_margin"] == Approx(0.77).epsilon(0.05));
-  // The term moves the neutral point 0.52 m forward, to 4.4 cm (0.044 c-bar) behind the aft CG.
+  // The term moves the neutral point 0.52 m forward, to 3.2 cm (0.043 c-bar) behind the aft CG.
   CHECK(without["cg.x_aft_m"] == Approx(v["cg.x_aft_m"]).epsilon(1e-12));
 }
 
@@ -262,13 +281,11 @@ TEST_CASE("not_assessed: the summary and the result name each discipline with it
   CHECK(summary.find("not assessed: vertical_tail.engine_out: the Vahana has no rudder") !=
         std::string::npos);
   CHECK(summary.find("not assessed: cruise_control: the heading controller") != std::string::npos);
-  CHECK(summary.find("not assessed: landing_gear: the Vahana stands on skids") !=
-        std::string::npos);
   // Right after the status lines, before the design variables.
   CHECK(summary.find("not assessed:") < summary.find("Design variables"));
   const nlohmann::json result = result_json(v.problem, v.run);
   REQUIRE(result.contains("not_assessed"));
-  CHECK(result["not_assessed"].size() == 3);
+  CHECK(result["not_assessed"].size() == 2);
   CHECK(result["not_assessed"].contains("vertical_tail.engine_out"));
   CHECK_FALSE(result["not_assessed"].contains("note"));
   // A config without the section: no key in the result, no line in the summary.
