@@ -64,12 +64,12 @@ class VerticalTailComponent final : public Component {
     volume_coefficient_ =
         parameter("volume_coefficient", "-", "class-I vertical tail volume coefficient (Eq 11)",
                   positive(), 0.04);
-    aspect_ratio_ = parameter("aspect_ratio", "-", "AR_v = b_v^2 / S_v of the tail (a half wing)",
-                              positive(), 1.4);
+    aspect_ratio_ =
+        parameter("aspect_ratio", "-", "AR_v = b_v^2 / S_v of the tail (a half wing)", positive());
     taper_ = parameter("taper", "-", "tail taper ratio c_t / c_r",
-                       {.lower = 0.0, .upper = 1.0, .lower_open = true}, 0.4);
-    sweep_te_ = parameter("sweep_trailing_edge_deg", "deg", "tail trailing-edge sweep",
-                          open(-90.0, 90.0), 25.0);
+                       {.lower = 0.0, .upper = 1.0, .lower_open = true});
+    sweep_te_ =
+        parameter("sweep_trailing_edge_deg", "deg", "tail trailing-edge sweep", open(-90.0, 90.0));
     if (section.has("sweep_conversion_taper")) {
       sweep_conversion_taper_ =
           parameter("sweep_conversion_taper", "-",
@@ -94,9 +94,9 @@ class VerticalTailComponent final : public Component {
           parameter("mass_per_area_kg_m2", "kg/m2",
                     "tail mass per m2 of tail area (mass_law areal)", non_negative(), std::nullopt);
     } else {
-      root_thickness_ = parameter("root_thickness_to_chord", "-",
-                                  "thickness-to-chord ratio at the tail root (Roskam mass law)",
-                                  open(0.0, 1.0), 0.12);
+      root_thickness_ =
+          parameter("root_thickness_to_chord", "-",
+                    "thickness-to-chord ratio at the tail root (Roskam mass law)", open(0.0, 1.0));
       mtom_ = add_input({.name = "mass.mtom_kg",
                          .unit = "kg",
                          .description = "take-off mass of the current iterate (Roskam mass law)",
@@ -116,11 +116,11 @@ class VerticalTailComponent final : public Component {
 
   void declare_engine_out() {
     rudder_span_ratio_ = parameter("rudder_span_ratio", "-", "b_r / b_v (Table 2)",
-                                   {.lower = 0.0, .upper = 1.0, .lower_open = true}, 1.0);
+                                   {.lower = 0.0, .upper = 1.0, .lower_open = true});
     rudder_chord_ratio_ =
-        parameter("rudder_chord_ratio", "-", "c_r / c_v (Table 2)", open_unit_interval(), 0.24);
+        parameter("rudder_chord_ratio", "-", "c_r / c_v (Table 2)", open_unit_interval());
     rudder_deflection_ = parameter("max_rudder_deflection_deg", "deg",
-                                   "maximum rudder deflection (Table 2)", open(0.0, 90.0), 25.0);
+                                   "maximum rudder deflection (Table 2)", open(0.0, 90.0));
     if (given_engines_) {
       engine_y_ = add_input({.name = "tail.failed_engine_y_m",
                              .unit = "m",
