@@ -12,12 +12,14 @@
 #include "disciplines/tail/components.hpp"
 #include "disciplines/tail/effectiveness.hpp"
 #include "disciplines/tail/vertical_tail.hpp"
+#include "tests/support/discipline_eval.hpp"
 #include "tests/support/run_cli.hpp"
 #include "tests/support/wigeon.hpp"
 
 using namespace tandem;
 using namespace tandem::tail;
 using namespace tandem::testing::wigeon;
+using tandem::testing::Evaluated;
 
 namespace {
 
@@ -37,32 +39,12 @@ nlohmann::json example(const nlohmann::json& changes = nlohmann::json::object())
   return eval_example("vertical_tail", changes);
 }
 
-struct Evaluated {
-  Problem problem;
-  std::vector<double> values;
-  [[nodiscard]] double operator[](const std::string& name) const {
-    return values[problem.model->variable(name).start];
-  }
-  [[nodiscard]] std::vector<ConstraintResult> constraints() const {
-    return problem.model->evaluate_constraints(values);
-  }
-};
-
 Evaluated evaluate(const nlohmann::json& section) {
-  Evaluated e{
-      assemble_single(vertical_tail_discipline(), ConfigDocument::from_json(section, "test")), {}};
-  e.values = e.problem.start;
-  e.problem.model->run(e.values);
-  return e;
+  return testing::evaluate(vertical_tail_discipline(), section);
 }
 
 std::string input_error_path(const nlohmann::json& section) {
-  try {
-    (void)evaluate(section);
-  } catch (const InputError& error) {
-    return error.path() + ": " + error.what();
-  }
-  return "no error";
+  return testing::input_error(vertical_tail_discipline(), section);
 }
 
 }  // namespace

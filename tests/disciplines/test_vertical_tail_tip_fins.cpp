@@ -7,14 +7,14 @@
 #include <numbers>
 #include <string>
 
-#include "core/errors.hpp"
-#include "core/problem.hpp"
 #include "disciplines/tail/components.hpp"
 #include "disciplines/tail/vertical_tail.hpp"
+#include "tests/support/discipline_eval.hpp"
 #include "tests/support/wigeon.hpp"
 
 using namespace tandem;
 using namespace tandem::tail;
+using tandem::testing::Evaluated;
 using tandem::testing::wigeon::eval_example;
 
 namespace {
@@ -54,29 +54,12 @@ nlohmann::json tip_fins(double cant_deg) {
   return eval_example("vertical_tail", changes);
 }
 
-struct Evaluated {
-  Problem problem;
-  std::vector<double> values;
-  [[nodiscard]] double operator[](const std::string& name) const {
-    return values[problem.model->variable(name).start];
-  }
-};
-
 Evaluated evaluate(const nlohmann::json& section) {
-  Evaluated e{
-      assemble_single(vertical_tail_discipline(), ConfigDocument::from_json(section, "test")), {}};
-  e.values = e.problem.start;
-  e.problem.model->run(e.values);
-  return e;
+  return testing::evaluate(vertical_tail_discipline(), section);
 }
 
 std::string input_error(const nlohmann::json& section) {
-  try {
-    (void)evaluate(section);
-  } catch (const InputError& error) {
-    return error.what();  // "<pointer>: <message>"
-  }
-  return "no error";
+  return testing::input_error(vertical_tail_discipline(), section);
 }
 
 }  // namespace

@@ -8,9 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "core/problem.hpp"
 #include "disciplines/tail/aileron.hpp"
+#include "tests/support/discipline_eval.hpp"
 #include "tests/support/wigeon.hpp"
 
 namespace tandem::testing::control_surfaces {
@@ -40,42 +39,8 @@ inline nlohmann::json example(const std::string& path,
   return json;
 }
 
-struct Evaluated {
-  Problem problem;
-  std::vector<double> values;
-  [[nodiscard]] double operator[](const std::string& name) const {
-    return values[problem.model->variable(name).start];
-  }
-  [[nodiscard]] bool holds(const std::string& constraint) const {
-    for (const auto& c : problem.model->evaluate_constraints(values)) {
-      if (c.name == constraint) return c.holds;
-    }
-    FAIL("no constraint " << constraint);
-    return false;
-  }
-  [[nodiscard]] double margin(const std::string& constraint) const {
-    for (const auto& c : problem.model->evaluate_constraints(values)) {
-      if (c.name == constraint) return c.margin;
-    }
-    FAIL("no constraint " << constraint);
-    return 0.0;
-  }
-};
-
-inline Evaluated evaluate(const DisciplineEntry& entry, const nlohmann::json& section) {
-  Evaluated e{assemble_single(entry, ConfigDocument::from_json(section, "test")), {}};
-  e.values = e.problem.start;
-  e.problem.model->run(e.values);
-  return e;
-}
-
-inline std::string input_error(const DisciplineEntry& entry, const nlohmann::json& section) {
-  try {
-    (void)evaluate(entry, section);
-  } catch (const InputError& error) {
-    return error.path() + ": " + error.what();
-  }
-  return "no error";
-}
+using tandem::testing::evaluate;
+using tandem::testing::Evaluated;
+using tandem::testing::input_error;
 
 }  // namespace tandem::testing::control_surfaces
