@@ -59,6 +59,9 @@ CLI::App* add_sweep_subcommand(CLI::App& app, SweepCommandOptions& options) {
       "sweep", "run a parameter study (grid, Latin hypercube, Sobol), recorded and resumable");
   command->add_option("study", options.study_path, "study file (JSON, see configs/studies/)")
       ->required();
+  command->add_option("--base-config", options.base_config,
+                      "run the study on this config instead of its \"base_config\" (one study "
+                      "for every aircraft; default database STUDY_BASE.sqlite)");
   command->add_option("-j,--jobs", options.threads,
                       "threads, 1 to " + std::to_string(kMaxThreads) + " (default: every core)");
   command->add_flag("--restart", options.restart,
@@ -86,12 +89,18 @@ int sweep_command(const SweepCommandOptions& options) {
                                "], got " + std::to_string(*options.threads));
   }
   const Registry registry = make_registry();
-  const sweep::Study study = sweep::read_study(registry, options.study_path);
+  sweep::StudyOptions study_options;
+  if (options.base_config) study_options.base_config = *options.base_config;
+  const sweep::Study study = sweep::read_study(registry, options.study_path, study_options);
 
   std::string db_key = "--db";
   std::string db_name;
   if (options.database_path) {
     db_name = *options.database_path;
+  } else if (options.base_config) {
+    // The study's "database" names the file of its own base; another base gets its own file.
+    db_name = std::filesystem::path(options.study_path).stem().string() + "_" +
+              std::filesystem::path(*options.base_config).stem().string() + ".sqlite";
   } else if (study.database) {
     db_name = *study.database;
     db_key = options.study_path + ": /database";

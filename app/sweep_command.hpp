@@ -18,6 +18,7 @@ enum class ProgressStyle { automatic, bar, lines, none };
 
 struct SweepCommandOptions {
   std::string study_path;
+  std::optional<std::string> base_config;    // --base-config: run the study on this config
   std::optional<long long> threads;          // -j N in [1, kMaxThreads]; default: every core
   bool restart = false;                      // --restart: delete recorded cases, start over
   std::optional<std::string> database_path;  // --db: else the study's "database", else
@@ -33,8 +34,8 @@ struct SweepCommandOptions {
 // propagates (exit 2) before the database is touched.
 [[nodiscard]] int sweep_command(const SweepCommandOptions& options);
 
-// Declares `sweep STUDY.json [-j N] [--restart] [--db FILE] [--csv FILE] [--progress STYLE]` on
-// `app`, filling `options` when parsed.
+// Declares `sweep STUDY.json [--base-config FILE] [-j N] [--restart] [--db FILE] [--csv FILE]
+// [--progress STYLE]` on `app`, filling `options` when parsed.
 CLI::App* add_sweep_subcommand(CLI::App& app, SweepCommandOptions& options);
 
 }  // namespace tandem::app

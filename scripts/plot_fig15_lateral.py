@@ -84,7 +84,7 @@ if good.sum() > 1:  # a negative dihedral lowers -C_l_beta (Eq 58): the point mo
                 arrowprops={"arrowstyle": "->", "color": "gray"})
     ax.text(0.5 * (x[start] + x[end]), y[start] * 1.14, "more negative dihedral", fontsize=8,
             ha="center", color="gray")
-ax.set_xlim(0.0, minus_clb[-1])
+ax.set_xlim(0.0, max(minus_clb[-1], np.nanmax(x[good]) * 1.05))  # every point (any aircraft)
 ax.set_ylim(0.0, max(np.nanmax(spiral), np.nanmax(y)) * 1.05)
 ax.set_xlabel(r"$-C_{l_\beta}$ [-]")
 ax.set_ylabel(r"$C_{n_\beta}$ [-]")

@@ -5,6 +5,7 @@ tandem_add_test(cli SOURCES app/test_cli.cpp LIBS tandem_core)
 tandem_add_test(wigeon_convergence SOURCES integration/test_wigeon_convergence.cpp LIBS tandem_disciplines)
 tandem_add_test(coupling SOURCES integration/test_coupling.cpp LIBS tandem_disciplines)
 tandem_add_test(vahana SOURCES integration/test_vahana.cpp LIBS tandem_disciplines)
+tandem_add_test(vahana_lhs SOURCES integration/test_vahana_lhs.cpp LIBS tandem_core sqlite3)
 tandem_add_test(wigeon_optimize SOURCES integration/test_wigeon_optimize.cpp LIBS tandem_core)
 tandem_add_test(design_space_map SOURCES integration/test_design_space_map.cpp LIBS tandem_core)
 tandem_add_test(config_docs SOURCES integration/test_config_docs.cpp LIBS tandem_disciplines

@@ -12,6 +12,7 @@ tandem_add_test(sweep SOURCES ${PROJECT_SOURCE_DIR}/tests/optimizers/test_sweep.
                 ${PROJECT_SOURCE_DIR}/tests/optimizers/test_sweep_recorder.cpp
                 ${PROJECT_SOURCE_DIR}/tests/optimizers/test_sweep_outputs.cpp
                 ${PROJECT_SOURCE_DIR}/tests/optimizers/test_sweep_plots.cpp
+                ${PROJECT_SOURCE_DIR}/tests/optimizers/test_sweep_base_config.cpp
                 LIBS tandem_sweep tandem_disciplines SQLite::SQLite3 Threads::Threads)
 if(TARGET test_sweep)
   add_dependencies(test_sweep tandem)

@@ -98,12 +98,24 @@ struct Study {
   std::shared_ptr<const Problem> problem;
 };
 
+// What the command line changes in a study without editing it.
+struct StudyOptions {
+  // `tandem sweep --base-config FILE`: the config the study runs on, instead of its
+  // "base_config" (which may then be left out). A path from the working directory, not from the
+  // study's folder. The study's recorded JSON (and so its hash) names this base.
+  std::optional<std::filesystem::path> base_config = std::nullopt;
+};
+
+// The key that InputErrors about a --base-config name.
+inline constexpr const char* kBaseConfigOption = "--base-config";
+
 // Reads and checks a study; assembles the base config once. Throws InputError naming the key
 // (a JSON pointer into the study file) for every mistake: unknown input names (with the closest
 // match), empty ranges, zero samples, values outside an input's range, duplicate cases.
-[[nodiscard]] Study read_study(const Registry& registry, const std::filesystem::path& path);
+[[nodiscard]] Study read_study(const Registry& registry, const std::filesystem::path& path,
+                               const StudyOptions& options = {});
 [[nodiscard]] Study make_study(const Registry& registry, const nlohmann::json& study,
-                               const std::filesystem::path& path);
+                               const std::filesystem::path& path, const StudyOptions& options = {});
 
 // The largest study that may run (docs/config.md).
 inline constexpr std::uint64_t kMaxCases = 100'000'000;

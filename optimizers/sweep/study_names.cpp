@@ -26,8 +26,11 @@ ResolvedInput resolve_input(const Problem& problem, SectionLayout layout, const 
   }
   const auto v = model.find(resolved);
   if (!v || model.variables()[*v].producer) {
+    // The base config is named: with --base-config the same study runs on several.
+    const std::string base =
+        problem.document ? " of the base config " + problem.document->source() : "";
     const std::string message = v ? "\"" + resolved + "\" is computed by the model, not an input"
-                                  : "unknown input \"" + resolved + "\"";
+                                  : "unknown input \"" + resolved + "\"" + base;
     throw InputError(pointer, message + did_you_mean(resolved, parameter_names(model)) +
                                   " (tandem list CONFIG shows the inputs)");
   }

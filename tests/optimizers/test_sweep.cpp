@@ -188,11 +188,11 @@ TEST_CASE("\"without\" leaves a discipline out: the same cases as a base config 
     CHECK_THROWS_WITH(read_study(registry(), write_study(dir, "bad.json", study_json)),
                       Catch::Contains(bad.pointer) && Catch::Contains(bad.message));
   }
-  // A section the base config lacks, and a one-discipline study, are refused by name.
+  // A section the base config lacks is out already (a study runs on any base: --base-config);
+  // a one-discipline study is refused by name.
   study_json["base_config"] = wigeon_base();
   study_json["without"] = {"cruise_control"};
-  CHECK_THROWS_WITH(read_study(registry(), write_study(dir, "bad.json", study_json)),
-                    Catch::Contains("/without/0") && Catch::Contains("no section"));
+  CHECK_NOTHROW(read_study(registry(), write_study(dir, "bad.json", study_json)));
   json one = wing_study({{{"name", "wing.area_ratio"}, {"values", {1.0}}}});
   one["without"] = {"cruise_control"};
   CHECK_THROWS_WITH(read_study(registry(), write_study(dir, "bad.json", one)),
