@@ -10,6 +10,8 @@ tandem_add_test(wigeon_optimize SOURCES integration/test_wigeon_optimize.cpp LIB
 tandem_add_test(design_space_map SOURCES integration/test_design_space_map.cpp LIBS tandem_core)
 tandem_add_test(config_docs SOURCES integration/test_config_docs.cpp LIBS tandem_disciplines
                 tandem_optimizers)
+tandem_add_test(defaults_review SOURCES integration/test_defaults_review.cpp
+                LIBS tandem_disciplines)
 tandem_add_benchmark(converge SOURCES benchmarks/bench_converge.cpp LIBS tandem_disciplines)
 # CI smoke run: every convergence benchmark executes (a few iterations each; no timing is checked).
 if(TARGET bench_converge)

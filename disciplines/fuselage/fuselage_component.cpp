@@ -28,9 +28,9 @@ class FuselageComponent final : public Component {
     bottom_ = parameter("bottom_z_m", "m", "z of the fuselage bottom (the reference of every z)",
                         any_value(), 0.0);
     cg_fraction_ = parameter("cg_length_fraction", "-",
-                             "x of the fuselage mass centre over l_f (the design "
-                             "code's 0.4)",
-                             unit_interval(), 0.4);
+                             "x of the fuselage mass centre over l_f (the Wigeon's design "
+                             "code: 0.4)",
+                             unit_interval());
     given_mass_ =
         section.choice("mass_law", {"roskam_cessna", "given"}, "roskam_cessna") == "given";
     if (given_mass_) {
@@ -90,7 +90,11 @@ std::unique_ptr<Component> make_fuselage_component(const ConfigNode& section) {
 }
 
 nlohmann::json example_section() {
-  return {{"length_m", 7.348879}, {"width_m", 1.38}, {"height_m", 1.705}, {"occupants", 5}};
+  return {{"length_m", 7.348879},
+          {"width_m", 1.38},
+          {"height_m", 1.705},
+          {"cg_length_fraction", 0.4},
+          {"occupants", 5}};
 }
 
 }  // namespace

@@ -52,9 +52,8 @@ void RotorLayout::read_tandem_layout(const ConfigNode& section, const Declare& d
       section.integer("front_rotors_per_half_wing", 1, kMaxRotorsPerHalfWing));
   rear_per_half_wing_ = static_cast<std::size_t>(
       section.integer("rear_rotors_per_half_wing", 1, kMaxRotorsPerHalfWing));
-  spin_ = section.choice("spin", {"inboard", "outboard"}, "inboard") == "inboard"
-              ? SpinDirection::inboard
-              : SpinDirection::outboard;
+  spin_ = section.choice("spin", {"inboard", "outboard"}) == "inboard" ? SpinDirection::inboard
+                                                                       : SpinDirection::outboard;
   rotor_count_ = 2 * (front_per_half_wing_ + rear_per_half_wing_);
   front_x_ = declare({.name = "wing.front_x_ac_m",
                       .unit = "m",
@@ -100,20 +99,17 @@ void RotorLayout::read_tandem_layout(const ConfigNode& section, const Declare& d
                              .unit = "m",
                              .description = "cruise: rotor hub ahead of the wing's pivot (its "
                                             "aerodynamic centre) along the chord line",
-                             .config_key = "rotor_forward_offset_m",
-                             .default_value = 0.0});
+                             .config_key = "rotor_forward_offset_m"});
   up_offset_ = declare({.name = "hover.rotor_up_offset_m",
                         .unit = "m",
                         .description = "cruise: rotor hub above the wing's chord line",
-                        .config_key = "rotor_up_offset_m",
-                        .default_value = 0.0});
+                        .config_key = "rotor_up_offset_m"});
   tilt_ = declare({.name = "hover.tilt_deg",
                    .unit = "deg",
                    .description = "nose-up rotation of the wings and rotors from cruise to "
                                   "hover about the pivot (90: tilt wing; 0: fixed rotors)",
                    .bounds = closed(0.0, 90.0),
-                   .config_key = "tilt_deg",
-                   .default_value = 90.0});
+                   .config_key = "tilt_deg"});
 }
 
 void RotorLayout::read_explicit_layout(const ConfigNode& section, const Declare& declare) {

@@ -51,18 +51,21 @@ class ElevonComponent final : public Component {
                                 .config_key = "chord_ratio"});
     } else {
       chord_ratio_ = parameter("max_chord_ratio", "-",
-                               "largest chord ratio the wing box leaves (paper III.C.2: 0.25)",
-                               open_unit_interval(), 0.25);
+                               "largest chord ratio the wing box leaves (the Wigeon's 0.25, "
+                               "paper III.C.2)",
+                               open_unit_interval());
     }
-    max_deflection_ =
-        parameter("max_deflection_deg", "deg", "maximum elevon deflection (10 deg, paper III.C.2)",
-                  open(0.0, 90.0), 10.0);
+    max_deflection_ = parameter("max_deflection_deg", "deg",
+                                "maximum elevon deflection (the Wigeon's 10 deg, paper III.C.2)",
+                                open(0.0, 90.0));
     outer_edge_ = parameter("outer_edge_fraction", "-",
-                            "outer edge of the elevon over the half span (0.99, paper III.C.2)",
-                            {.lower = 0.0, .upper = 1.0, .lower_open = true}, 0.99);
+                            "outer edge of the elevon over the half span (the Wigeon's 0.99, "
+                            "paper III.C.2)",
+                            {.lower = 0.0, .upper = 1.0, .lower_open = true});
     clearance_ = parameter("fuselage_clearance_m", "m",
-                           "inner edge of the elevon from the plane of symmetry (0.5 m, III.C.2)",
-                           non_negative(), 0.5);
+                           "inner edge of the elevon from the plane of symmetry (the Wigeon's "
+                           "0.5 m, paper III.C.2)",
+                           non_negative());
     required_cm_ = parameter("required_stall_cm", "-",
                              "least C_m at stall, forward CG, full elevon (Eq 1; 0: trim limit)",
                              any_value(), 0.0);
@@ -215,7 +218,13 @@ std::unique_ptr<Component> make_elevon_component(const ConfigNode& section) {
   return std::make_unique<ElevonComponent>(section);
 }
 
-nlohmann::json elevon_example_section() { return nlohmann::json::object(); }
+// The Wigeon's elevon (paper III.C.2), for `tandem list`.
+nlohmann::json elevon_example_section() {
+  return {{"max_chord_ratio", 0.25},
+          {"max_deflection_deg", 10.0},
+          {"outer_edge_fraction", 0.99},
+          {"fuselage_clearance_m", 0.5}};
+}
 
 }  // namespace
 

@@ -69,9 +69,9 @@ class CruiseTrimComponent final : public Component {
                           open(-90.0, 90.0));
     w.elevon_lift = coupled("elevon." + side + "_cl_delta_per_rad", "1/rad",
                             "elevon lift per radian (Eq 31)" + of, non_negative());
-    w.incidence_deg = parameter(side + "_incidence_deg", "deg",
-                                "incidence" + of + " against the fuselage reference line",
-                                open(-30.0, 30.0), 0.0);
+    w.incidence_deg =
+        parameter(side + "_incidence_deg", "deg",
+                  "incidence" + of + " against the fuselage reference line", open(-30.0, 30.0));
     w.zero_lift_deg = parameter(side + "_zero_lift_angle_deg", "deg",
                                 "zero-lift angle of attack" + of + "'s section", open(-30.0, 30.0));
     return w;
@@ -127,7 +127,7 @@ class CruiseTrimComponent final : public Component {
 
   void declare_tandem_polar(const ConfigNode& section) {
     winglet_height_ =
-        parameter("winglet_height_m", "m", "winglet height h_wl (0: none)", non_negative(), 0.0);
+        parameter("winglet_height_m", "m", "winglet height h_wl (0: none)", non_negative());
     winglet_constant_ =
         parameter("winglet_constant", "-", "k of k_wl = (1 + (2/k) h_wl/b)^2", positive(), 2.0);
     planar_efficiency_ = parameter("planar_span_efficiency", "-",
@@ -317,7 +317,9 @@ std::unique_ptr<Component> make_cruise_trim_component(const ConfigNode& section)
 }
 
 nlohmann::json example_section() {
-  return {{"front_zero_lift_angle_deg", -3.0},
+  return {{"front_incidence_deg", 0.0},
+          {"rear_incidence_deg", 0.0},
+          {"front_zero_lift_angle_deg", -3.0},
           {"rear_zero_lift_angle_deg", -3.0},
           {"other_cd0", 0.0083822},
           {"propeller_efficiency", 0.8138},

@@ -146,10 +146,10 @@ class WingPlacementComponent final : public Component {
                                 .key = side == "front"});
     w.taper = parameter(k + "taper", "-", "taper ratio c_t / c_r" + of, taper_range());
     w.sweep_deg = parameter(k + "sweep_quarter_chord_deg", "deg", "quarter-chord sweep" + of,
-                            angle_range_deg(), 0.0);
+                            angle_range_deg());
     w.dihedral_deg =
         parameter(k + "dihedral_deg", "deg", "dihedral" + of + " (for the lateral disciplines)",
-                  angle_range_deg(), 0.0);
+                  angle_range_deg());
     w.airfoil_lift_slope = parameter(k + "airfoil_cl_alpha_per_rad", "1/rad",
                                      "aerofoil lift slope Cl_alpha" + of + " (Eq 10)", positive());
     w.cm_ac = parameter(k + "cm_ac", "-", "moment coefficient about the aerodynamic centre" + of,
@@ -186,7 +186,7 @@ class WingPlacementComponent final : public Component {
     }
     w.thrust_coefficient =
         parameter(k + "cruise_thrust_coefficient", "-",
-                  "cruise thrust / (q S_i)" + of + ", thrust terms of Eq 1", any_value(), 0.0);
+                  "cruise thrust / (q S_i)" + of + ", thrust terms of Eq 1", any_value());
     if (cruise_lift_ == CruiseLift::per_wing_coefficients) {
       w.cruise_cl = parameter(k + "cruise_cl", "-", "cruise lift coefficient" + of, positive());
     }
@@ -377,6 +377,8 @@ nlohmann::json wing_placement_example() {
     const bool front = side == "front";
     section[side + "_aspect_ratio"] = 6.8;
     section[side + "_taper"] = 0.45;
+    section[side + "_sweep_quarter_chord_deg"] = 0.0;
+    section[side + "_dihedral_deg"] = 0.0;
     section[side + "_airfoil_cl_alpha_per_rad"] = 6.028232;
     section[side + "_cm_ac"] = -0.002867;
     section[side + "_cd0"] = 0.0085589;
@@ -384,6 +386,7 @@ nlohmann::json wing_placement_example() {
     section[side + "_x_ac_m"] = front ? 0.5 : 6.1;
     section[side + "_z_m"] = front ? 0.3 : 1.705;
     section[side + "_cruise_cl"] = 0.515839;
+    section[side + "_cruise_thrust_coefficient"] = 0.032114;
     section[side + "_cl_max"] = front ? 1.90449 : 1.25697;
     section["elevon_" + side + "_delta_cl"] = 0.300828;
   }

@@ -139,7 +139,9 @@ TEST_CASE("Wigeon elevon: c_e/c = 0.25 (paper III.C.2, reference section 1)",
 }
 
 TEST_CASE("Elevon sized to the smallest chord ratio", "[tail][elevon]") {
-  const nlohmann::json smallest = {{"sizing", "smallest_chord_ratio"}, {"chord_ratio", nullptr}};
+  // The wing-box limit is the Wigeon's 0.25 (paper III.C.2); it has no default.
+  const nlohmann::json smallest = {
+      {"sizing", "smallest_chord_ratio"}, {"chord_ratio", nullptr}, {"max_chord_ratio", 0.25}};
   const Evaluated e = elevon(smallest);
   const double ratio = e["elevon.chord_ratio"];
   // Ours, pinned: the example's forward CG needs 0.0603 of the chord, well inside the 0.25 the

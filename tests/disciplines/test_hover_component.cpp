@@ -132,8 +132,9 @@ TEST_CASE("Hover component follows the wing spans and the explicit layout", "[ho
   }
   SECTION("an explicit list of the same rotors gives the same result") {
     nlohmann::json list = wigeon_section();
-    for (const char* key : {"front_rotors_per_half_wing", "rear_rotors_per_half_wing", "spin",
-                            "inner_y_m", "tip_inset_m"}) {
+    for (const char* key :
+         {"front_rotors_per_half_wing", "rear_rotors_per_half_wing", "spin", "inner_y_m",
+          "tip_inset_m", "rotor_forward_offset_m", "rotor_up_offset_m", "tilt_deg"}) {
       list.erase(key);
     }
     list["coupled"].erase("wing.front_x_ac_m");
