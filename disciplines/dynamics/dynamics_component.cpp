@@ -13,6 +13,7 @@
 #include "disciplines/common/derivative_keys.hpp"
 #include "disciplines/dynamics/modes.hpp"
 #include "disciplines/dynamics/response.hpp"
+#include "disciplines/dynamics/stability_conditions.hpp"
 #include "disciplines/dynamics/state_space.hpp"
 #include "disciplines/dynamics/zeros.hpp"
 
@@ -121,21 +122,73 @@ class DynamicsComponent final : public Component {
     spiral_limit_ = out("dynamics.spiral_eigenvalue_limit_per_s", "1/s",
                         "ln 2 / min_spiral_time_to_double_s", false);
     declare_zeros();
-    add_constraint({.name = "dynamics.modes_stable_but_spiral",
-                    .variable = "dynamics.max_real_part_excluding_spiral_per_s",
-                    .description = "every eigenmotion but the spiral is stable",
-                    .upper = limit(0.0)});
+    declare_polynomial_conditions();
+    const bool polynomial =
+        section.choice("constraint_form", {"eigenvalues", "characteristic_polynomial"},
+                       "eigenvalues") == "characteristic_polynomial";
+    // The Routh discriminant says whether the Dutch roll converges, not how well: a positive
+    // minimum damping keeps the eigenvalue constraint.
+    const bool damping_minimum =
+        !polynomial || (section.has("min_dutch_roll_damping") &&
+                        section.number("min_dutch_roll_damping", "-", closed(-1.0, 1.0)) != 0.0);
+    if (polynomial) {
+      declare_polynomial_constraints();
+    } else {
+      add_constraint({.name = "dynamics.modes_stable_but_spiral",
+                      .variable = "dynamics.max_real_part_excluding_spiral_per_s",
+                      .description = "every eigenmotion but the spiral is stable",
+                      .upper = limit(0.0)});
+    }
     add_constraint({.name = "dynamics.spiral_slow",
                     .variable = "dynamics.spiral_eigenvalue_per_s",
                     .description = "an unstable spiral doubles no faster than the minimum time",
                     .upper = limit("dynamics.spiral_eigenvalue_limit_per_s")});
-    add_constraint({.name = "dynamics.dutch_roll_damping_minimum",
-                    .variable = "dynamics.dutch_roll_damping",
-                    .description = "Dutch-roll damping at least the minimum",
-                    .lower = limit("dynamics.min_dutch_roll_damping")});
+    if (damping_minimum) {
+      add_constraint({.name = "dynamics.dutch_roll_damping_minimum",
+                      .variable = "dynamics.dutch_roll_damping",
+                      .description = "Dutch-roll damping at least the minimum",
+                      .lower = limit("dynamics.min_dutch_roll_damping")});
+    }
   }
 
  private:
+  // The smooth stability margins of the characteristic polynomials (stability_conditions.hpp):
+  // outputs in both constraint forms, constraints in `characteristic_polynomial`.
+  void declare_polynomial_conditions() {
+    const auto out = [&](const char* name, const char* description) {
+      return add_output({.name = name, .unit = "-", .description = description});
+    };
+    sym_hurwitz_ = out("dynamics.symmetric_hurwitz_ratio",
+                       "Delta_3 / |a3 a2 a1| of the symmetric polynomial (Lienard-Chipart)");
+    sym_constant_ =
+        out("dynamics.symmetric_constant_ratio", "a0 / a2^2 of the symmetric polynomial");
+    sym_square_ = out("dynamics.symmetric_square_coefficient", "a2 (c/V0)^2, symmetric");
+    sym_cubic_ = out("dynamics.symmetric_cubic_coefficient", "a3 c/V0, symmetric");
+    asym_routh_ = out("dynamics.asymmetric_routh_ratio",
+                      "Routh's discriminant over |B C D| of the asymmetric polynomial (Eq 65)");
+    asym_roll_ = out("dynamics.asymmetric_roll_coefficient", "B b/V0 / A, asymmetric (roll)");
+  }
+
+  void declare_polynomial_constraints() {
+    const auto positive_margin = [&](const char* name, const char* variable,
+                                     const char* description) {
+      add_constraint(
+          {.name = name, .variable = variable, .description = description, .lower = limit(0.0)});
+    };
+    positive_margin("dynamics.symmetric_oscillation_stable", "dynamics.symmetric_hurwitz_ratio",
+                    "no symmetric oscillation grows: Hurwitz determinant Delta_3 > 0");
+    positive_margin("dynamics.symmetric_no_divergence", "dynamics.symmetric_constant_ratio",
+                    "no symmetric real root in the right half-plane: a0 > 0");
+    positive_margin("dynamics.symmetric_square_positive", "dynamics.symmetric_square_coefficient",
+                    "Lienard-Chipart: a2 > 0");
+    positive_margin("dynamics.symmetric_cubic_positive", "dynamics.symmetric_cubic_coefficient",
+                    "Lienard-Chipart: a3 > 0");
+    positive_margin("dynamics.dutch_roll_routh", "dynamics.asymmetric_routh_ratio",
+                    "the Dutch roll converges: Routh's discriminant R > 0 (Eq 65)");
+    positive_margin("dynamics.roll_stable", "dynamics.asymmetric_roll_coefficient",
+                    "the aperiodic roll is stable: B > 0");
+  }
+
   // A derivative by its Table 5 name: a stability_derivatives output, or the section's key.
   InputId derivative(const char* key) {
     return parameter({.name = std::string("derivatives.") + key,
@@ -197,6 +250,16 @@ class DynamicsComponent final : public Component {
     out[roll_] = roll;
     out[worst_] = worst;
     out[spiral_limit_] = std::log(2.0) / in[min_spiral_double_];
+    const SymmetricConditions sym_conditions =
+        symmetric_conditions(characteristic_polynomial(sym_ss.A), r.chord_m / r.V0_m_s);
+    const AsymmetricConditions asym_conditions =
+        asymmetric_conditions(characteristic_polynomial(asym_ss.A), r.span_m / r.V0_m_s);
+    out[sym_hurwitz_] = sym_conditions.hurwitz;
+    out[sym_constant_] = sym_conditions.constant;
+    out[sym_square_] = sym_conditions.square;
+    out[sym_cubic_] = sym_conditions.cubic;
+    out[asym_routh_] = asym_conditions.routh;
+    out[asym_roll_] = asym_conditions.roll;
     write_zeros(sym_ss, sym, asym_ss, asym, out);
     if (steps_ > 0) write_responses(in, out, s, a, r);
   }
@@ -329,6 +392,7 @@ class DynamicsComponent final : public Component {
   std::array<OutputId, 4> elevator_table_{}, rudder_table_{}, aileron_table_{};
   OutputId sym_re_, sym_im_, asym_re_, asym_im_, dutch_damping_, dutch_frequency_, spiral_, roll_,
       worst_, spiral_limit_;
+  OutputId sym_hurwitz_, sym_constant_, sym_square_, sym_cubic_, asym_routh_, asym_roll_;
 };
 
 std::unique_ptr<Component> make_dynamics_component(const ConfigNode& section) {
