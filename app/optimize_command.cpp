@@ -6,6 +6,7 @@
 
 #include "app/commands.hpp"
 #include "app/json_file.hpp"
+#include "app/optimum_check.hpp"
 #include "core/errors.hpp"
 #include "core/problem.hpp"
 #include "core/summary.hpp"
@@ -45,11 +46,15 @@ int optimize_command(const std::string& config_path,
   if (output_path) output.emplace("-o/--output", *output_path, inputs, StandardOutput::allowed);
   // With -o - the result JSON alone goes to standard output; the summary to standard error.
   std::ostream& report = output && output->is_standard_output() ? std::cerr : std::cout;
+  // Disciplines checked at the optimum stay out of the optimised model (optimum_check.hpp).
+  const std::vector<std::string> checked =
+      read_checked_at_optimum(registry, ConfigNode::root(document));
+  const auto optimised = checked.empty() ? document : without_sections(*document, checked);
   const Problem problem =
-      assemble_problem(registry, document, nullptr, {kSection, kNotAssessedSection});
-  (void)read_not_assessed(registry, ConfigNode::root(document));
-  document->check_unknown_keys({kSection});  // the optimisation section is checked below
-  const ConfigNode root = ConfigNode::root(document);
+      assemble_problem(registry, optimised, nullptr, {kSection, kNotAssessedSection});
+  (void)read_not_assessed(registry, ConfigNode::root(optimised));
+  optimised->check_unknown_keys({kSection});  // the optimisation section is checked below
+  const ConfigNode root = ConfigNode::root(optimised);
   if (!root.has(kSection)) {
     throw InputError("/" + std::string(kSection),
                      "tandem optimize needs an \"optimization\" section with at least "
@@ -62,7 +67,17 @@ int optimize_command(const std::string& config_path,
                config.backend == "nlopt" ? " (" + config.spec.options.algorithm + ")" : "",
                config.spec.objective, to_string(config.spec.sense));
 
+  // The full model is assembled before the run, so that its sections' errors come first.
+  std::optional<Problem> full;
+  if (!checked.empty()) {
+    full.emplace(assemble_problem(registry, document, nullptr, {kSection, kNotAssessedSection}));
+  }
+
   const OptimizationResult result = optimizer->optimize(problem, config.spec);
+  std::optional<OptimumCheck> check;
+  if (full && result.optimum_converged()) {
+    check = check_at_optimum(*full, config.spec, result, checked);
+  }
   for (std::size_t k = 0; k < result.evaluations.size(); ++k) {
     const Evaluation& e = result.evaluations[k];
     spdlog::debug("evaluation {} ({}): design {}, {}, objective {}{}", k, to_string(e.kind),
@@ -70,11 +85,18 @@ int optimize_command(const std::string& config_path,
                   e.message.empty() ? "" : ": " + e.message);
   }
   if (output) {
-    write_json_file(optimization_json(problem, config.spec, result), *output);
+    nlohmann::json json = optimization_json(problem, config.spec, result);
+    if (check) json["checked_at_optimum"] = optimum_check_json(*check);
+    write_json_file(json, *output);
     if (!output->is_standard_output()) spdlog::info("result written to {}", output->describe());
   }
   report << optimization_summary(problem, config.spec, result);
+  if (check) report << optimum_check_text(*check);
   const int code = exit_code(result);
+  if (code == kExitOk && check && !check->holds()) {
+    report << "\nviolated at the optimum, outside the optimisation\n";
+    return kExitConstraintViolated;
+  }
   if (code == kExitConstraintViolated) {
     std::string names;
     for (const auto& c : result.constraints) {

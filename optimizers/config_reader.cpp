@@ -8,6 +8,7 @@
 
 #include "core/errors.hpp"
 #include "core/parameters.hpp"
+#include "optimizers/noise_tolerances.hpp"
 #include "optimizers/spec_checks.hpp"
 
 namespace tandem {
@@ -23,7 +24,8 @@ std::vector<std::string> section_keys() {
                                    "sense",
                                    "design_variables",
                                    "constraints",
-                                   "discipline_constraints"};
+                                   "discipline_constraints",
+                                   "checked_at_optimum"};
   for (const auto& option : kBackendOptions) {
     keys.emplace_back(option.name);
     if (option.name == "finite_difference_step") keys.emplace_back("finite_difference");
@@ -91,6 +93,35 @@ OutputConstraint read_constraint(const ConfigNode& element, const Problem& probl
   return oc;
 }
 
+// The tolerances a section leaves out follow from the model's noise, the fixed-point tolerance
+// (noise_tolerances.hpp): no stopping test below what a converged design resolves, no
+// finite-difference step that turns convergence noise into slope.
+void derive_from_noise(const ConfigNode& section, const Problem& problem, BackendOptions& options) {
+  const double eps =
+      std::max(problem.options.relative_tolerance, problem.options.absolute_tolerance);
+  if (!(eps > 0.0)) return;
+  const NoiseTolerances derived = noise_tolerances(eps, options.finite_difference);
+  options.model_noise = eps;
+  const auto derive = [&](const char* key, double BackendOptions::*member, double value) {
+    if (section.has(key)) return;
+    options.*member = value;
+    options.derived_from_noise.emplace_back(key);
+  };
+  derive("x_relative_tolerance", &BackendOptions::x_relative_tolerance,
+         derived.x_relative_tolerance);
+  derive("f_relative_tolerance", &BackendOptions::f_relative_tolerance,
+         derived.f_relative_tolerance);
+  derive("optimality_tolerance", &BackendOptions::optimality_tolerance,
+         derived.optimality_tolerance);
+  derive("finite_difference_step", &BackendOptions::finite_difference_step,
+         derived.finite_difference_step);
+  // The derivative's error at the step in use: eps / h of noise plus h^p of truncation, with the
+  // slope's scale as the unit (the textbook estimate, noise_tolerances.hpp).
+  const double h = options.finite_difference_step;
+  options.gradient_error_estimate =
+      options.finite_difference == FiniteDifference::central ? eps / h + h * h : eps / h + h;
+}
+
 }  // namespace
 
 OptimizationConfig read_optimization_config(const ConfigNode& section, const Problem& problem) {
@@ -141,6 +172,7 @@ OptimizationConfig read_optimization_config(const ConfigNode& section, const Pro
                      std::string(to_string(defaults.finite_difference))) == "forward"
           ? FiniteDifference::forward
           : FiniteDifference::central;
+  derive_from_noise(section, problem, options);
   require(section.pointer(), check_backend_options(options));
   return config;
 }

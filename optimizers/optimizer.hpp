@@ -72,6 +72,12 @@ struct BackendOptions {
   // holds within constraint_tolerance, for at most 12 rounds; the initial step shrinks tenfold
   // per round.
   double penalty_weight = 10.0;
+  // The model's noise eps (relative) the tolerances were derived from, 0 when none was
+  // (optimizers/noise_tolerances.hpp); the options it set, in kBackendOptions order; and the
+  // relative error of a finite-difference derivative at finite_difference_step.
+  double model_noise = 0.0;
+  std::vector<std::string> derived_from_noise = {};
+  double gradient_error_estimate = 0.0;
 };
 
 struct OptimizationSpec {

@@ -27,6 +27,31 @@ std::string unit_of(const Problem& problem, const std::string& name) {
   return unit == "-" ? std::string() : " " + unit;
 }
 
+// The stopping tolerances and the finite-difference step in use, and which of them followed from
+// the model's noise (noise_tolerances.hpp) rather than from the config.
+nlohmann::json tolerances_json(const BackendOptions& options) {
+  return {{"model_noise", options.model_noise},
+          {"derived_from_noise", options.derived_from_noise},
+          {"x_relative_tolerance", options.x_relative_tolerance},
+          {"f_relative_tolerance", options.f_relative_tolerance},
+          {"optimality_tolerance", options.optimality_tolerance},
+          {"finite_difference", to_string(options.finite_difference)},
+          {"finite_difference_step", options.finite_difference_step},
+          {"gradient_error_estimate", options.gradient_error_estimate}};
+}
+
+std::string tolerances_text(const BackendOptions& options) {
+  if (options.derived_from_noise.empty()) return {};
+  std::string names;
+  for (const auto& name : options.derived_from_noise) {
+    names += (names.empty() ? "" : ", ") + name;
+  }
+  return "  tolerances from the model's noise " + format_number(options.model_noise) +
+         " (the solver's tolerance): " + names + "; finite-difference step " +
+         format_number(options.finite_difference_step) + ", gradient error about " +
+         format_number(options.gradient_error_estimate) + " relative\n";
+}
+
 }  // namespace
 
 nlohmann::json optimization_json(const Problem& problem, const OptimizationSpec& spec,
@@ -58,6 +83,7 @@ nlohmann::json optimization_json(const Problem& problem, const OptimizationSpec&
   json["optimum_converged"] = result.optimum_converged();
   json["optimum_feasible"] = result.optimum_feasible();
   json["constraint_tolerance"] = spec.options.constraint_tolerance;
+  json["tolerances"] = tolerances_json(spec.options);
   json["constraints"] = constraints_json(result.constraints);
   json["constraint_names"] = result.constraint_names;
   json["evaluation_count"] = result.evaluations.size();
@@ -88,6 +114,7 @@ std::string optimization_summary(const Problem& problem, const OptimizationSpec&
                      (result.algorithm != result.backend ? " (" + result.algorithm + ")" : "") +
                      ": " + (result.success ? "success" : "FAILED") + "\n";
   text += "  termination: " + result.termination + "\n";
+  text += tolerances_text(spec.options);
   text += "  evaluations: " + std::to_string(result.evaluations.size()) + " design convergences";
   if (result.rejected_evaluations > 0) {
     text += ", " + std::to_string(result.rejected_evaluations) + " rejected (not converged)";

@@ -62,9 +62,11 @@ TEST_CASE("The design-space map draws its boundaries where the margins change si
   REQUIRE(
       run_tandem("-q converge " + tandem::testing::wigeon::config_path() + " -o " + design.string())
           .exit_code == 0);
+  // Exit 4: the controller checked at the optimum fails one requirement (test_wigeon_optimize);
+  // the optimum itself is written.
   REQUIRE(run_tandem("-q optimize " + source_path("configs/wigeon_optimize.json") + " -o " +
                      optimum.string())
-              .exit_code == 0);
+              .exit_code == 4);
 
   const fs::path png = dir / "map.png";
   std::string out;

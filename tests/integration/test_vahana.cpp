@@ -375,8 +375,8 @@ TEST_CASE("tandem sweep and tandem optimize take a base config with not_assessed
   // not converged, exit 3; a refusal would be exit 2).
   const std::string optimize = write_temp(
       "{\"extends\": \"" + source_path("configs/wigeon_optimize.json") +
-      "\", \"not_assessed\": {\"cruise_control\": \"not needed here\"}, \"optimization\": "
-      "{\"max_evaluations\": 3}}");
+      "\", \"cruise_control\": null, \"not_assessed\": {\"cruise_control\": \"not needed here\"}, "
+      "\"optimization\": {\"max_evaluations\": 3, \"checked_at_optimum\": null}}");
   const auto run = run_tandem("optimize " + optimize);
   CHECK(run.exit_code != 2);
   CHECK(run.err.find("not_assessed") == std::string::npos);

@@ -1,7 +1,10 @@
 // tandem optimize on the Wigeon (paper III.B, Fig 6): S_rear/S_fwd and AR_fwd at constant total
 // area, minimising the cruise induced drag of the wing pair with every discipline constraint.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "core/config.hpp"
 #include "tests/support/run_cli.hpp"
@@ -14,10 +17,14 @@ using tandem::testing::write_temp;
 
 namespace {
 
-nlohmann::json optimize(const nlohmann::json& config) {
+// The optimum of configs/wigeon_optimize.json fails one requirement of the controller it checks
+// at the optimum (pitch disturbance rejection, docs/verification.md): exit 4.
+constexpr int kExitCheckViolated = 4;
+
+nlohmann::json optimize(const nlohmann::json& config, int expected_exit = kExitCheckViolated) {
   const std::string out = write_temp("", ".optimum.json");
   const auto run = run_tandem("-q optimize " + write_temp(config.dump()) + " -o " + out);
-  REQUIRE(run.exit_code == 0);
+  REQUIRE(run.exit_code == expected_exit);
   return nlohmann::json::parse(read_file(out));
 }
 
@@ -48,14 +55,21 @@ TEST_CASE("NLopt and Ipopt reach the same feasible Wigeon optimum, better than t
     CHECK((*result)["objective"]["value"].get<double>() <
           (*result)["objective"]["initial_value"].get<double>());
   }
-  // Same optimum: objective to 1e-6 and design to 1e-4 relative (COBYLA stops at
-  // x_relative_tolerance, Ipopt at its own tolerance).
+  // Same optimum, with the open-loop dynamics in the constraint set (their smooth forms): the
+  // design to 1e-6 relative, the x_relative_tolerance the model's noise 1e-9 gives (1e-9^(2/3)).
   CHECK(ipopt["objective"]["value"].get<double>() ==
         Approx(cobyla["objective"]["value"].get<double>()).epsilon(1e-6));
   CHECK(variable(ipopt, "wing.area_ratio") ==
-        Approx(variable(cobyla, "wing.area_ratio")).epsilon(1e-4));
+        Approx(variable(cobyla, "wing.area_ratio")).epsilon(1e-6));
   CHECK(variable(ipopt, "wing.front_aspect_ratio") ==
-        Approx(variable(cobyla, "wing.front_aspect_ratio")).epsilon(1e-4));
+        Approx(variable(cobyla, "wing.front_aspect_ratio")).epsilon(1e-6));
+  const auto& names = cobyla["constraint_names"];
+  for (const char* name : {"dynamics.symmetric_oscillation_stable", "dynamics.dutch_roll_routh",
+                           "dynamics.roll_stable", "dynamics.spiral_slow"}) {
+    INFO(name);
+    CHECK(std::find(names.begin(), names.end(), name) != names.end());
+  }
+  CHECK(std::find(names.begin(), names.end(), "dynamics.modes_stable_but_spiral") == names.end());
   // The paper's point (Fig 6): a stable design pays in induced drag, and the optimum sits on the
   // static-stability boundary (the larger front aspect ratio would move the neutral point ahead
   // of the aft CG).
@@ -77,6 +91,69 @@ TEST_CASE("NLopt and Ipopt reach the same feasible Wigeon optimum, better than t
           .epsilon(1e-12));
   CHECK(outputs["trim.lift_residual"].get<double>() <= 1e-12);
   CHECK(outputs["trim.cm_residual"].get<double>() <= 1e-9);
+}
+
+TEST_CASE("The Wigeon optimum is stable to a perturbation of the start",
+          "[integration][optimize]") {
+  // Starting 1e-10 away in each design variable gives the same optimum to 1e-6 within 1.5 times
+  // the evaluations, with either backend (issue 22): the stopping tests and the finite-difference
+  // step follow from the model's noise, not from the round-off of the start.
+  for (const char* backend : {"nlopt", "ipopt"}) {
+    INFO(backend);
+    auto base = config();
+    base["optimization"]["backend"] = backend;
+    auto moved = base;
+    for (auto& dv : moved["optimization"]["design_variables"]) {
+      const double initial = dv.contains("initial") ? dv["initial"].get<double>() : 0.0;
+      dv["initial"] = initial;
+    }
+    moved["optimization"]["design_variables"][0]["initial"] = 1.0 + 1e-10;
+    moved["optimization"]["design_variables"][1]["initial"] = 6.8 + 1e-10;
+    const auto a = optimize(base);
+    const auto b = optimize(moved);
+    for (const char* name : {"wing.area_ratio", "wing.front_aspect_ratio"}) {
+      CHECK(variable(b, name) == Approx(variable(a, name)).epsilon(1e-6));
+    }
+    const double ratio = b["evaluation_count"].get<double>() / a["evaluation_count"].get<double>();
+    CHECK(ratio <= 1.5);
+    CHECK(ratio >= 1.0 / 1.5);
+    // The tolerances came from the solver's 1e-9: step 1e-3 (central), f 1e-9, x 1e-6.
+    const auto& t = a["tolerances"];
+    CHECK(t["model_noise"].get<double>() == 1e-9);
+    CHECK(t["finite_difference_step"].get<double>() == Approx(1e-3).epsilon(1e-12));
+    CHECK(t["f_relative_tolerance"].get<double>() == 1e-9);
+    CHECK(t["x_relative_tolerance"].get<double>() == Approx(1e-6).epsilon(1e-12));
+    CHECK(t["derived_from_noise"].size() == 4);
+  }
+}
+
+TEST_CASE("The controller is checked at the optimum, re-tuned, outside the optimisation",
+          "[integration][optimize]") {
+  const auto result = optimize(config());
+  REQUIRE(result.contains("checked_at_optimum"));
+  const auto& check = result["checked_at_optimum"];
+  CHECK(check["disciplines"] == nlohmann::json::array({"cruise_control"}));
+  CHECK(check["status"] == "converged");
+  // The controller's constraints were not imposed: none of them is a constraint of the run.
+  const auto& names = result["constraint_names"];
+  for (const auto& c : check["constraints"]) {
+    CHECK(std::find(names.begin(), names.end(), c["name"]) == names.end());
+  }
+  // At the optimum on the static-stability boundary the re-tuned pitch loop does not reject the
+  // constant disturbance in time (residual 0.62 against 0.3): the one requirement that fails.
+  std::vector<std::string> violated;
+  for (const auto& c : check["constraints"]) {
+    if (!c["holds"].get<bool>()) violated.push_back(c["name"].get<std::string>());
+  }
+  CHECK(violated == std::vector<std::string>{"control.pitch_disturbance_rejection"});
+  CHECK(check["holds"] == false);
+  // A name that is not a discipline of the config is refused before the run.
+  auto bad = config();
+  bad["optimization"]["checked_at_optimum"] = {"cruise_controll"};
+  const auto refused = run_tandem("optimize " + write_temp(bad.dump()));
+  CHECK(refused.exit_code == 2);
+  CHECK_THAT(refused.err, Catch::Contains("/optimization/checked_at_optimum/0") &&
+                              Catch::Contains("did you mean \"cruise_control\""));
 }
 
 TEST_CASE("tandem optimize rejects an unknown objective with a suggestion", "[integration][cli]") {
