@@ -191,7 +191,17 @@ int list_command(const std::optional<std::string>& config_path) {
   // With a config, the assembled model: every input names its producer, and a config that does
   // not assemble is refused (exit 2) as converge would refuse it.
   std::optional<Problem> problem;
-  if (config) problem = assemble_problem(registry, config, nullptr, {"optimization"});
+  std::vector<NotAssessed> not_assessed;
+  if (config) {
+    problem = assemble_problem(registry, config, nullptr, {"optimization", kNotAssessedSection});
+    not_assessed = read_not_assessed(registry, ConfigNode::root(config));
+  }
+  const auto reason_not_assessed = [&](const std::string& name) -> std::string {
+    for (const auto& entry : not_assessed) {
+      if (entry.discipline == name) return entry.reason;
+    }
+    return {};
+  };
   for (const auto& entry : registry.entries()) {
     std::unique_ptr<Component> example_component;
     const Component* component = nullptr;
@@ -206,9 +216,12 @@ int list_command(const std::optional<std::string>& config_path) {
       component = example_component.get();
     }
     const bool in_model = problem && component != example_component.get();
+    const std::string reason = reason_not_assessed(entry.name);
     std::cout << "\n"
               << entry.name << ": " << entry.description
-              << (problem && !in_model ? " (not in this config: its built-in example)" : "")
+              << (!reason.empty()        ? " (not assessed in this config: " + reason + ")"
+                  : problem && !in_model ? " (not in this config: its built-in example)"
+                                         : "")
               << "\n";
     print_variables("inputs", component->inputs(), true, in_model ? problem->model.get() : nullptr);
     print_variables("outputs", component->outputs(), false, nullptr);

@@ -109,14 +109,14 @@ class DerivativesComponent final : public Component {
                           given_tail_q);
     theta0_ =
         parameter("theta0_deg", "deg", "initial pitch angle (Eq 75-76)", open(-90.0, 90.0), 0.0);
-    // Paper III.D.10: the front wing no lower than about -0.5 deg (ground clearance in hover),
-    // the rear no lower than -4 deg (propeller efficacy and yaw control).
-    front_limit_ = parameter("front_dihedral_limit_deg", "deg",
-                             "most negative front dihedral the dihedral search may use",
-                             closed(-20.0, 0.0), -0.5);
-    rear_limit_ = parameter("rear_dihedral_limit_deg", "deg",
-                            "most negative rear dihedral the dihedral search may use",
-                            closed(-20.0, 0.0), -4.0);
+    // Paper III.D.10 gives the Wigeon's: the front wing no lower than about -0.5 deg (ground
+    // clearance in hover), the rear no lower than -4 deg (propeller efficacy and yaw control).
+    front_limit_ =
+        parameter("front_dihedral_limit_deg", "deg",
+                  "most negative front dihedral the dihedral search may use", closed(-20.0, 0.0));
+    rear_limit_ =
+        parameter("rear_dihedral_limit_deg", "deg",
+                  "most negative rear dihedral the dihedral search may use", closed(-20.0, 0.0));
     dihedral_damping_ =
         parameter("dihedral_min_dutch_roll_damping", "-",
                   "Dutch-roll damping the dihedral search must reach", closed(-1.0, 1.0), 0.0);
@@ -367,7 +367,11 @@ std::unique_ptr<Component> make_derivatives_component(const ConfigNode& section)
   return std::make_unique<DerivativesComponent>(section);
 }
 
-nlohmann::json example_section() { return {{"cruise_drag_coefficient", 0.05}}; }
+nlohmann::json example_section() {
+  return {{"cruise_drag_coefficient", 0.05},
+          {"front_dihedral_limit_deg", -0.5},
+          {"rear_dihedral_limit_deg", -4.0}};
+}
 
 }  // namespace
 

@@ -79,7 +79,7 @@ class LandingGearComponent final : public Component {
       track_ratio_ = parameter("nose_track_ratio", "-",
                                "nose track width / main track width (1: one track width, paper "
                                "VI; 0: a single nose wheel)",
-                               non_negative(), 1.0);
+                               non_negative());
       max_track_ = parameter(
           "max_track_width_m", "m",
           "widest track width allowed (nose or main); beyond it no placement exists", positive());
@@ -128,7 +128,7 @@ class LandingGearComponent final : public Component {
     tail_z_ =
         parameter("tail_strike_z_m", "m",
                   "height of the fuselage end above the fuselage bottom (the tail-strike point)",
-                  any_value(), 0.0);
+                  any_value());
     min_tip_back_ = parameter("min_tip_back_angle_deg", "deg",
                               skids_ ? "smallest tip-back angle (nose-up pitch about the rear end "
                                        "of the skid contact before the tail strikes) and smallest "
@@ -509,6 +509,8 @@ std::unique_ptr<Component> make_landing_gear_component(const ConfigNode& section
 nlohmann::json example_section() {
   return {{"nose_wheel_x_m", 1.36},
           {"main_wheel_x_m", 4.76},
+          {"nose_track_ratio", 1.0},
+          {"tail_strike_z_m", 0.0},
           {"max_track_width_m", 3.0},
           {"fuselage_width_m", 1.38},
           {"fuselage_length_m", 7.348879},

@@ -29,8 +29,12 @@ class VerticalTailComponent final : public Component {
  public:
   explicit VerticalTailComponent(const ConfigNode& section)
       : Component(kName, kDescription, kName, "tail.") {
-    tip_fins_ = section.choice("arrangement", {"centreline_fin", "tip_fins"}, "centreline_fin") ==
-                "tip_fins";
+    tip_fins_ = section.choice("arrangement", {"centreline_fin", "tip_fins"}) == "tip_fins";
+    if (!section.has("rudder")) {
+      throw InputError(section.pointer_of("rudder"),
+                       "missing required key \"rudder\" (whether the fin has a rudder: true "
+                       "sizes it for the engine-out case, Eq 22-28; false leaves that case out)");
+    }
     rudder_ = section.boolean("rudder", true);
     if (tip_fins_ && rudder_) {
       throw InputError(section.pointer_of("rudder"),
@@ -468,8 +472,18 @@ std::unique_ptr<Component> make_vertical_tail_component(const ConfigNode& sectio
   return std::make_unique<VerticalTailComponent>(section);
 }
 
+// The Wigeon's fin (paper III.C.1, Table 2) with the design code's engine-out arms.
 nlohmann::json vertical_tail_example_section() {
-  return {{"failed_engine_y_m", {4.1046485, 2.7987885, 1.4929285}},
+  return {{"arrangement", "centreline_fin"},
+          {"rudder", true},
+          {"aspect_ratio", 1.4},
+          {"taper", 0.4},
+          {"sweep_trailing_edge_deg", 25.0},
+          {"root_thickness_to_chord", 0.12},
+          {"rudder_span_ratio", 1.0},
+          {"rudder_chord_ratio", 0.24},
+          {"max_rudder_deflection_deg", 25.0},
+          {"failed_engine_y_m", {4.1046485, 2.7987885, 1.4929285}},
           {"failed_engine_thrust_n", 153.634}};
 }
 

@@ -121,7 +121,6 @@ TEST_CASE("docs/defaults.md lists every declared default with its value and a cl
           "[docs][defaults]") {
   const ReviewedModels models = reviewed_models();
   std::set<std::string> found;
-  std::set<std::string> pending;
   std::size_t checked = 0;
   for (const Component* component : models.components()) {
     const std::string& section = component->config_section();
@@ -143,24 +142,17 @@ TEST_CASE("docs/defaults.md lists every declared default with its value and a cl
       if (!documented || !same_number(*documented, *spec.default_value)) {
         found.insert(at + "documented default " + cell(*row, {"default"}));
       }
-      // "c (pending)": an aircraft's value in a file another task is changing; the row says
-      // what should happen, and the test reports it until the key is required.
+      // An aircraft's design value (class c) has no default: the key is required.
       const std::string kind = cell(*row, {"class"});
-      if (kind == "c (pending)") {
-        pending.insert(what);
-      } else if (kind != "a" && kind != "b") {
-        found.insert(at + "class " + kind + " (a, b, or c (pending))");
+      if (kind != "a" && kind != "b") {
+        found.insert(at + "class " + kind +
+                     ": only a constant (a) or a method value (b) may be "
+                     "a default");
       }
       if (trim(cell(*row, {"reason", "source"})).empty()) found.insert(at + "no reason");
     }
   }
   CHECK(checked > 50);
-  if (!pending.empty()) {
-    std::string list;
-    for (const auto& what : pending) list += "  " + what + "\n";
-    WARN("aircraft values still given as defaults (class c, pending in docs/defaults.md):\n"
-         << list);
-  }
   std::string text;
   for (const auto& difference : found) text += "  " + difference + "\n";
   INFO("differences:\n" << text);

@@ -345,6 +345,11 @@ TEST_CASE("tandem converge configs/vahana.json from the CLI: exit 4, the violate
   CHECK(cli.exit_code == 4);
   CHECK(cli.out.find("vahana: converged") == 0);
   CHECK(cli.out.find("VIOLATED dynamics.dutch_roll_damping_minimum") != std::string::npos);
+  // tandem list reads the same config, naming what it does not assess.
+  const auto list = run_tandem("list " + vahana_path());
+  CHECK(list.exit_code == 0);
+  CHECK(list.out.find("cruise_control: ") != std::string::npos);
+  CHECK(list.out.find("(not assessed in this config: the heading controller") != std::string::npos);
   CHECK(cli.out.find("not assessed: cruise_control:") != std::string::npos);
 }
 

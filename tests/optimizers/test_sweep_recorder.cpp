@@ -117,8 +117,8 @@ TEST_CASE("study hashes are those the databases of earlier versions hold", "[swe
       {"configs/studies/fig02_loading.json", "80c5d7495e43d109"},
       // The Wigeon base gained the keys that lost their defaults (issue 16 item 3,
       // docs/defaults.md): the base config's text is part of the hash.
-      {"configs/studies/wigeon_lhs.json", "ece688d04b421ab6"},
-      {"configs/studies/wigeon_uncertainty.json", "642b06ff90380d83"}};
+      {"configs/studies/wigeon_lhs.json", "512e1c9d3ded96bf"},
+      {"configs/studies/wigeon_uncertainty.json", "b48f516940deb794"}};
   for (const auto& [study, hash] : recorded) {
     INFO(study);
     CHECK(read_study(registry(), source(study)).study_hash == hash);
