@@ -414,50 +414,17 @@ class LandingGearComponent final : public Component {
         .min_tip_forward_angle_rad = skids_ ? in[min_tip_forward_] * kRadPerDeg : 0.0};
     const Placement placement = place_gear(requirements);
     const GearAssessment a = assess(requirements, placement);
+    write_shared_outputs(in, placement, a, out);
     if (skids_) {
-      write_skid_outputs(in, placement, a, out);
-      return;
+      write_skid_outputs(in, a, out);
+    } else {
+      write_wheel_outputs(in, a, out);
     }
-
-    const double fuselage_half_width_m = 0.5 * in[fuselage_width_];
-    out[height_] = placement.height_m;
-    out[track_] = a.track_width_m;
-    out[nose_track_] = a.nose_track_width_m;
-    out[widest_track_] = a.widest_track_width_m;
-    out[outboard_] = 0.5 * a.track_width_m - fuselage_half_width_m;
-    out[nose_outboard_] = 0.5 * a.nose_track_width_m - fuselage_half_width_m;
-    out[height_driver_] = static_cast<double>(placement.height_driver);
-    out[track_driver_] = static_cast<double>(placement.track_driver);
-    out[feasible_] = a.feasible ? 1.0 : 0.0;
-    out[cg_distance_] = a.cg_distance_m;
-    out[turnover_distance_] = a.turnover_required_distance_m;
-    out[turnover_angle_] = a.turnover_angle_rad;
-    out[nose_load_min_] = a.nose_load_fraction_min.value();
-    out[nose_load_max_] = a.nose_load_fraction_max.value();
-    out[main_load_min_] = a.main_load_fraction_min.value();
-    out[wing_height_] = a.wing_clearance_height_m;
-    out[wing_outboard_] = a.wing_point_distance_outboard_m;
-    out[rotor_height_] = a.rotor_clearance_height_m;
-    out[tail_height_] = a.tail_strike_height_m;
-    out[tip_back_] = a.tip_back_angle_rad;
-    out[cg_angle_] = a.cg_angle_from_vertical_rad;
-    out[required_cg_angle_] = a.required_cg_angle_rad;
-
-    const double mass_kg = in[mtom_fraction_] * in[mtom_];
-    const double nose_mass_kg = in[nose_mass_fraction_] * mass_kg;
-    out[mass_] = mass_kg;
-    out[nose_mass_] = nose_mass_kg;
-    out[main_mass_] = mass_kg - nose_mass_kg;
-    out[nose_item_x_] = wheels.nose_x_m;
-    out[main_item_x_] = wheels.main_x_m;
-    out[item_x_] =
-        wheels.nose_x_m + (1.0 - in[nose_mass_fraction_]) * (wheels.main_x_m - wheels.nose_x_m);
-    out[item_z_] = -0.5 * placement.height_m;
   }
 
-  // The skids' outputs: those of the wheels that apply, and tip-forward.
-  void write_skid_outputs(const Inputs& in, const Placement& placement, const GearAssessment& a,
-                          Outputs& out) const {
+  // The outputs of every gear type: the placement and the criteria that apply to both.
+  void write_shared_outputs(const Inputs& in, const Placement& placement, const GearAssessment& a,
+                            Outputs& out) const {
     out[height_] = placement.height_m;
     out[track_] = a.track_width_m;
     out[outboard_] = 0.5 * a.track_width_m - 0.5 * in[fuselage_width_];
@@ -474,13 +441,35 @@ class LandingGearComponent final : public Component {
     out[tip_back_] = a.tip_back_angle_rad;
     out[cg_angle_] = a.cg_angle_from_vertical_rad;
     out[required_cg_angle_] = a.required_cg_angle_rad;
+    out[item_z_] = -0.5 * placement.height_m;
+  }
+
+  // Wheels: the nose track, the wheel loads, and the mass split between nose and main gears.
+  void write_wheel_outputs(const Inputs& in, const GearAssessment& a, Outputs& out) const {
+    out[nose_track_] = a.nose_track_width_m;
+    out[widest_track_] = a.widest_track_width_m;
+    out[nose_outboard_] = 0.5 * a.nose_track_width_m - 0.5 * in[fuselage_width_];
+    out[nose_load_min_] = a.nose_load_fraction_min.value();
+    out[nose_load_max_] = a.nose_load_fraction_max.value();
+    out[main_load_min_] = a.main_load_fraction_min.value();
+    const double mass_kg = in[mtom_fraction_] * in[mtom_];
+    const double nose_mass_kg = in[nose_mass_fraction_] * mass_kg;
+    out[mass_] = mass_kg;
+    out[nose_mass_] = nose_mass_kg;
+    out[main_mass_] = mass_kg - nose_mass_kg;
+    out[nose_item_x_] = in[nose_x_];
+    out[main_item_x_] = in[main_x_];
+    out[item_x_] = in[nose_x_] + (1.0 - in[nose_mass_fraction_]) * (in[main_x_] - in[nose_x_]);
+  }
+
+  // Skids: tip-forward, and the mass.
+  void write_skid_outputs(const Inputs& in, const GearAssessment& a, Outputs& out) const {
     out[front_cg_angle_] = a.front_cg_angle_from_vertical_rad.value();
     out[required_front_cg_angle_] = in[min_tip_forward_] * kRadPerDeg;
     // Our assumption: the skids' mass (tubes and cross tubes) is uniform along the contact, so
     // its centre lies mid-contact, half the gear height below the fuselage bottom as for wheels.
     out[mass_] = in[mtom_fraction_] * in[mtom_];
     out[item_x_] = 0.5 * (in[nose_x_] + in[main_x_]);
-    out[item_z_] = -0.5 * placement.height_m;
   }
 
   bool skids_ = false;
