@@ -86,7 +86,7 @@ int optimize_command(const std::string& config_path,
   }
   if (output) {
     nlohmann::json json = optimization_json(problem, config.spec, result);
-    if (check) json["checked_at_optimum"] = optimum_check_json(*check);
+    if (check) json[kCheckedAtOptimumKey] = optimum_check_json(*check);
     write_json_file(json, *output);
     if (!output->is_standard_output()) spdlog::info("result written to {}", output->describe());
   }

@@ -5,21 +5,16 @@
 #include "core/errors.hpp"
 #include "core/result.hpp"
 #include "core/text.hpp"
+#include "optimizers/config_reader.hpp"
 
 namespace tandem::app {
-
-namespace {
-
-constexpr const char* kKey = "checked_at_optimum";
-
-}  // namespace
 
 std::vector<std::string> read_checked_at_optimum(const Registry& registry, const ConfigNode& root) {
   std::vector<std::string> names;
   if (!root.has("optimization")) return names;
   const ConfigNode section = root.object("optimization");
-  if (!section.has(kKey)) return names;
-  for (const ConfigNode& element : section.array(kKey, 1)) {
+  if (!section.has(kCheckedAtOptimumKey)) return names;
+  for (const ConfigNode& element : section.array(kCheckedAtOptimumKey, 1)) {
     if (!element.json().is_string()) {
       throw InputError(element.pointer(),
                        "expected a discipline name, got " + describe_json_type(element.json()));

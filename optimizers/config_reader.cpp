@@ -25,7 +25,7 @@ std::vector<std::string> section_keys() {
                                    "design_variables",
                                    "constraints",
                                    "discipline_constraints",
-                                   "checked_at_optimum"};
+                                   kCheckedAtOptimumKey};
   for (const auto& option : kBackendOptions) {
     keys.emplace_back(option.name);
     if (option.name == "finite_difference_step") keys.emplace_back("finite_difference");

@@ -11,6 +11,10 @@
 
 namespace tandem {
 
+// The section's key naming the disciplines checked at the optimum instead of inside the
+// optimisation; the optimize command reads it (app/optimum_check.hpp), this reader accepts it.
+inline constexpr const char* kCheckedAtOptimumKey = "checked_at_optimum";
+
 struct OptimizationConfig {
   std::string backend = "nlopt";
   OptimizationSpec spec;

@@ -289,12 +289,6 @@ class VerticalTailComponent final : public Component {
                     .sized = true});
   }
 
-  // Where the fins' root chord sits: on the fuselage end, or on the rear wing's tips.
-  [[nodiscard]] FinRoot fin_root(const Inputs& in) const {
-    if (!tip_fins_) return {.edge = RootEdge::trailing, .x_m = in[fuselage_length_]};
-    return {.edge = RootEdge::leading, .x_m = rear_tip(in).leading_edge_x_m};
-  }
-
   [[nodiscard]] WingTip rear_tip(const Inputs& in) const {
     const aero::Planform rear = aero::trapezoidal_planform(
         in[rear_area_], in[rear_aspect_ratio_], in[rear_taper_], in[rear_sweep_] * kRadPerDeg);
@@ -329,7 +323,10 @@ class VerticalTailComponent final : public Component {
   void do_compute(const Inputs& in, Outputs& out) const override {
     const double fuselage_length_m = in[fuselage_length_];
     const double x_cg_m = in[x_cg_];
-    const FinRoot root = fin_root(in);
+    // Where the fins' root chord sits: on the fuselage end, or on the rear wing's tips.
+    const std::optional<WingTip> tip = tip_fins_ ? std::optional(rear_tip(in)) : std::nullopt;
+    const FinRoot root = tip ? FinRoot{.edge = RootEdge::leading, .x_m = tip->leading_edge_x_m}
+                             : FinRoot{.edge = RootEdge::trailing, .x_m = fuselage_length_m};
     if (!(x_cg_m < root.x_m)) {
       fail(tip_fins_ ? "the aft CG (cg.x_aft_m) lies behind the rear wing tip's leading edge, so "
                        "the tip fins have no arm"
@@ -403,8 +400,8 @@ class VerticalTailComponent final : public Component {
     out[root_chord_] = tail.root_chord_m;
     out[tip_chord_] = tail.tip_chord_m;
     out[mac_] = tail.mac_m;
-    out[z_mac_] = tip_fins_ ? rear_tip(in).z_m + tail.y_mac_m * std::cos(cant_rad)
-                            : in[fuselage_height_] + tail.y_mac_m;
+    out[z_mac_] =
+        tip ? tip->z_m + tail.y_mac_m * std::cos(cant_rad) : in[fuselage_height_] + tail.y_mac_m;
     out[sweep_le_] = tail.sweep_leading_edge_rad;
     out[arm_] = sized.arm_m;
     out[x_ac_] = tail.x_ac_m;

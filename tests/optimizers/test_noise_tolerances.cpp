@@ -9,13 +9,9 @@
 #include "tests/support/sellar_optimization.hpp"
 
 using namespace tandem;
+using tandem::testing::sellar_optimization::read_section;
 
 namespace {
-
-OptimizationConfig read_section(const Problem& problem, const nlohmann::json& section) {
-  const auto document = ConfigDocument::from_json({{"optimization", section}}, "test");
-  return read_optimization_config(ConfigNode::root(document).object("optimization"), problem);
-}
 
 nlohmann::json minimal_section() {
   return {{"objective", "f"},
@@ -42,7 +38,7 @@ TEST_CASE("Tolerances from the model's noise: eps^(1/3) steps, eps^(2/3) gradien
 
 TEST_CASE("The optimization section derives what it leaves out from the solver's tolerance",
           "[optimizers][noise][config]") {
-  const Problem problem = testing::sellar_optimization::make_sellar();
+  const Problem problem = tandem::testing::sellar_optimization::make_sellar();
   const double eps =
       std::max(problem.options.relative_tolerance, problem.options.absolute_tolerance);
   REQUIRE(eps > 0.0);

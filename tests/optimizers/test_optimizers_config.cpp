@@ -18,11 +18,6 @@ using namespace tandem::testing::sellar_optimization;
 
 namespace {
 
-OptimizationConfig read_section(const Problem& problem, const nlohmann::json& section) {
-  const auto document = ConfigDocument::from_json({{"optimization", section}}, "test");
-  return read_optimization_config(ConfigNode::root(document).object("optimization"), problem);
-}
-
 nlohmann::json sellar_section() {
   return {{"backend", "ipopt"},
           {"objective", "f"},

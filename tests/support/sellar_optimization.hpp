@@ -12,6 +12,7 @@
 
 #include "core/errors.hpp"
 #include "core/problem.hpp"
+#include "optimizers/config_reader.hpp"
 #include "optimizers/optimizer.hpp"
 #include "tests/support/sellar.hpp"
 
@@ -21,6 +22,12 @@ namespace tandem::testing::sellar_optimization {
 // f = 3.18339 at z = (1.9776, 0), x1 = 0, where g1 is active (y1 = 3.16).
 inline constexpr double kSellarMinimum = 3.18339;
 inline constexpr double kSellarZ1 = 1.9776;
+
+// An "optimization" section read against `problem`, as tandem optimize reads a config's.
+inline OptimizationConfig read_section(const Problem& problem, const nlohmann::json& section) {
+  const auto document = ConfigDocument::from_json({{"optimization", section}}, "test");
+  return read_optimization_config(ConfigNode::root(document).object("optimization"), problem);
+}
 
 using tandem::testing::SellarDiscipline1;
 using tandem::testing::SellarDiscipline2;
