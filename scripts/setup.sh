@@ -8,6 +8,11 @@ packages=(
   libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev nlohmann-json3-dev libspdlog-dev
   catch2 libcli11-dev libbenchmark-dev libsqlite3-dev
   python3 python3-matplotlib
+  # `mpirun tandem sweep` (issue 17): Open MPI, found by CMake's FindMPI.
+  libopenmpi-dev openmpi-bin
+  # The Python module (issue 18): pybind11 and the headers, numpy and pandas for its arrays and
+  # frames, pytest for its tests, scipy for scripts/example_scipy_optimize.py.
+  pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-scipy
   # The fuzz stage of scripts/test.sh: -fsanitize=fuzzer,address,undefined needs clang's runtime
   # libraries (libclang-rt-14-dev), which clang does not pull in without recommends.
   clang libclang-rt-14-dev libfuzzer-14-dev

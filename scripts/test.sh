@@ -30,6 +30,8 @@ echo "== AddressSanitizer + UndefinedBehaviorSanitizer: clang build, tests, fuzz
 # -O1 -g1: line tables are enough for the sanitizers' stack traces, and the build takes about
 # half the time of -O2 -g; assertions stay on, as the fuzz targets need. A build-sanitize made
 # with another compiler (GCC, before) is configured afresh: CMake keeps an existing cache's one.
+# MPI and the Python module are tested in the Release build only: mpirun's and the interpreter's
+# own allocations are not the sanitizers' to check.
 fresh=()
 if [ -f build-sanitize/CMakeCache.txt ] &&
   ! grep -q '^CMAKE_CXX_COMPILER:[A-Z]*=.*clang++' build-sanitize/CMakeCache.txt; then
@@ -37,7 +39,8 @@ if [ -f build-sanitize/CMakeCache.txt ] &&
 fi
 CC=clang CXX=clang++ cmake "${fresh[@]}" -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DTANDEM_SANITIZE=ON -DTANDEM_FUZZ=ON \
-  -DTANDEM_BENCHMARKS=OFF -DCMAKE_CXX_COMPILER_LAUNCHER="$launcher" > /dev/null
+  -DTANDEM_BENCHMARKS=OFF -DTANDEM_MPI=OFF -DTANDEM_PYTHON=OFF \
+  -DCMAKE_CXX_COMPILER_LAUNCHER="$launcher" > /dev/null
 cmake --build build-sanitize -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize --output-on-failure -j"$jobs"
