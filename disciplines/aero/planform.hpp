@@ -23,6 +23,18 @@ struct Planform {
 [[nodiscard]] Planform trapezoidal_planform(double area_m2, double aspect_ratio, double taper,
                                             double sweep_quarter_chord_rad);
 
+// The angles of a trapezoidal planform, which do not depend on its area: a sizing that tries
+// many areas of one shape computes them once (planform_angles) and the lengths per area.
+struct PlanformAngles {
+  double sweep_quarter_chord_rad;
+  double tan_sweep_leading_edge;  // tan(L_LE), from sweep_at_rad
+};
+[[nodiscard]] PlanformAngles planform_angles(double aspect_ratio, double taper,
+                                             double sweep_quarter_chord_rad);
+// trapezoidal_planform with the angles given: the same numbers.
+[[nodiscard]] Planform trapezoidal_planform(double area_m2, double aspect_ratio, double taper,
+                                            const PlanformAngles& angles);
+
 // Sweep at another chord fraction of a full trapezoidal wing:
 // tan L_n = tan L_m - 4/AR (n - m) (1 - l)/(1 + l), chord fractions n, m in [0, 1]
 // (0 leading edge, 0.25 quarter chord, 0.5 half chord, 1 trailing edge).

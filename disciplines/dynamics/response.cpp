@@ -13,20 +13,22 @@ Eigen::MatrixXd simulate(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   augmented.topRightCorner(n, m) = b * dt_s;
   const Eigen::MatrixXd exponential = augmented.exp();
   const Eigen::MatrixXd phi = exponential.topLeftCorner(n, n);
-  const Eigen::MatrixXd gamma = exponential.topRightCorner(n, m);
+  // One input channel is driven: Gamma u is its column times the amplitude while it is on.
+  const Eigen::VectorXd driven =
+      exponential.topRightCorner(n, m).col(static_cast<Eigen::Index>(signal.input)) *
+      signal.amplitude;
 
-  Eigen::MatrixXd states = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(steps) + 1, n);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
-  Eigen::VectorXd u = Eigen::VectorXd::Zero(m);
+  // States as columns while stepping (each step writes one contiguous column, no temporaries),
+  // returned as rows.
+  Eigen::MatrixXd states = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(steps) + 1);
   for (std::size_t k = 0; k < steps; ++k) {
     const double t = static_cast<double>(k) * dt_s;
     const bool on = signal.duration_s < 0.0 || t < signal.duration_s - 1e-12 * dt_s;
-    u.setZero();
-    u(static_cast<Eigen::Index>(signal.input)) = on ? signal.amplitude : 0.0;
-    x = phi * x + gamma * u;
-    states.row(static_cast<Eigen::Index>(k) + 1) = x.transpose();
+    const auto k_index = static_cast<Eigen::Index>(k);
+    states.col(k_index + 1).noalias() = phi * states.col(k_index);
+    if (on) states.col(k_index + 1) += driven;
   }
-  return states;
+  return states.transpose();
 }
 
 }  // namespace tandem::dynamics

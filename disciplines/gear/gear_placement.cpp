@@ -98,10 +98,33 @@ ClearanceBody rotor_disc(double x_m, double y_m, double wing_root_z_m, double di
           .roll_angle_rad = roll_angle_rad};
 }
 
-double clearance_height_m(const ClearanceBody& body, double distance_outboard_m) {
-  const double rolled_m = (body.radius_m + distance_outboard_m * std::sin(body.roll_angle_rad)) /
-                          std::cos(body.roll_angle_rad);
+namespace {
+
+// sin and cos of a roll angle, computed once for the bodies that share it (all rotors do).
+struct Roll {
+  double angle_rad = std::numeric_limits<double>::quiet_NaN();
+  double sin = 0.0;
+  double cos = 1.0;
+
+  void set(double roll_angle_rad) {
+    if (roll_angle_rad == angle_rad) return;
+    angle_rad = roll_angle_rad;
+    sin = std::sin(roll_angle_rad);
+    cos = std::cos(roll_angle_rad);
+  }
+};
+
+double clearance_height_m(const ClearanceBody& body, const Roll& roll, double distance_outboard_m) {
+  const double rolled_m = (body.radius_m + distance_outboard_m * roll.sin) / roll.cos;
   return std::max(body.radius_m, rolled_m) - body.z_m;
+}
+
+}  // namespace
+
+double clearance_height_m(const ClearanceBody& body, double distance_outboard_m) {
+  Roll roll;
+  roll.set(body.roll_angle_rad);
+  return clearance_height_m(body, roll, distance_outboard_m);
 }
 
 double clearance_height_m(const ClearanceBody& body, const WheelBase& wheels,
@@ -113,8 +136,13 @@ double clearance_height_m(const ClearanceBody& body, const WheelBase& wheels,
 double clearance_height_m(std::span<const ClearanceBody> bodies, const WheelBase& wheels,
                           double main_half_track_m) {
   double height_m = -kInfinity;
+  Roll roll;
   for (const ClearanceBody& body : bodies) {
-    height_m = std::max(height_m, clearance_height_m(body, wheels, main_half_track_m));
+    roll.set(body.roll_angle_rad);
+    height_m =
+        std::max(height_m, clearance_height_m(body, roll,
+                                              distance_outboard_of_tipping_line_m(
+                                                  wheels, main_half_track_m, body.x_m, body.y_m)));
   }
   return height_m;
 }

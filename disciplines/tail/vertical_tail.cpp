@@ -26,12 +26,31 @@ double vertical_tail_sweep_rad(const VerticalTailShape& shape, double chord_frac
                             2.0 * shape.aspect_ratio, shape.sweep_conversion_taper);
 }
 
-VerticalTailGeometry vertical_tail_geometry(double area_m2, const VerticalTailShape& shape,
-                                            FinRoot root, ArmChord arm_chord) {
-  const aero::Planform mirrored = aero::trapezoidal_planform(
-      2.0 * area_m2, 2.0 * shape.aspect_ratio, shape.taper, vertical_tail_sweep_rad(shape, 0.25));
+namespace {
+
+// The angles of a fin shape, which do not depend on its area (Eq 12-16 try many areas of one
+// shape in area_with_own_arm).
+struct FinAngles {
+  aero::PlanformAngles mirrored;  // of the symmetric wing of area 2 S_v and aspect ratio 2 AR_v
+  double sweep_leading_edge_rad;
+  double tan_sweep_leading_edge;
+  double sweep_half_chord_rad;
+};
+
+FinAngles fin_angles(const VerticalTailShape& shape) {
   const double sweep_leading_edge_rad = vertical_tail_sweep_rad(shape, 0.0);
-  const double x_lemac_m = mirrored.y_mac_m * std::tan(sweep_leading_edge_rad);
+  return {.mirrored = aero::planform_angles(2.0 * shape.aspect_ratio, shape.taper,
+                                            vertical_tail_sweep_rad(shape, 0.25)),
+          .sweep_leading_edge_rad = sweep_leading_edge_rad,
+          .tan_sweep_leading_edge = std::tan(sweep_leading_edge_rad),
+          .sweep_half_chord_rad = vertical_tail_sweep_rad(shape, 0.5)};
+}
+
+VerticalTailGeometry fin_geometry(double area_m2, const VerticalTailShape& shape,
+                                  const FinAngles& angles, FinRoot root, ArmChord arm_chord) {
+  const aero::Planform mirrored = aero::trapezoidal_planform(
+      2.0 * area_m2, 2.0 * shape.aspect_ratio, shape.taper, angles.mirrored);
+  const double x_lemac_m = mirrored.y_mac_m * angles.tan_sweep_leading_edge;
   const double chord_m = arm_chord == ArmChord::mac
                              ? mirrored.mac_m
                              : 0.5 * (mirrored.root_chord_m + mirrored.tip_chord_m);
@@ -43,10 +62,17 @@ VerticalTailGeometry vertical_tail_geometry(double area_m2, const VerticalTailSh
           .tip_chord_m = mirrored.tip_chord_m,
           .mac_m = mirrored.mac_m,
           .y_mac_m = mirrored.y_mac_m,
-          .sweep_leading_edge_rad = sweep_leading_edge_rad,
-          .sweep_half_chord_rad = vertical_tail_sweep_rad(shape, 0.5),
+          .sweep_leading_edge_rad = angles.sweep_leading_edge_rad,
+          .sweep_half_chord_rad = angles.sweep_half_chord_rad,
           .x_lemac_m = x_lemac_m,
           .x_ac_m = root_leading_edge_x_m + x_lemac_m + 0.25 * chord_m};
+}
+
+}  // namespace
+
+VerticalTailGeometry vertical_tail_geometry(double area_m2, const VerticalTailShape& shape,
+                                            FinRoot root, ArmChord arm_chord) {
+  return fin_geometry(area_m2, shape, fin_angles(shape), root, arm_chord);
 }
 
 double canted_side_force_slope_per_rad(double lift_slope_per_rad, double cant_rad) {
@@ -145,8 +171,9 @@ SizedTail area_with_own_arm(double required_volume_m3, const TailPlacement& plac
   if (required_volume_m3 <= 0.0) {
     return {.area_m2 = 0.0, .arm_m = root_arm_m, .volume_m3 = 0.0, .meets = true};
   }
+  const FinAngles angles = fin_angles(placement.shape);
   const auto arm_m = [&](double area_m2) {
-    return vertical_tail_geometry(area_m2, placement.shape, placement.root, placement.arm_chord)
+    return fin_geometry(area_m2, placement.shape, angles, placement.root, placement.arm_chord)
                .x_ac_m -
            placement.x_cg_m;
   };
