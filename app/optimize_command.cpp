@@ -73,7 +73,15 @@ int optimize_command(const std::string& config_path,
     full.emplace(assemble_problem(registry, document, nullptr, {kSection, kNotAssessedSection}));
   }
 
-  const OptimizationResult result = optimizer->optimize(problem, config.spec);
+  // One run from the config's initial design, or one per Latin-hypercube start; the best is
+  // the result (multi_start.hpp).
+  std::optional<MultiStartResult> multi;
+  if (config.multi_start.starts > 1) {
+    spdlog::info("{} starts", config.multi_start.starts);
+    multi = optimize_from_starts(*optimizer, problem, config.spec, config.multi_start);
+  }
+  const OptimizationResult result =
+      multi ? multi->runs[multi->best] : optimizer->optimize(problem, config.spec);
   std::optional<OptimumCheck> check;
   if (full && result.optimum_converged()) {
     check = check_at_optimum(*full, config.spec, result, checked);
@@ -87,9 +95,11 @@ int optimize_command(const std::string& config_path,
   if (output) {
     nlohmann::json json = optimization_json(problem, config.spec, result);
     if (check) json[kCheckedAtOptimumKey] = optimum_check_json(*check);
+    if (multi) json["multi_start"] = multi_start_json(config.multi_start, *multi);
     write_json_file(json, *output);
     if (!output->is_standard_output()) spdlog::info("result written to {}", output->describe());
   }
+  if (multi) report << multi_start_text(config.multi_start, *multi);
   report << optimization_summary(problem, config.spec, result);
   if (check) report << optimum_check_text(*check);
   const int code = exit_code(result);

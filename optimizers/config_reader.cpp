@@ -25,6 +25,8 @@ std::vector<std::string> section_keys() {
                                    "design_variables",
                                    "constraints",
                                    "discipline_constraints",
+                                   "starts",
+                                   "start_seed",
                                    kCheckedAtOptimumKey};
   for (const auto& option : kBackendOptions) {
     keys.emplace_back(option.name);
@@ -151,6 +153,9 @@ OptimizationConfig read_optimization_config(const ConfigNode& section, const Pro
     }
   }
   spec.discipline_constraints = section.boolean("discipline_constraints", true);
+  config.multi_start.starts = static_cast<std::size_t>(section.integer("starts", 1, kMaxStarts, 1));
+  config.multi_start.seed = static_cast<std::uint64_t>(
+      section.integer("start_seed", 0, std::numeric_limits<int>::max(), 1));
 
   for (const BackendOption& option : kBackendOptions) {
     std::visit(

@@ -7,6 +7,7 @@
 
 #include "core/config.hpp"
 #include "core/problem.hpp"
+#include "optimizers/multi_start.hpp"
 #include "optimizers/optimizer.hpp"
 
 namespace tandem {
@@ -18,7 +19,11 @@ inline constexpr const char* kCheckedAtOptimumKey = "checked_at_optimum";
 struct OptimizationConfig {
   std::string backend = "nlopt";
   OptimizationSpec spec;
+  MultiStartOptions multi_start;  // "starts" and "start_seed"
 };
+
+// The largest number of starts a section may ask for (each is a whole optimisation).
+inline constexpr long kMaxStarts = 10000;
 
 // A numeric option of the "optimization" section, declared once: its config key, its range and
 // the member of BackendOptions it sets (its default is the member's value in BackendOptions{}).

@@ -119,7 +119,7 @@ Evaluator::Point Evaluator::converge_at(std::span<const double> design,
                                         const std::vector<double>& warm, EvaluationKind kind,
                                         RunResult* run_out,
                                         std::vector<ConstraintResult>* constraints_out) {
-  if (budget_spent()) {
+  if (budget_spent() && kind != EvaluationKind::sensitivity) {
     if (run_out != nullptr) *run_out = RunResult{};
     if (constraints_out != nullptr) constraints_out->clear();
     return Point{};
@@ -185,7 +185,8 @@ const Evaluator::Point& Evaluator::evaluate(std::span<const double> x) {
 }
 
 bool Evaluator::gradient(std::span<const double> x, FiniteDifference scheme, double relative_step,
-                         std::span<double> objective_gradient, std::span<double> jacobian) {
+                         std::span<double> objective_gradient, std::span<double> jacobian,
+                         EvaluationKind kind) {
   const std::size_t n = dimension(), m = row_count();
   const std::vector<double> design = clamped(x);
   if (!(has_gradient_ && same(design, gradient_x_))) {
@@ -204,7 +205,7 @@ bool Evaluator::gradient(std::span<const double> x, FiniteDifference scheme, dou
         if (xi < lower_[i] || xi > upper_[i]) return std::nullopt;
         std::vector<double> perturbed = design;
         perturbed[i] = xi;
-        Point p = converge_at(perturbed, base_values, EvaluationKind::gradient, nullptr, nullptr);
+        Point p = converge_at(perturbed, base_values, kind, nullptr, nullptr);
         if (!p.accepted) return std::nullopt;
         return p;
       };

@@ -35,6 +35,8 @@ class Evaluator {
   [[nodiscard]] std::span<const double> lower() const { return lower_; }
   [[nodiscard]] std::span<const double> upper() const { return upper_; }
   [[nodiscard]] std::span<const double> initial() const { return initial_; }
+  // The backend's next run starts from `design` (a restart).
+  void restart_from(std::span<const double> design) { initial_ = clamped(design); }
   [[nodiscard]] const std::vector<std::string>& constraint_names() const { return names_; }
   // "<constraint>.lower" / "<constraint>.upper" per row.
   [[nodiscard]] std::vector<std::string> row_names() const;
@@ -49,8 +51,19 @@ class Evaluator {
   // row_count() x dimension()), every perturbed point warm-started from the converged x. A step
   // that would leave the bounds, or whose point is rejected, is taken on the other side (one
   // sided); false when x itself or both sides of a step are rejected. The last gradient is kept.
+  // Perturbed points are logged as `kind`; sensitivity points (post-optimality, after the
+  // backend) are outside the evaluation budget.
   bool gradient(std::span<const double> x, FiniteDifference scheme, double relative_step,
-                std::span<double> objective_gradient, std::span<double> jacobian);
+                std::span<double> objective_gradient, std::span<double> jacobian,
+                EvaluationKind kind = EvaluationKind::gradient);
+
+  // A row of the constraint set: one finite end of constraint `constraint` (an index into
+  // constraint_names()).
+  struct Row {
+    std::size_t constraint;
+    bool is_lower;
+  };
+  [[nodiscard]] const std::vector<Row>& rows() const { return rows_; }
 
   [[nodiscard]] std::size_t evaluation_count() const { return log_.size(); }
   // max_evaluations is a hard limit: once that many convergences have run, a new point is
@@ -69,11 +82,6 @@ class Evaluator {
   }
 
  private:
-  struct Row {
-    std::size_t constraint;
-    bool is_lower;
-  };
-
   // Converges at `design` (already clamped) from `warm`; records the evaluation.
   Point converge_at(std::span<const double> design, const std::vector<double>& warm,
                     EvaluationKind kind, RunResult* run_out,

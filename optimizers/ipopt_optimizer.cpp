@@ -8,6 +8,7 @@
 #include <IpTNLP.hpp>
 #include <algorithm>
 #include <exception>
+#include <optional>
 #include <stdexcept>
 
 #include "optimizers/backends.hpp"
@@ -158,13 +159,18 @@ class DesignNlp final : public Ipopt::TNLP {
   }
 
   void finalize_solution(Ipopt::SolverReturn status, Index /*n*/, const Number* x,
-                         const Number* /*z_L*/, const Number* /*z_U*/, Index /*m*/,
-                         const Number* /*g*/, const Number* /*lambda*/, Number /*obj_value*/,
+                         const Number* z_L, const Number* z_U, Index /*m*/, const Number* /*g*/,
+                         const Number* lambda, Number /*obj_value*/,
                          const Ipopt::IpoptData* /*ip_data*/,
                          Ipopt::IpoptCalculatedQuantities* /*ip_cq*/) override {
     status_ = status;
     finalized_ = true;
     design_.assign(x, x + n_);
+    if (lambda != nullptr && z_L != nullptr && z_U != nullptr) {
+      multipliers_ = BackendMultipliers{.rows = {lambda, lambda + m_},
+                                        .lower_bounds = {z_L, z_L + n_},
+                                        .upper_bounds = {z_U, z_U + n_}};
+    }
   }
 
   [[nodiscard]] BackendOutcome outcome(Ipopt::ApplicationReturnStatus application_status) const {
@@ -172,6 +178,8 @@ class DesignNlp final : public Ipopt::TNLP {
     outcome.design = design_;
     outcome.converged =
         finalized_ && (status_ == Ipopt::SUCCESS || status_ == Ipopt::STOP_AT_ACCEPTABLE_POINT);
+    // Ipopt's multipliers describe its optimum only when it found one.
+    if (outcome.converged) outcome.multipliers = multipliers_;
     if (budget_exhausted_) {
       outcome.termination = "max_evaluations (" + std::to_string(options_.max_evaluations) +
                             ") reached after " + std::to_string(iterations_) + " Ipopt iterations";
@@ -210,6 +218,7 @@ class DesignNlp final : public Ipopt::TNLP {
   std::size_t n_, m_;
   std::vector<double> gradient_, jacobian_;
   std::vector<double> design_;
+  std::optional<BackendMultipliers> multipliers_;
   std::exception_ptr error_ = nullptr;
   Ipopt::SolverReturn status_ = Ipopt::UNASSIGNED;
   bool finalized_ = false;
@@ -243,6 +252,9 @@ class IpoptOptimizer final : public Optimizer {
  private:
   [[nodiscard]] std::string check_options(const BackendOptions& /*options*/) const override {
     return {};
+  }
+  [[nodiscard]] bool restarts_when_stalled(const BackendOptions& /*options*/) const override {
+    return false;
   }
 
   [[nodiscard]] BackendOutcome run(Evaluator& evaluator,

@@ -134,6 +134,10 @@ class NloptOptimizer final : public Optimizer {
            did_you_mean(options.algorithm, names) + " (expected cobyla, bobyqa or nelder_mead)";
   }
 
+  [[nodiscard]] bool restarts_when_stalled(const BackendOptions& options) const override {
+    return find_algorithm(options.algorithm)->takes_constraints;
+  }
+
   [[nodiscard]] BackendOutcome run(Evaluator& evaluator,
                                    const BackendOptions& options) const override {
     const AlgorithmEntry& entry = *find_algorithm(options.algorithm);

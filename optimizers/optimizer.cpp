@@ -8,6 +8,7 @@
 #include "core/text.hpp"
 #include "optimizers/backends.hpp"
 #include "optimizers/evaluator.hpp"
+#include "optimizers/post_optimality.hpp"
 
 namespace tandem {
 
@@ -17,6 +18,44 @@ namespace {
 constexpr double kBetterPointTolerance = 1e-4;
 }  // namespace
 
+// A backend that stops on a small step where the point is not stationary has stalled (COBYLA
+// creeping along a curved constraint boundary with a shrunken trust region): restart it from
+// there with a fresh first step, while each restart gains and the budget allows.
+std::size_t Optimizer::restart_stalled(const Problem& problem, const OptimizationSpec& spec,
+                                       Evaluator& evaluator, BackendOutcome& outcome) const {
+  const std::size_t n = evaluator.dimension();
+  const double threshold = std::max(kStallResidual, 100.0 * spec.options.gradient_error_estimate);
+  std::size_t restarts = 0;
+  if (!restarts_when_stalled(spec.options)) return 0;
+  for (; restarts < kMaxRestarts && outcome.converged; ++restarts) {
+    // The check's 2n gradient points and at least as many for the restart must fit the budget.
+    if (evaluator.evaluation_count() + 4 * n + 2 > spec.options.max_evaluations) break;
+    const Evaluator::Point point = evaluator.evaluate(outcome.design);
+    if (!point.accepted) break;
+    const PostOptimality check = analyse_optimum(problem, spec, evaluator, outcome.design,
+                                                 evaluator.last_constraints(), outcome.multipliers);
+    if (!check.computed || check.stationarity_residual <= threshold) break;
+    evaluator.restart_from(outcome.design);
+    // One convergence is kept back, to return to this design when the restart does not gain.
+    BackendOptions options = spec.options;
+    options.max_evaluations -= 1;
+    BackendOutcome again = run(evaluator, options);
+    const Evaluator::Point end = evaluator.evaluate(again.design);
+    const std::string why = "; restarted from the returned design, whose stationarity residual " +
+                            format_number(check.stationarity_residual) + " showed a stall";
+    if (!again.converged || !end.accepted || end.minimized > point.minimized) {
+      outcome.termination +=
+          why + ", without gain (" + again.termination + "): the design before the restart is kept";
+      (void)evaluator.evaluate(outcome.design);
+      ++restarts;
+      break;
+    }
+    again.termination = outcome.termination + why + "; then: " + again.termination;
+    outcome = std::move(again);
+  }
+  return restarts;
+}
+
 const char* to_string(Sense sense) { return sense == Sense::minimize ? "minimize" : "maximize"; }
 
 const char* to_string(FiniteDifference scheme) {
@@ -24,7 +63,15 @@ const char* to_string(FiniteDifference scheme) {
 }
 
 const char* to_string(EvaluationKind kind) {
-  return kind == EvaluationKind::point ? "point" : "gradient";
+  switch (kind) {
+    case EvaluationKind::point:
+      return "point";
+    case EvaluationKind::gradient:
+      return "gradient";
+    case EvaluationKind::sensitivity:
+      return "sensitivity";
+  }
+  return "point";
 }
 
 bool OptimizationResult::optimum_feasible() const {
@@ -59,6 +106,7 @@ OptimizationResult Optimizer::optimize(const Problem& problem, const Optimizatio
   } else {
     result.initial_objective = evaluator.log().back().objective;
     outcome = run(evaluator, spec.options);
+    result.restarts = restart_stalled(problem, spec, evaluator, outcome);
   }
   // A backend that met the budget inside a step (Ipopt inside a gradient) reports a failed
   // evaluation; the reason is the budget.
@@ -99,6 +147,17 @@ OptimizationResult Optimizer::optimize(const Problem& problem, const Optimizatio
   result.backend_converged = outcome.converged;
   result.termination = outcome.termination;
   result.evaluations = evaluator.take_log();
+  // What binds at the optimum: only at an optimum the backend converged to (its multipliers mean
+  // nothing elsewhere). Its gradients are not the backend's evaluations: the log above ends
+  // before them.
+  if (!outcome.converged) {
+    result.post_optimality.reason = "the backend did not converge: no optimum to analyse";
+  } else if (!optimum.accepted) {
+    result.post_optimality.reason = "the returned design did not converge";
+  } else {
+    result.post_optimality = analyse_optimum(problem, spec, evaluator, result.design,
+                                             result.constraints, outcome.multipliers);
+  }
   for (const auto& e : result.evaluations) {
     if (!e.accepted()) ++result.rejected_evaluations;
   }

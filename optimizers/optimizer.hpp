@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -90,7 +91,9 @@ struct OptimizationSpec {
   BackendOptions options;
 };
 
-enum class EvaluationKind { point, gradient };
+// A point the backend asked for, a finite-difference point of a gradient, or a point of the
+// post-optimality gradients at the optimum (after the backend, outside the budget).
+enum class EvaluationKind { point, gradient, sensitivity };
 [[nodiscard]] const char* to_string(EvaluationKind kind);
 
 // One design-point convergence as the optimiser asked for it.
@@ -113,6 +116,63 @@ struct Evaluation {
   }
 };
 
+enum class BoundEnd { lower, upper };
+[[nodiscard]] const char* to_string(BoundEnd end);
+
+// An imposed constraint end that binds at the optimum.
+struct ActiveConstraint {
+  std::string name;
+  BoundEnd end = BoundEnd::lower;
+  double bound = 0.0;
+  double margin = 0.0;
+  std::string unit;         // the constraint's (and its bound's) unit
+  double multiplier = 0.0;  // d objective / d bound
+};
+
+// A design variable on one of its bounds.
+struct ActiveBound {
+  std::string variable;
+  BoundEnd end = BoundEnd::lower;
+  double bound = 0.0;
+  std::string unit;
+  double multiplier = 0.0;  // d objective / d bound
+};
+
+// Post-optimality: what binds at the optimum and what relaxing it would buy. A multiplier is the
+// sensitivity of the optimum's objective to the bound, in the objective's unit per the bound's
+// unit: d objective* / d bound (the first-order KKT sensitivity, Nocedal & Wright, Numerical
+// Optimization, 2nd ed., section 12.8). Tightening a bound that binds moves the objective the
+// wrong way: a positive multiplier on a lower bound of a minimisation, for example.
+struct PostOptimality {
+  bool computed = false;
+  std::string reason;  // why not, when not computed
+  // "ipopt": the backend's own multipliers; "active_set_least_squares": the non-negative least-
+  // squares solution of the stationarity condition over the active set, from finite-difference
+  // gradients at the optimum.
+  std::string method;
+  std::string objective_unit;
+  std::vector<ActiveConstraint> constraints;
+  std::vector<ActiveBound> bounds;
+  // Requirements that hold with a margin of 0 because a discipline sizes the part to them: an
+  // equality by construction, not an optimisation constraint, so no multiplier.
+  std::vector<std::string> active_by_sizing;
+  // Requirements on their bound whose value does not change with the design variables (a
+  // pass/fail flag such as gear.placement_feasible): they cannot bind locally, so no multiplier.
+  std::vector<std::string> on_bound_but_flat;
+  // |grad f - sum multiplier x grad active| / |grad f|: 0 at an exact KKT point; about the
+  // finite-difference error at a converged optimum; large when the point is not stationary.
+  double stationarity_residual = 0.0;
+  std::size_t convergences = 0;  // spent on the gradients at the optimum (0 when cached)
+};
+
+// The backend's multipliers, when it has them (Ipopt), in Ipopt's convention for the minimised
+// objective: grad f + sum_r lambda_r grad row_r - z_lower + z_upper = 0 at a KKT point, rows >= 0.
+struct BackendMultipliers {
+  std::vector<double> rows;
+  std::vector<double> lower_bounds;
+  std::vector<double> upper_bounds;
+};
+
 struct OptimizationResult {
   std::string backend;
   std::string algorithm;
@@ -129,6 +189,9 @@ struct OptimizationResult {
   std::vector<std::string> constraint_names;  // the order of Evaluation::constraint_margins
   std::vector<Evaluation> evaluations;        // in the order they ran
   std::size_t rejected_evaluations = 0;
+  // Restarts from a stalled stop (Optimizer::optimize), each recorded in `termination`.
+  std::size_t restarts = 0;
+  PostOptimality post_optimality;
 
   [[nodiscard]] bool optimum_converged() const { return run.solve.converged(); }
   [[nodiscard]] bool optimum_feasible() const;
@@ -136,11 +199,18 @@ struct OptimizationResult {
 
 class Evaluator;
 
+// A converged stop whose stationarity residual (PostOptimality) exceeds this, or 100 times the
+// finite-difference error when that is larger, is a stall: the backend is restarted from it, at
+// most kMaxRestarts times. At a KKT point the residual is the gradient error (1e-6 or less).
+inline constexpr double kStallResidual = 1e-3;
+inline constexpr std::size_t kMaxRestarts = 3;
+
 // What a backend hands back: where it stopped and why.
 struct BackendOutcome {
   std::vector<double> design;
   bool converged = false;
   std::string termination;
+  std::optional<BackendMultipliers> multipliers = std::nullopt;  // at `design`, when it has them
 };
 
 // An optimisation driver. optimize() checks the spec against the model, converges the initial
@@ -170,6 +240,14 @@ class Optimizer {
   [[nodiscard]] virtual std::string check_options(const BackendOptions& options) const = 0;
   [[nodiscard]] virtual BackendOutcome run(Evaluator& evaluator,
                                            const BackendOptions& options) const = 0;
+  // Whether a stop that is not stationary is restarted (restart_stalled): for a backend that
+  // handles the constraints itself; a penalty method's optimum is not a KKT point of the
+  // constrained problem, and Ipopt checks its own KKT conditions.
+  [[nodiscard]] virtual bool restarts_when_stalled(const BackendOptions& options) const = 0;
+  // Restarts a backend that stalled (stopped where the point is not stationary) from where it
+  // stopped; returns the number of restarts.
+  std::size_t restart_stalled(const Problem& problem, const OptimizationSpec& spec,
+                              Evaluator& evaluator, BackendOutcome& outcome) const;
 };
 
 // "nlopt" or "ipopt"; InputError naming the known backends otherwise.

@@ -6,6 +6,7 @@
 #include "core/result.hpp"
 #include "core/summary.hpp"
 #include "core/text.hpp"
+#include "optimizers/post_optimality.hpp"
 
 namespace tandem {
 
@@ -52,6 +53,75 @@ std::string tolerances_text(const BackendOptions& options) {
          format_number(options.gradient_error_estimate) + " relative\n";
 }
 
+// What binds at the optimum, with d objective / d bound for each (post_optimality.hpp).
+nlohmann::json post_optimality_json(const PostOptimality& post) {
+  nlohmann::json json = {{"computed", post.computed}};
+  if (!post.computed) {
+    json["reason"] = post.reason;
+    return json;
+  }
+  json["method"] = post.method;
+  json["stationarity_residual"] = number_json(post.stationarity_residual);
+  json["convergences"] = post.convergences;
+  nlohmann::json constraints = nlohmann::json::array();
+  for (const ActiveConstraint& c : post.constraints) {
+    constraints.push_back({{"name", c.name},
+                           {"end", to_string(c.end)},
+                           {"bound", number_json(c.bound)},
+                           {"margin", number_json(c.margin)},
+                           {"unit", c.unit},
+                           {"multiplier", number_json(c.multiplier)},
+                           {"multiplier_unit", multiplier_unit(post.objective_unit, c.unit)}});
+  }
+  json["active_constraints"] = constraints;
+  nlohmann::json bounds = nlohmann::json::array();
+  for (const ActiveBound& b : post.bounds) {
+    bounds.push_back({{"variable", b.variable},
+                      {"end", to_string(b.end)},
+                      {"bound", number_json(b.bound)},
+                      {"unit", b.unit},
+                      {"multiplier", number_json(b.multiplier)},
+                      {"multiplier_unit", multiplier_unit(post.objective_unit, b.unit)}});
+  }
+  json["active_bounds"] = bounds;
+  json["active_by_sizing"] = post.active_by_sizing;
+  json["on_bound_but_flat"] = post.on_bound_but_flat;
+  return json;
+}
+
+std::string per_unit(const PostOptimality& post, const std::string& bound_unit) {
+  const std::string unit = multiplier_unit(post.objective_unit, bound_unit);
+  return unit == "-" ? std::string() : " " + unit;
+}
+
+std::string post_optimality_text(const PostOptimality& post) {
+  if (!post.computed) return "  post-optimality: not computed (" + post.reason + ")\n";
+  std::string text = "  what binds at the optimum (multiplier = d objective / d bound; " +
+                     std::string(post.method == "ipopt" ? "Ipopt's multipliers"
+                                                        : "least squares on the active set") +
+                     ", stationarity residual " + format_number(post.stationarity_residual) + ")\n";
+  if (post.constraints.empty() && post.bounds.empty()) text += "    nothing: an interior optimum\n";
+  for (const ActiveConstraint& c : post.constraints) {
+    text += "    constraint " + c.name + " " + to_string(c.end) + " bound " +
+            format_number(c.bound) + (c.unit == "-" ? "" : " " + c.unit) + ": multiplier " +
+            format_number(c.multiplier) + per_unit(post, c.unit) + "\n";
+  }
+  for (const ActiveBound& b : post.bounds) {
+    text += "    bound " + b.variable + " " + to_string(b.end) + " " + format_number(b.bound) +
+            (b.unit == "-" ? "" : " " + b.unit) + ": multiplier " + format_number(b.multiplier) +
+            per_unit(post, b.unit) + "\n";
+  }
+  const auto list = [&](const char* label, const std::vector<std::string>& names) {
+    if (names.empty()) return;
+    std::string joined;
+    for (const auto& name : names) joined += (joined.empty() ? "" : ", ") + name;
+    text += std::string("    ") + label + ": " + joined + "\n";
+  };
+  list("met by sizing (no multiplier)", post.active_by_sizing);
+  list("on their bound but flat in the design variables (no multiplier)", post.on_bound_but_flat);
+  return text;
+}
+
 }  // namespace
 
 nlohmann::json optimization_json(const Problem& problem, const OptimizationSpec& spec,
@@ -86,6 +156,8 @@ nlohmann::json optimization_json(const Problem& problem, const OptimizationSpec&
   json["tolerances"] = tolerances_json(spec.options);
   json["constraints"] = constraints_json(result.constraints);
   json["constraint_names"] = result.constraint_names;
+  json["post_optimality"] = post_optimality_json(result.post_optimality);
+  json["restarts"] = result.restarts;
   json["evaluation_count"] = result.evaluations.size();
   json["rejected_evaluations"] = result.rejected_evaluations;
   nlohmann::json evaluations = nlohmann::json::array();
@@ -116,6 +188,10 @@ std::string optimization_summary(const Problem& problem, const OptimizationSpec&
   text += "  termination: " + result.termination + "\n";
   text += tolerances_text(spec.options);
   text += "  evaluations: " + std::to_string(result.evaluations.size()) + " design convergences";
+  if (result.post_optimality.convergences > 0) {
+    text += ", and " + std::to_string(result.post_optimality.convergences) +
+            " for the gradients at the optimum";
+  }
   if (result.rejected_evaluations > 0) {
     text += ", " + std::to_string(result.rejected_evaluations) + " rejected (not converged)";
   }
@@ -154,6 +230,7 @@ std::string optimization_summary(const Problem& problem, const OptimizationSpec&
               (r.unit == "-" ? "" : " " + r.unit) + "\n";
     }
   }
+  text += post_optimality_text(result.post_optimality);
   text += "\nConverged result at the returned design\n";
   std::vector<std::string> names;
   for (const DesignVariable& dv : spec.design_variables) names.push_back(dv.name);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/problem.hpp"
+#include "optimizers/multi_start.hpp"
 #include "optimizers/optimizer.hpp"
 
 namespace tandem {
@@ -19,5 +20,12 @@ namespace tandem {
 // variables with their bounds, then core's summary of the converged optimum.
 [[nodiscard]] std::string optimization_summary(const Problem& problem, const OptimizationSpec& spec,
                                                const OptimizationResult& result);
+
+// A multi-start's runs (start, optimum, objective, success, termination) and its distinct
+// optima, best first (multi_start_report.cpp).
+[[nodiscard]] nlohmann::json multi_start_json(const MultiStartOptions& options,
+                                              const MultiStartResult& result);
+[[nodiscard]] std::string multi_start_text(const MultiStartOptions& options,
+                                           const MultiStartResult& result);
 
 }  // namespace tandem

@@ -1,11 +1,15 @@
 # Design-space sweeps (issue 10): study reading, grid / Latin hypercube / Sobol samples, the
 # parallel runner and its SQLite recorder.
 find_package(SQLite3 REQUIRED)
+# The designs of experiments on their own: the sweep and the optimiser's multi-start use them.
+add_library(tandem_sampling sampling.cpp)
+target_include_directories(tandem_sampling PUBLIC ${PROJECT_SOURCE_DIR})
 add_library(tandem_sweep
   database_lock.cpp distributions.cpp recorder.cpp recorder_read.cpp refinement.cpp runner.cpp
-  sampling.cpp sqlite_statement.cpp statistics.cpp statistics_report.cpp study.cpp study_cases.cpp
+  sqlite_statement.cpp statistics.cpp statistics_report.cpp study.cpp study_cases.cpp
   study_hash.cpp study_names.cpp uncertainty_analysis.cpp)
-target_link_libraries(tandem_sweep PUBLIC tandem_core PRIVATE SQLite::SQLite3 Threads::Threads)
+target_link_libraries(tandem_sweep PUBLIC tandem_core tandem_sampling
+  PRIVATE SQLite::SQLite3 Threads::Threads)
 
 # The tests run the real `tandem sweep` (app/), including the interruption tests.
 tandem_add_test(sweep SOURCES ${PROJECT_SOURCE_DIR}/tests/optimizers/test_sweep.cpp

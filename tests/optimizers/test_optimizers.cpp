@@ -255,23 +255,29 @@ TEST_CASE("A design point where the MDA fails is recorded and never accepted",
       CHECK(result.design[0] == Approx(kSellarZ1).epsilon(1e-4));
     }
   }
-  SECTION("a failing band across the path: Ipopt cuts its step back, COBYLA stops at the wall") {
+  SECTION("a failing band across the path: Ipopt cuts its step back, COBYLA restarts at the wall") {
     // z1 in (3, 4) cannot be evaluated; the start is z1 = 5, the optimum 1.9776.
     const Problem problem = make_sellar({.fail_above = 3.0, .fail_below = 4.0});
     const OptimizationResult ipopt = make_optimizer("ipopt")->optimize(problem, sellar_spec());
     CHECK(ipopt.rejected_evaluations > 0);  // a trial step landed in the band
     REQUIRE(ipopt.success);
     CHECK(ipopt.objective == Approx(kSellarMinimum).epsilon(1e-5));
-    // A local derivative-free method sees the band as a wall: it ends on its edge, at a
-    // converged design (the best it can evaluate), never inside it.
+    // A local derivative-free method sees the band as a wall: COBYLA first stops on its edge,
+    // z1 = 4, never inside it. That stop is not stationary (the wall is no constraint), so it is
+    // restarted there with a fresh first step, which crosses the band to the optimum.
     const OptimizationResult cobyla = make_optimizer("nlopt")->optimize(problem, sellar_spec());
     CHECK(cobyla.rejected_evaluations > 0);
-    CHECK(cobyla.optimum_converged());
-    CHECK(cobyla.design[0] >= 4.0);
-    CHECK(cobyla.design[0] == Approx(4.0).epsilon(1e-4));
+    CHECK(cobyla.restarts >= 1);
+    CHECK_THAT(cobyla.termination, Catch::Contains("showed a stall"));
+    REQUIRE(cobyla.success);
+    CHECK(cobyla.objective == Approx(kSellarMinimum).epsilon(1e-5));
+    bool stopped_at_wall = false;
     for (const Evaluation& e : cobyla.evaluations) {
       if (e.design[0] > 3.0 && e.design[0] < 4.0) CHECK_FALSE(e.accepted());
+      if (e.kind == EvaluationKind::sensitivity && std::abs(e.design[0] - 4.0) < 1e-3)
+        stopped_at_wall = true;
     }
+    CHECK(stopped_at_wall);  // the stall check's gradient points sit at the wall
   }
 }
 
