@@ -6,7 +6,10 @@ tandem_add_test(hover
           ${PROJECT_SOURCE_DIR}/tests/disciplines/test_hover_cli.cpp
   LIBS tandem_hover)
 tandem_add_benchmark(hover SOURCES ${PROJECT_SOURCE_DIR}/tests/benchmarks/bench_hover.cpp LIBS tandem_hover)
-tandem_add_test(hover_facets SOURCES ${PROJECT_SOURCE_DIR}/tests/disciplines/test_hover_facets.cpp LIBS tandem_hover)
+tandem_add_test(hover_facets
+  SOURCES ${PROJECT_SOURCE_DIR}/tests/disciplines/test_hover_facets.cpp
+          ${PROJECT_SOURCE_DIR}/tests/disciplines/test_hover_bounds.cpp
+  LIBS tandem_hover)
 # CI smoke run: every hover benchmark executes (a few iterations each; no timing is checked).
 if(TARGET bench_hover)
   add_test(NAME "bench_hover executes" COMMAND bench_hover --benchmark_min_time=0.001)

@@ -92,6 +92,8 @@ void build_facets(std::span<const Column> columns, std::span<const double> max_t
   table.contribution.resize(capacity * m);
   table.positive_support.resize(capacity);
   table.negative_support.resize(capacity);
+  table.largest_positive_contribution.resize(capacity);
+  table.largest_negative_contribution.resize(capacity);
   table.normal.resize(capacity);
   table.generator.resize(m);
   table.smallest_facet_ratio = kInfinity;
@@ -145,7 +147,7 @@ void build_facets(std::span<const Column> columns, std::span<const double> max_t
         const std::size_t f = table.facet_count++;
         const RotorMask spanning = (RotorMask{1} << i) | (RotorMask{1} << j) | (RotorMask{1} << k);
         double* row = &table.contribution[f * m];
-        double positive = 0.0, negative = 0.0;
+        double positive = 0.0, negative = 0.0, largest_positive = 0.0, largest_negative = 0.0;
         for (std::size_t g = 0; g < m; ++g) {
           const Column& b = columns[g];
           const double c =
@@ -155,14 +157,18 @@ void build_facets(std::span<const Column> columns, std::span<const double> max_t
           row[g] = c;
           if (c > 0.0) {
             positive += c;
+            largest_positive = std::max(largest_positive, c);
           } else {
             negative -= c;
+            largest_negative = std::max(largest_negative, -c);
           }
         }
         table.normal[f] = n;
         table.members[f] = spanning;
         table.positive_support[f] = positive;
         table.negative_support[f] = negative;
+        table.largest_positive_contribution[f] = largest_positive;
+        table.largest_negative_contribution[f] = largest_negative;
       }
     }
   }
@@ -262,9 +268,93 @@ void for_each_single_failure(const FacetTable& table, const FacetFrame& frame, s
 
 }  // namespace
 
-void single_failure_acai(const FacetTable& table, const FacetFrame& frame, double weight_n,
-                         double thrust_scale, std::span<double> result) {
-  assert(result.size() == table.rotor_count);
+namespace {
+
+// Bounds on the single-failure sweeps are as safe as their bounding of rounded values: an
+// ordinary slack of this fraction of the problem's scale (weight plus sum |b_k| K_k), on top of
+// the monotonicity of every rounded operation, which alone keeps each bound on its side.
+constexpr double kBoundSlack = 1e-12;
+
+// Facets of a table at most (every 3-subset of kMaxRotors generators), and one value per facet,
+// kept on the stack during a sweep.
+constexpr std::size_t kMaxFacets = kMaxRotors * (kMaxRotors - 1) * (kMaxRotors - 2) / 6;
+using FacetValues = std::array<double, kMaxFacets>;
+
+// max over the rotors k of min over the facets j that k does not span of values[j]: every rotor
+// but the three of the smallest facet may use that facet; a second pass finds the smallest facet
+// each of those three does not span. -infinity with no rotor, +infinity when a rotor spans every
+// facet.
+double largest_smallest_unspanned(const FacetTable& table, const FacetValues& values) {
+  if (table.facet_count == 0) return kInfinity;
+  std::size_t best = 0;
+  for (std::size_t j = 1; j < table.facet_count; ++j) {
+    if (values[j] < values[best]) best = j;
+  }
+  std::array<int, 3> own{};
+  RotorMask bits = table.members[best];
+  for (int& rotor : own) {
+    rotor = std::countr_zero(bits);
+    bits &= bits - 1;
+  }
+  std::array<double, 3> own_smallest = {kInfinity, kInfinity, kInfinity};
+  for (std::size_t j = 0; j < table.facet_count; ++j) {
+    for (std::size_t r = 0; r < own.size(); ++r) {
+      if (((table.members[j] >> own[r]) & 1U) == 0U) {
+        own_smallest[r] = std::min(own_smallest[r], values[j]);
+      }
+    }
+  }
+  double largest = table.rotor_count > 3 ? values[best] : -kInfinity;
+  for (const double v : own_smallest) largest = std::max(largest, v);
+  return largest;
+}
+
+// Facet j's distance min(s h+ - g, s h- + g) with its supports lowered by `lowered_*` (0 for
+// the nominal distance), computed as for_each_single_failure's visit sees it.
+double facet_distance(const FacetTable& table, const FacetFrame& frame, std::size_t j,
+                      double weight_n, double thrust_scale, double lowered_positive,
+                      double lowered_negative) {
+  const double inverse_length = frame.inverse_length[j];
+  const double g = frame.thrust_normal[j] * weight_n;
+  return std::min(
+      thrust_scale * ((table.positive_support[j] - lowered_positive) * inverse_length) - g,
+      thrust_scale * ((table.negative_support[j] - lowered_negative) * inverse_length) + g);
+}
+
+// Facet j's required scale with every rotor working, as raise_to_lower_bound gives it.
+double facet_required_scale(const FacetTable& table, const FacetFrame& frame, std::size_t j,
+                            double weight_n, double threshold) {
+  const double inverse_length = frame.inverse_length[j];
+  const double g = frame.thrust_normal[j] * weight_n;
+  double scale = 0.0;
+  raise_to_lower_bound(table.positive_support[j] * inverse_length, threshold + g, scale);
+  raise_to_lower_bound(table.negative_support[j] * inverse_length, threshold - g, scale);
+  return scale;
+}
+
+// True when facet j, with its supports lowered by their largest contributions, requires less than
+// `scale`: each side needs nothing, or has a positive slope with needed < scale * slope (no
+// division).
+bool lowered_requirement_below(const FacetTable& table, const FacetFrame& frame, std::size_t j,
+                               double weight_n, double threshold, double scale) {
+  const double inverse_length = frame.inverse_length[j];
+  const double g = frame.thrust_normal[j] * weight_n;
+  const auto below = [&](double slope, double needed) {
+    return needed <= 0.0 || (slope > 0.0 && needed < scale * slope);
+  };
+  return below(
+             (table.positive_support[j] - table.largest_positive_contribution[j]) * inverse_length,
+             threshold + g) &&
+         below(
+             (table.negative_support[j] - table.largest_negative_contribution[j]) * inverse_length,
+             threshold - g);
+}
+
+// The single-failure ACAIs over the facets for which visit_facet(j) is true.
+template <typename VisitFacet>
+void single_failure_minima(const FacetTable& table, const FacetFrame& frame, double weight_n,
+                           double thrust_scale, VisitFacet&& visit_facet,
+                           std::span<double> result) {
   std::array<double, kMaxRotors> min_distance, min_abs_distance;
   std::array<std::size_t, kMaxRotors> used{};
   min_distance.fill(kInfinity);
@@ -272,6 +362,7 @@ void single_failure_acai(const FacetTable& table, const FacetFrame& frame, doubl
   // Facet-major: one pass over the table for every failure, each rotor's minimum taken over the
   // facets in the order acai() takes it.
   for (std::size_t j = 0; j < table.facet_count; ++j) {
+    if (!visit_facet(j)) continue;
     for_each_single_failure(
         table, frame, j, weight_n, [&](std::size_t k, double positive, double negative, double g) {
           const double distance =
@@ -287,14 +378,51 @@ void single_failure_acai(const FacetTable& table, const FacetFrame& frame, doubl
   }
 }
 
+}  // namespace
+
+double single_failure_acai(const FacetTable& table, const FacetFrame& frame, double weight_n,
+                           double thrust_scale, std::span<double> result) {
+  assert(result.size() == table.rotor_count);
+  // The nominal distances give acai() with every rotor working and the bound.
+  FacetValues nominal;
+  double min_distance = kInfinity, min_abs_distance = kInfinity;
+  for (std::size_t j = 0; j < table.facet_count; ++j) {
+    nominal[j] = facet_distance(table, frame, j, weight_n, thrust_scale, 0.0, 0.0);
+    min_distance = std::min(min_distance, nominal[j]);
+    min_abs_distance = std::min(min_abs_distance, std::abs(nominal[j]));
+  }
+  const double scale = weight_n + thrust_scale * frame.generator_norm_sum;
+  const double bound = largest_smallest_unspanned(table, nominal) + kBoundSlack * scale;
+  single_failure_minima(
+      table, frame, weight_n, thrust_scale,
+      [&](std::size_t j) {
+        return !(facet_distance(table, frame, j, weight_n, thrust_scale,
+                                table.largest_positive_contribution[j],
+                                table.largest_negative_contribution[j]) > bound);
+      },
+      result);
+  if (std::any_of(result.begin(), result.end(), [](double r) { return r < 0.0; })) {
+    single_failure_minima(
+        table, frame, weight_n, thrust_scale, [](std::size_t) { return true; }, result);
+  }
+  return du_index(table.facet_count, min_distance, min_abs_distance, kZeroTolerance * scale);
+}
+
 void single_failure_required_thrust_scale(const FacetTable& table, const FacetFrame& frame,
                                           double weight_n, double threshold,
                                           std::span<double> result, double ceiling) {
   assert(threshold > 0.0 && result.size() == table.rotor_count);
+  // -(the largest nominal requirement among the facets a rotor does not span), per facet.
+  FacetValues negated;
+  for (std::size_t j = 0; j < table.facet_count; ++j) {
+    negated[j] = -facet_required_scale(table, frame, j, weight_n, threshold);
+  }
+  const double bound = -largest_smallest_unspanned(table, negated) * (1.0 - kBoundSlack);
   std::array<double, kMaxRotors> scale{};
   std::array<std::size_t, kMaxRotors> used{};
   double largest = 0.0;
   for (std::size_t j = 0; j < table.facet_count && largest < ceiling; ++j) {
+    if (lowered_requirement_below(table, frame, j, weight_n, threshold, bound)) continue;
     for_each_single_failure(table, frame, j, weight_n,
                             [&](std::size_t k, double positive, double negative, double g) {
                               raise_to_lower_bound(positive, threshold + g, scale[k]);

@@ -68,8 +68,13 @@ struct FacetTable {
   std::vector<double> contribution;      // n_j . b_k K_k, facet-major, rotor_count per facet
   std::vector<double> positive_support;  // h_j(+n) = sum_k max(0, n_j . b_k K_k)
   std::vector<double> negative_support;  // h_j(-n) = sum_k max(0, -n_j . b_k K_k)
-  std::vector<Column> normal;            // n_j, unit at the columns built from
-  std::vector<Column> generator;         // b_k K_k of the columns built from
+  // The most one generator adds to each support: max_k max(0, +-n_j . b_k K_k). A failure lowers
+  // h_j(+-n) by at most these, which bounds the single-failure sweeps (they skip the facets that
+  // cannot decide any failure's result).
+  std::vector<double> largest_positive_contribution;
+  std::vector<double> largest_negative_contribution;
+  std::vector<Column> normal;     // n_j, unit at the columns built from
+  std::vector<Column> generator;  // b_k K_k of the columns built from
   // The rank test's margins (|cross product| / (|u| |v| |w|)): the smallest among the facets and
   // the largest among the subsets left out; shear_facets keeps every decision on its side.
   double smallest_facet_ratio = 0.0;
@@ -112,13 +117,20 @@ using RotorMask = std::uint32_t;
 
 // acai() for each single failure in turn: result[k] has rotor k out. result.size() must equal
 // table.rotor_count. Reuses the nominal facets in one pass over them (no allocation); equal to
-// acai(table, frame, weight_n, thrust_scale, 1 << k) for each k.
-void single_failure_acai(const FacetTable& table, const FacetFrame& frame, double weight_n,
-                         double thrust_scale, std::span<double> result);
+// acai(table, frame, weight_n, thrust_scale, 1 << k) for each k, bit for bit. A failure lowers a
+// facet's distance by at most its largest contribution, and never raises it; so with U the
+// largest over the rotors of the smallest nominal distance among the facets a rotor does not span
+// (an upper bound on every result), a facet whose lowered distance exceeds U decides nothing and
+// is skipped. When some result is negative (G outside the set, where Du's index is the smallest
+// |distance|, which the bound does not cover) every facet is visited.
+// Returns acai(table, frame, weight_n, thrust_scale), the index with every rotor working, which
+// the bound computes on the way.
+double single_failure_acai(const FacetTable& table, const FacetFrame& frame, double weight_n,
+                           double thrust_scale, std::span<double> result);
 // The same at the columns the table was built from.
-inline void single_failure_acai(const FacetTable& table, double weight_n, double thrust_scale,
-                                std::span<double> result) {
-  single_failure_acai(table, table.frame, weight_n, thrust_scale, result);
+inline double single_failure_acai(const FacetTable& table, double weight_n, double thrust_scale,
+                                  std::span<double> result) {
+  return single_failure_acai(table, table.frame, weight_n, thrust_scale, result);
 }
 
 // The smallest common thrust scale s >= 0 with acai(table, frame, weight_n, s, failed) >=
@@ -137,7 +149,11 @@ inline void single_failure_acai(const FacetTable& table, double weight_n, double
 // required_thrust_scale() for each single failure in turn: result[k] has rotor k out, in one pass
 // over the facets (no allocation). result.size() must equal table.rotor_count. The pass stops
 // once some failure needs at least `ceiling` (a sizing capped there need not know by how much):
-// the results are then lower bounds, at least one of them >= ceiling.
+// the largest result is then >= ceiling, and the others are not to be used. As single_failure_acai, it
+// skips the facets that cannot decide a result: a failure raises a facet's required scale to at
+// most that of its supports lowered by their largest contributions, and every result is at least
+// L, the smallest over the rotors of the largest nominal requirement among the facets a rotor does
+// not span; a facet whose raised requirement stays below L is skipped.
 void single_failure_required_thrust_scale(const FacetTable& table, const FacetFrame& frame,
                                           double weight_n, double threshold,
                                           std::span<double> result,

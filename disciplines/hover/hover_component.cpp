@@ -233,8 +233,7 @@ class HoverComponent final : public Component {
     for (std::size_t c = 0; c < cg_count; ++c) {
       const FacetTable& table = *facets[c].table;
       const FacetFrame& frame = *facets[c].frame;
-      nominal = std::min(nominal, acai(table, frame, weight_n, thrust_n));
-      single_failure_acai(table, frame, weight_n, thrust_n, singles);
+      nominal = std::min(nominal, single_failure_acai(table, frame, weight_n, thrust_n, singles));
       for (std::size_t k = 0; k < rotor_count_; ++k) {
         by_rotor[k] = std::min(by_rotor[k], singles[k]);
         single.update(singles[k], RotorMask{1} << k, cg_x[c], weight_n);
