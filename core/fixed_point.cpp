@@ -75,11 +75,12 @@ FixedPointResult solve_fixed_point(const Model& model, std::span<double> values,
   double omega = options.relaxation;
   double best_norm = std::numeric_limits<double>::infinity();
   std::size_t iterations_without_progress = 0;
+  PassMemo memo(model);
 
   for (std::size_t iteration = 1; iteration <= options.max_iterations; ++iteration) {
     for (std::size_t i = 0; i < n; ++i) x[i] = values[slots[i]];
     try {
-      model.run(values);
+      model.run(values, memo);
     } catch (const AnalysisError& error) {
       result.status = SolveStatus::analysis_failed;
       result.iterations = iteration;

@@ -1,6 +1,8 @@
 #include "core/model.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <limits>
 
 #include "core/errors.hpp"
@@ -160,6 +162,64 @@ std::vector<double> Model::make_values() const {
 
 void Model::run(std::span<double> values) const {
   for (std::size_t c = 0; c < loop_size_; ++c) components_[c]->compute(values, bindings_[c]);
+}
+
+namespace {
+
+// Every scalar slot of the variables starting at `starts` with the sizes of `specs`.
+std::vector<std::size_t> scalar_slots(std::span<const std::size_t> starts,
+                                      std::span<const VariableSpec> specs) {
+  std::vector<std::size_t> slots;
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    for (std::size_t k = 0; k < specs[i].size; ++k) slots.push_back(starts[i] + k);
+  }
+  return slots;
+}
+
+// Copies the slots' values into `saved` and says whether they were bit for bit the same (-0 is
+// not 0 to a component: atan2, copysign).
+bool save_unchanged(std::span<const double> values, std::span<const std::size_t> slots,
+                    std::span<double> saved) {
+  bool same = true;
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    const double value = values[slots[i]];
+    same = same && std::bit_cast<std::uint64_t>(value) == std::bit_cast<std::uint64_t>(saved[i]);
+    saved[i] = value;
+  }
+  return same;
+}
+
+}  // namespace
+
+PassMemo::PassMemo(const Model& model) : entries_(model.loop_size()) {
+  for (std::size_t c = 0; c < entries_.size(); ++c) {
+    const Component& component = *model.components_[c];
+    Entry& entry = entries_[c];
+    entry.input_slots = scalar_slots(model.bindings_[c].input_start, component.inputs());
+    entry.output_slots = scalar_slots(model.bindings_[c].output_start, component.outputs());
+    entry.inputs.resize(entry.input_slots.size());
+    entry.outputs.resize(entry.output_slots.size());
+  }
+}
+
+void Model::run(std::span<double> values, PassMemo& memo) const {
+  for (std::size_t c = 0; c < loop_size_; ++c) {
+    PassMemo::Entry& entry = memo.entries_[c];
+    const bool unchanged = save_unchanged(values, entry.input_slots, entry.inputs);
+    if (entry.valid && unchanged) {
+      for (std::size_t i = 0; i < entry.output_slots.size(); ++i) {
+        values[entry.output_slots[i]] = entry.outputs[i];
+      }
+      ++memo.skipped_;
+      continue;
+    }
+    entry.valid = false;
+    components_[c]->compute(values, bindings_[c]);
+    for (std::size_t i = 0; i < entry.output_slots.size(); ++i) {
+      entry.outputs[i] = values[entry.output_slots[i]];
+    }
+    entry.valid = true;
+  }
 }
 
 void Model::run_post(std::span<double> values) const {

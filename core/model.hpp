@@ -23,6 +23,33 @@ struct VariableInfo {
   std::optional<std::size_t> first_consumer = std::nullopt;
 };
 
+class Model;
+
+// What each iterated component of a model last read and wrote, kept by a solver between the
+// passes of one run (so per thread, never in a component): Model::run skips a component whose
+// inputs are bit for bit those of its last call and writes back the outputs it made then (the
+// solver may have relaxed them since). A component is a pure function, so the values are those
+// a call would give.
+class PassMemo {
+ public:
+  explicit PassMemo(const Model& model);
+
+  // How many component evaluations the memo has spared so far.
+  [[nodiscard]] std::size_t skipped() const { return skipped_; }
+
+ private:
+  friend class Model;
+  struct Entry {
+    bool valid = false;
+    std::vector<std::size_t> input_slots;  // every scalar the component reads, in order
+    std::vector<std::size_t> output_slots;
+    std::vector<double> inputs;  // their values at the last call
+    std::vector<double> outputs;
+  };
+  std::vector<Entry> entries_;
+  std::size_t skipped_ = 0;
+};
+
 // Components assembled in execution order. Every name is resolved to an index once, here; an
 // evaluation does no string look-ups. An output produced twice, or one name declared with two
 // sizes or two units, is rejected. The model holds no values: callers own value vectors (one per
@@ -51,6 +78,8 @@ class Model {
 
   // Runs every iterated component once, in order (one Gauss-Seidel pass).
   void run(std::span<double> values) const;
+  // The same pass, sparing the components whose inputs have not changed since `memo` saw them.
+  void run(std::span<double> values, PassMemo& memo) const;
   // Runs the post-convergence analyses once.
   void run_post(std::span<double> values) const;
   [[nodiscard]] std::size_t loop_size() const { return loop_size_; }
@@ -60,6 +89,7 @@ class Model {
       std::span<const double> values) const;
 
  private:
+  friend class PassMemo;
   struct ResolvedLimit {
     double constant;
     std::optional<std::size_t> variable;

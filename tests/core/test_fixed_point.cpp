@@ -311,3 +311,78 @@ TEST_CASE("Assembly compares units and sizes inputs from their producer", "[core
                       Catch::Contains("no discipline of the model produces it"));
   }
 }
+
+namespace {
+
+// y = value of its input, counting its evaluations: a probe of PassMemo (only a test component
+// keeps a count).
+class CountedCopy final : public Component {
+ public:
+  CountedCopy(std::string in, std::string out)
+      : Component("counted_" + out, "y = x, counted", "counted") {
+    in_ = add_input({.name = std::move(in), .unit = "-"});
+    out_ = add_output({.name = std::move(out), .unit = "-", .default_value = 0.0});
+  }
+  mutable int calls = 0;
+
+ private:
+  void do_compute(const Inputs& in, Outputs& out) const override {
+    ++calls;
+    out[out_] = in[in_];
+  }
+  InputId in_;
+  OutputId out_;
+};
+
+}  // namespace
+
+TEST_CASE("A pass spares a component whose inputs have not changed, with the same values",
+          "[core][model][fixed_point]") {
+  // reader: z = 2 y + 1 reads y before the counted copy of the parameter p produces it (y is a
+  // coupling variable), so the solver relaxes y between passes.
+  std::vector<std::unique_ptr<Component>> components;
+  components.push_back(std::make_unique<Linear>("reader", "y", "-", "z", "-", 2.0, 1.0));
+  auto counted = std::make_unique<CountedCopy>("p", "y");
+  const CountedCopy& probe = *counted;
+  components.push_back(std::move(counted));
+  const Model model(std::move(components));
+  std::vector<double> start = model.make_values();
+  start[model.variable("p").start] = 3.0;
+  start[model.variable("y").start] = 0.0;
+
+  SECTION("the copy runs once; its output is written back after the relaxation moved it") {
+    FixedPointOptions options;
+    options.relaxation = 0.5;  // y: 0 -> 1.5 relaxed; the spared copy must give 3 again
+    std::vector<double> values = start;
+    const auto result = solve_fixed_point(model, values, options);
+    REQUIRE(result.status == SolveStatus::converged);
+    CHECK(probe.calls == 1);
+    CHECK(values[model.variable("y").start] == 3.0);
+    CHECK(values[model.variable("z").start] == Approx(7.0).epsilon(1e-9));
+    CHECK(result.iterations > 2);
+  }
+  SECTION("a pass with the memo gives the bits of a pass without it") {
+    std::vector<double> plain = start, memoised = start;
+    PassMemo memo(model);
+    for (int pass = 0; pass < 3; ++pass) {
+      model.run(plain);
+      model.run(memoised, memo);
+      CHECK(plain == memoised);
+    }
+    CHECK(memo.skipped() == 3);  // the copy in passes 2 and 3, the reader in pass 3
+  }
+  SECTION("a changed input, even -0 for 0, runs the component again") {
+    PassMemo memo(model);
+    std::vector<double> values = start;
+    model.run(values, memo);
+    values[model.variable("p").start] = 4.0;
+    model.run(values, memo);
+    CHECK(values[model.variable("y").start] == 4.0);
+    values[model.variable("p").start] = 0.0;
+    model.run(values, memo);
+    values[model.variable("p").start] = -0.0;
+    model.run(values, memo);
+    CHECK(std::signbit(values[model.variable("y").start]));
+    CHECK(memo.skipped() == 0);
+  }
+}
