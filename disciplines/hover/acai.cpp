@@ -350,62 +350,72 @@ bool lowered_requirement_below(const FacetTable& table, const FacetFrame& frame,
              threshold - g);
 }
 
-// The single-failure ACAIs over the facets for which visit_facet(j) is true.
-template <typename VisitFacet>
-void single_failure_minima(const FacetTable& table, const FacetFrame& frame, double weight_n,
-                           double thrust_scale, VisitFacet&& visit_facet,
-                           std::span<double> result) {
-  std::array<double, kMaxRotors> min_distance, min_abs_distance;
+// Each failure's smallest facet distance and smallest |facet distance| over the facets visited.
+struct FailureMinima {
+  std::array<double, kMaxRotors> distance;
+  std::array<double, kMaxRotors> abs_distance;
   std::array<std::size_t, kMaxRotors> used{};
-  min_distance.fill(kInfinity);
-  min_abs_distance.fill(kInfinity);
-  // Facet-major: one pass over the table for every failure, each rotor's minimum taken over the
-  // facets in the order acai() takes it.
-  for (std::size_t j = 0; j < table.facet_count; ++j) {
-    if (!visit_facet(j)) continue;
+
+  FailureMinima() {
+    distance.fill(kInfinity);
+    abs_distance.fill(kInfinity);
+  }
+
+  // Facet j's distance for every failure it survives, in the order acai() takes them.
+  void visit(const FacetTable& table, const FacetFrame& frame, std::size_t j, double weight_n,
+             double thrust_scale) {
     for_each_single_failure(
         table, frame, j, weight_n, [&](std::size_t k, double positive, double negative, double g) {
-          const double distance =
-              std::min(thrust_scale * positive - g, thrust_scale * negative + g);
-          min_distance[k] = std::min(min_distance[k], distance);
-          min_abs_distance[k] = std::min(min_abs_distance[k], std::abs(distance));
+          const double d = std::min(thrust_scale * positive - g, thrust_scale * negative + g);
+          distance[k] = std::min(distance[k], d);
+          abs_distance[k] = std::min(abs_distance[k], std::abs(d));
           ++used[k];
         });
   }
-  const double tolerance = kZeroTolerance * (weight_n + thrust_scale * frame.generator_norm_sum);
-  for (std::size_t k = 0; k < table.rotor_count; ++k) {
-    result[k] = du_index(used[k], min_distance[k], min_abs_distance[k], tolerance);
-  }
-}
+};
 
 }  // namespace
 
 double single_failure_acai(const FacetTable& table, const FacetFrame& frame, double weight_n,
                            double thrust_scale, std::span<double> result) {
   assert(result.size() == table.rotor_count);
-  // The nominal distances give acai() with every rotor working and the bound.
-  FacetValues nominal;
+  // Every facet's nominal distance (which also gives acai() with every rotor working) and its
+  // distance with the supports lowered by their largest contributions, below any failure's.
+  FacetValues nominal, lowered;
   double min_distance = kInfinity, min_abs_distance = kInfinity;
   for (std::size_t j = 0; j < table.facet_count; ++j) {
     nominal[j] = facet_distance(table, frame, j, weight_n, thrust_scale, 0.0, 0.0);
+    lowered[j] = facet_distance(table, frame, j, weight_n, thrust_scale,
+                                table.largest_positive_contribution[j],
+                                table.largest_negative_contribution[j]);
     min_distance = std::min(min_distance, nominal[j]);
     min_abs_distance = std::min(min_abs_distance, std::abs(nominal[j]));
   }
   const double scale = weight_n + thrust_scale * frame.generator_norm_sum;
   const double bound = largest_smallest_unspanned(table, nominal) + kBoundSlack * scale;
-  single_failure_minima(
-      table, frame, weight_n, thrust_scale,
-      [&](std::size_t j) {
-        return !(facet_distance(table, frame, j, weight_n, thrust_scale,
-                                table.largest_positive_contribution[j],
-                                table.largest_negative_contribution[j]) > bound);
-      },
-      result);
-  if (std::any_of(result.begin(), result.end(), [](double r) { return r < 0.0; })) {
-    single_failure_minima(
-        table, frame, weight_n, thrust_scale, [](std::size_t) { return true; }, result);
+  FailureMinima minima;
+  for (std::size_t j = 0; j < table.facet_count; ++j) {
+    if (!(lowered[j] > bound)) minima.visit(table, frame, j, weight_n, thrust_scale);
   }
-  return du_index(table.facet_count, min_distance, min_abs_distance, kZeroTolerance * scale);
+  // A negative failure reports its smallest |distance|: the facets left out whose distances,
+  // all in [lowered, nominal], can come closer to 0 than the largest such |distance| found.
+  double largest_abs = -kInfinity;
+  for (std::size_t k = 0; k < table.rotor_count; ++k) {
+    if (minima.distance[k] < 0.0) largest_abs = std::max(largest_abs, minima.abs_distance[k]);
+  }
+  if (largest_abs >= 0.0) {
+    const double reach = largest_abs + kBoundSlack * scale;
+    for (std::size_t j = 0; j < table.facet_count; ++j) {
+      if (!(lowered[j] > bound)) continue;  // visited above
+      const double gap = lowered[j] > 0.0 ? lowered[j] : nominal[j] < 0.0 ? -nominal[j] : 0.0;
+      if (!(gap > reach)) minima.visit(table, frame, j, weight_n, thrust_scale);
+    }
+  }
+  const double tolerance = kZeroTolerance * scale;
+  for (std::size_t k = 0; k < table.rotor_count; ++k) {
+    result[k] = du_index(minima.used[k], minima.distance[k], minima.abs_distance[k], tolerance);
+  }
+  return du_index(table.facet_count, min_distance, min_abs_distance, tolerance);
 }
 
 void single_failure_required_thrust_scale(const FacetTable& table, const FacetFrame& frame,
