@@ -95,6 +95,10 @@ def test_gil_is_released():
     counter = threading.Thread(target=count)
     counter.start()
     time.sleep(0.05)
+    # The counter's rate with this thread asleep (no GIL held by it).
+    before, start = ticks[0], time.perf_counter()
+    time.sleep(0.3)
+    rate = (ticks[0] - before) / (time.perf_counter() - start)
     start_ticks = ticks[0]
     start = time.perf_counter()
     for _ in range(3):
@@ -103,8 +107,9 @@ def test_gil_is_released():
     during = ticks[0] - start_ticks
     running[0] = False
     counter.join()
-    # With the GIL held the counter would only run between the calls (a few switch intervals).
-    assert during > 20_000 * seconds, (during, seconds)
+    # With the GIL held the counter would run only between the three calls (a switch interval,
+    # 5 ms, each: under 4 % of the 0.4 s); released, it runs most of the time.
+    assert during > 0.2 * rate * seconds, (during, rate, seconds)
 
 
 INTERRUPTED = textwrap.dedent("""
