@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 
 #include "core/errors.hpp"
 #include "optimizers/spec_checks.hpp"
@@ -37,7 +38,8 @@ std::string rejection_message(const RunResult& run) {
 
 }  // namespace
 
-Evaluator::Evaluator(const Problem& problem, const OptimizationSpec& spec)
+Evaluator::Evaluator(const Problem& problem, const OptimizationSpec& spec,
+                     std::span<const double> start)
     : problem_(problem),
       sense_(spec.sense),
       discipline_constraints_(spec.discipline_constraints),
@@ -88,7 +90,11 @@ Evaluator::Evaluator(const Problem& problem, const OptimizationSpec& spec)
     if (std::isfinite(oc.upper)) rows_.push_back({c, false});
     extras_.push_back({std::move(cs), info.start, info.spec.unit, oc.lower, oc.upper});
   }
-  warm_ = problem.start;
+  if (!start.empty() && start.size() != problem.start.size()) {
+    throw std::logic_error("Evaluator: the start vector does not fit the problem");
+  }
+  const std::span<const double> first = start.empty() ? std::span(problem.start) : start;
+  warm_.assign(first.begin(), first.end());
 }
 
 std::vector<std::string> Evaluator::row_names() const {

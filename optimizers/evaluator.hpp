@@ -27,8 +27,10 @@ class Evaluator {
   };
 
   // Checks the spec against the model (InputError naming the item and the closest name) and
-  // resolves every name to its index once.
-  Evaluator(const Problem& problem, const OptimizationSpec& spec);
+  // resolves every name to its index once. The first point starts from `start` (a value vector
+  // of the problem with some inputs changed, as a study case has), or problem.start when empty.
+  Evaluator(const Problem& problem, const OptimizationSpec& spec,
+            std::span<const double> start = {});
 
   [[nodiscard]] std::size_t dimension() const { return design_slots_.size(); }
   [[nodiscard]] std::size_t row_count() const { return rows_.size(); }

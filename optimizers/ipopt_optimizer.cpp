@@ -8,6 +8,7 @@
 #include <IpTNLP.hpp>
 #include <algorithm>
 #include <exception>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 
@@ -242,6 +243,11 @@ void set(Ipopt::IpoptApplication& app, const std::string& tag, Index value) {
   }
 }
 
+std::mutex& solve_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
 class IpoptOptimizer final : public Optimizer {
  public:
   [[nodiscard]] std::string name() const override { return "ipopt"; }
@@ -274,6 +280,9 @@ class IpoptOptimizer final : public Optimizer {
                                std::to_string(static_cast<int>(status)) + ")");
     }
     Ipopt::SmartPtr<DesignNlp> nlp = new DesignNlp(evaluator, options);
+    // Debian's Ipopt solves with the sequential MUMPS, whose stand-in MPI layer keeps global
+    // state: one solve at a time per process (threads of a study of optimisations queue here).
+    const std::lock_guard lock(solve_mutex());
     const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
     if (nlp->error()) std::rethrow_exception(nlp->error());
     return nlp->outcome(status);

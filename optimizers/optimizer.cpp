@@ -82,11 +82,12 @@ bool OptimizationResult::optimum_feasible() const {
   return true;
 }
 
-OptimizationResult Optimizer::optimize(const Problem& problem, const OptimizationSpec& spec) const {
+OptimizationResult Optimizer::optimize(const Problem& problem, const OptimizationSpec& spec,
+                                       std::span<const double> start_values) const {
   if (const std::string problem_text = check_options(spec.options); !problem_text.empty()) {
     throw InputError("", problem_text);
   }
-  Evaluator evaluator(problem, spec);
+  Evaluator evaluator(problem, spec, start_values);
   OptimizationResult result;
   result.backend = name();
   result.algorithm = algorithm(spec.options);

@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -229,8 +230,10 @@ class Optimizer {
   [[nodiscard]] virtual std::string algorithm(const BackendOptions& options) const = 0;
   // Throws InputError for a spec that does not fit the model (unknown name, bad bounds, unknown
   // algorithm) and rethrows anything else a callback threw.
-  [[nodiscard]] OptimizationResult optimize(const Problem& problem,
-                                            const OptimizationSpec& spec) const;
+  // `start_values`: the value vector the first point starts from (problem.start when empty),
+  // for a study case that changes inputs the optimisation does not move.
+  [[nodiscard]] OptimizationResult optimize(const Problem& problem, const OptimizationSpec& spec,
+                                            std::span<const double> start_values = {}) const;
 
  protected:
   Optimizer() = default;

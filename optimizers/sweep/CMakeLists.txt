@@ -7,8 +7,8 @@ target_include_directories(tandem_sampling PUBLIC ${PROJECT_SOURCE_DIR})
 add_library(tandem_sweep
   database_lock.cpp distributions.cpp recorder.cpp recorder_read.cpp refinement.cpp runner.cpp
   sqlite_statement.cpp statistics.cpp statistics_report.cpp study.cpp study_cases.cpp
-  study_hash.cpp study_names.cpp uncertainty_analysis.cpp)
-target_link_libraries(tandem_sweep PUBLIC tandem_core tandem_sampling
+  study_hash.cpp study_names.cpp study_optimization.cpp uncertainty_analysis.cpp)
+target_link_libraries(tandem_sweep PUBLIC tandem_core tandem_sampling tandem_optimizers
   PRIVATE SQLite::SQLite3 Threads::Threads)
 
 # The tests run the real `tandem sweep` (app/), including the interruption tests.
@@ -17,6 +17,7 @@ tandem_add_test(sweep SOURCES ${PROJECT_SOURCE_DIR}/tests/optimizers/test_sweep.
                 ${PROJECT_SOURCE_DIR}/tests/optimizers/test_sweep_outputs.cpp
                 ${PROJECT_SOURCE_DIR}/tests/optimizers/test_sweep_plots.cpp
                 ${PROJECT_SOURCE_DIR}/tests/optimizers/test_sweep_base_config.cpp
+                ${PROJECT_SOURCE_DIR}/tests/optimizers/test_sweep_optimize.cpp
                 LIBS tandem_sweep tandem_disciplines SQLite::SQLite3 Threads::Threads)
 if(TARGET test_sweep)
   add_dependencies(test_sweep tandem)

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "core/errors.hpp"
+#include "optimizers/sweep/study_optimization.hpp"
 
 namespace tandem::sweep {
 
@@ -82,6 +83,8 @@ CaseResult run_case(const Study& study, std::size_t index, const std::vector<dou
     if (run.solve.status != SolveStatus::analysis_failed) {
       record_constraints(run.constraints, result);
     }
+  } else if (study.mode == RunMode::optimize) {
+    run_optimization_case(study, values, result);
   } else {
     try {
       problem.model->run(values);

@@ -7,6 +7,7 @@
 #include "core/parameters.hpp"
 #include "core/summary.hpp"
 #include "core/text.hpp"
+#include "optimizers/sweep/study_optimization.hpp"
 #include "optimizers/sweep/study_reading.hpp"
 
 namespace tandem::sweep {
@@ -98,7 +99,15 @@ void read_refinement(const ConfigNode& refine, Study& study) {
 }  // namespace
 
 const char* to_string(RunMode mode) {
-  return mode == RunMode::converge ? "converge" : "discipline";
+  switch (mode) {
+    case RunMode::converge:
+      return "converge";
+    case RunMode::discipline:
+      return "discipline";
+    case RunMode::optimize:
+      return "optimize";
+  }
+  return "converge";
 }
 
 const char* to_string(Design design) {
@@ -305,8 +314,13 @@ SectionLayout assemble_base(const ConfigNode& root, const Registry& registry,
     assemble_discipline_run(root, registry, base, study, converged);
     return SectionLayout::root;
   }
-  (void)root.choice("run", {"converge"}, "converge");  // the only string form of "run"
+  // The string forms of "run": the coupled convergence, or the optimisation per case.
+  const std::string run = root.choice("run", {"converge", "optimize"}, "converge");
   if (root.has("without")) leave_out_sections(root, registry, base);
+  if (run == "optimize") {
+    assemble_optimization_run(root, registry, base, study);
+    return SectionLayout::nested;
+  }
   study.base_json = base;
   // A base config's not_assessed section is checked (and so read) before the assembly.
   const auto resolved = ConfigDocument::from_json(base, study.base_path.string());
@@ -502,6 +516,7 @@ Study make_study(const Registry& registry, const nlohmann::json& json,
   const ConfigNode design = root.object("design");
   const std::uint64_t samples = read_design(root, design, study);
   const std::set<std::string> columns = read_inputs(root, design, layout, samples, study);
+  if (study.mode == RunMode::optimize) check_inputs_are_not_design_variables(study);
   if (const auto statistics = root.optional_object("statistics")) {
     read_statistics_options(*statistics, study);
   }

@@ -1,9 +1,9 @@
 #pragma once
 
-// A study file: the base config, what to run at each point (the coupled convergence or one
-// discipline), the inputs to vary and how (grid, Latin hypercube, Sobol), the outputs to record.
-// Reading it checks everything against the assembled model, so a bad study stops before any
-// database is touched.
+// A study file: the base config, what to run at each point (the coupled convergence, one
+// discipline, or the optimisation), the inputs to vary and how (grid, Latin hypercube, Sobol), the
+// outputs to record. Reading it checks everything against the assembled model, so a bad study stops
+// before any database is touched.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -14,12 +14,14 @@
 
 #include "core/problem.hpp"
 #include "core/registry.hpp"
+#include "optimizers/config_reader.hpp"
+#include "optimizers/optimizer.hpp"
 #include "optimizers/sweep/distributions.hpp"
 #include "optimizers/sweep/sampling.hpp"
 
 namespace tandem::sweep {
 
-enum class RunMode { converge, discipline };
+enum class RunMode { converge, discipline, optimize };
 enum class Design { grid, latin_hypercube, sobol, monte_carlo };
 
 // One varied quantity. Several model inputs may be tied to one value (e.g. cg.x_fwd_m and
@@ -60,6 +62,9 @@ struct Study {
   std::string study_hash;     // of everything that defines the cases and their results
   RunMode mode = RunMode::converge;
   std::string discipline;  // for RunMode::discipline
+  // For RunMode::optimize: the base config's optimization section and its backend.
+  std::shared_ptr<const OptimizationConfig> optimization;
+  std::shared_ptr<const Optimizer> optimizer;
   Design design = Design::grid;
   std::vector<StudyInput> inputs;
   std::vector<StudyOutput> outputs;

@@ -127,6 +127,55 @@ TEST_CASE("The Wigeon optimum is stable to a perturbation of the start",
   }
 }
 
+TEST_CASE("The Wigeon optimum's multipliers match finite differences of re-run optimisations",
+          "[integration][optimize][post_optimality]") {
+  // What binds (docs/verification.md, post-optimality): the static margin's lower bound (the
+  // paper's requirement, 0) and AR_fwd's upper bound 9; the gear, tail and aileron requirements
+  // are met by sizing, gear.placement_feasible is a flag. Each multiplier is d CD_i* / d bound.
+  for (const char* backend : {"nlopt", "ipopt"}) {
+    INFO(backend);
+    auto base = config();
+    base["optimization"]["backend"] = backend;
+    // COBYLA creeps along the curved stability boundary at some requirements and is restarted
+    // there (docs/config.md, stalls): the moved runs get the room for it.
+    base["optimization"]["max_evaluations"] = 1000;
+    const auto optimum = optimize(base);
+    const auto& post = optimum["post_optimality"];
+    REQUIRE(post["computed"].get<bool>());
+    CHECK(post["method"] ==
+          (std::string(backend) == "ipopt" ? "ipopt" : "active_set_least_squares"));
+    REQUIRE(post["active_constraints"].size() == 1);
+    CHECK(post["active_constraints"][0]["name"] == "wing.static_stability");
+    CHECK(post["active_constraints"][0]["end"] == "lower");
+    REQUIRE(post["active_bounds"].size() == 1);
+    CHECK(post["active_bounds"][0]["variable"] == "wing.front_aspect_ratio");
+    CHECK(post["active_bounds"][0]["end"] == "upper");
+    CHECK(post["on_bound_but_flat"] == nlohmann::json::array({"gear.placement_feasible"}));
+    CHECK(post["active_by_sizing"].size() == 5);
+    const double f0 = optimum["objective"]["value"].get<double>();
+    const auto objective_with = [&](const char* pointer, double value) {
+      auto moved = base;
+      moved[nlohmann::json::json_pointer(pointer)] = value;
+      return optimize(moved)["objective"]["value"].get<double>();
+    };
+    // The static margin's bound, forward (d = 0.002; a relaxed bound below 0 adds nothing to the
+    // check): the curve's curvature, 3.6e-3 per unit (the slope grows from 1.657e-3 at 0 to
+    // 1.693e-3 at 0.01), makes the difference 3.6e-6 high, 0.2 %: 1 % tolerance.
+    const double d = 0.002;
+    const double sm_slope = (objective_with("/wing_placement/required_static_margin", d) - f0) / d;
+    CHECK(post["active_constraints"][0]["multiplier"].get<double>() ==
+          Approx(sm_slope).epsilon(0.01));
+    CHECK(sm_slope == Approx(1.66e-3).epsilon(0.01));
+    // AR_fwd's upper bound, central (d = 0.01; the optimisations stop to 1e-6 in x, 1e-9 in f,
+    // against a difference of 6e-6 in the objective): 1 % tolerance.
+    const char* upper = "/optimization/design_variables/1/upper";
+    const double ar_slope =
+        (objective_with(upper, 9.0 + 0.01) - objective_with(upper, 9.0 - 0.01)) / 0.02;
+    CHECK(post["active_bounds"][0]["multiplier"].get<double>() == Approx(ar_slope).epsilon(0.01));
+    CHECK(ar_slope < 0.0);  // a longer front wing would lower the induced drag further
+  }
+}
+
 TEST_CASE("The controller is checked at the optimum, re-tuned, outside the optimisation",
           "[integration][optimize]") {
   const auto result = optimize(config());

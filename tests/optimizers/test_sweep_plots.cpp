@@ -47,6 +47,9 @@ TEST_CASE("every plot script draws its figure from a small study", "[sweep][plot
     fs::path study;
   };
   const std::vector<Plot> plots = {
+      {"plot_trade_curve.py",
+       shrink("wigeon_trade_static_margin.json",
+              {{{"name", "/wing_placement/required_static_margin"}, {"values", {0.0, 0.05}}}})},
       {"plot_fig06_cm_alpha_map.py",
        shrink("fig06_cm_alpha_map.json",
               {{{"name", "wing.area_ratio"}, {"linspace", lin(0.5, 1.8, 6)}},
