@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """A study of optimisations ("run": "optimize", e.g. configs/studies/wigeon_trade_static_margin.json):
-against the one swept input, (a) the optimum's objective, with the slope between neighbouring
-cases, (b) the optimum's design variables. The objective and the design variables are read from
+against the one swept input, (a) the optimum's objective, (b, c, ...) each design variable at the
+optimum with its bounds. The objective and the design variables are read from
 the study's metadata (the base config's optimization section). Prints each case's optimum and the
 finite-difference slope of the curve, one line each; cases whose optimisation failed are marked.
 Usage: plot_trade_curve.py STUDY.sqlite OUT.png"""
@@ -35,7 +35,9 @@ x = cases[x_name][order]
 f = cases[objective][order]
 mask = good[order]
 
-fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+fig, axes = plt.subplots(1, 1 + len(variables), figsize=(4.6 * (1 + len(variables)), 4.2),
+                         squeeze=False)
+axes = axes[0]
 ax = axes[0]
 ax.plot(x[mask], f[mask], "o-", ms=4, label="optimum")
 if (~mask).any():
@@ -44,12 +46,15 @@ ax.set_xlabel(x_name)
 ax.set_ylabel(objective)
 ax.set_title("(a) the optimum's objective")
 ax.legend(fontsize=8)
-ax = axes[1]
-for name in variables:
-    ax.plot(x[mask], cases[name][order][mask], "o-", ms=4, label=name)
-ax.set_xlabel(x_name)
-ax.set_title("(b) the optimum's design")
-ax.legend(fontsize=8)
+# One panel per design variable, each on its own scale, its bounds dashed.
+for k, dv in enumerate(section["design_variables"]):
+    ax = axes[1 + k]
+    ax.plot(x[mask], cases[dv["name"]][order][mask], "o-", ms=4)
+    for bound in (dv["lower"], dv["upper"]):
+        ax.axhline(bound, color="k", ls="--", lw=0.8)
+    ax.set_xlabel(x_name)
+    ax.set_ylabel(dv["name"])
+    ax.set_title(f"({chr(ord('b') + k)}) the optimum's {dv['name']}")
 save(fig, out)
 for i in range(len(x)):
     slope = ""
