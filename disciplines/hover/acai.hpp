@@ -149,8 +149,8 @@ inline double single_failure_acai(const FacetTable& table, double weight_n, doub
 // required_thrust_scale() for each single failure in turn: result[k] has rotor k out, in one pass
 // over the facets (no allocation). result.size() must equal table.rotor_count. The pass stops
 // once some failure needs at least `ceiling` (a sizing capped there need not know by how much):
-// the largest result is then >= ceiling, and the others are not to be used. As single_failure_acai, it
-// skips the facets that cannot decide a result: a failure raises a facet's required scale to at
+// the largest result is then >= ceiling, and the others are not to be used. As single_failure_acai,
+// it skips the facets that cannot decide a result: a failure raises a facet's required scale to at
 // most that of its supports lowered by their largest contributions, and every result is at least
 // L, the smallest over the rotors of the largest nominal requirement among the facets a rotor does
 // not span; a facet whose raised requirement stays below L is skipped.
