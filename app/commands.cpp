@@ -4,10 +4,10 @@
 
 #include <iostream>
 
+#include "app/converge_assembly.hpp"
 #include "app/json_file.hpp"
 #include "core/config.hpp"
 #include "core/errors.hpp"
-#include "core/parameters.hpp"
 #include "core/problem.hpp"
 #include "core/result.hpp"
 #include "core/summary.hpp"
@@ -49,27 +49,6 @@ void warn_if_other_config(const nlohmann::json& warm, const std::string& path,
   }
 }
 
-// The parameters that the config's optimization section names as design variables (by name or
-// by the JSON pointer of their config value), for the summary. tandem optimize validates the
-// section; a converge run leaves it alone and skips what it does not recognise.
-std::vector<std::string> optimization_design_variables(const Problem& problem) {
-  const nlohmann::json& config = problem.document->json();
-  const auto section = config.find("optimization");
-  if (section == config.end() || !section->is_object()) return {};
-  const auto list = section->find("design_variables");
-  if (list == section->end() || !list->is_array()) return {};
-  std::vector<std::string> names;
-  for (const auto& element : *list) {
-    const auto name = element.find("name");  // end() when the element is no object
-    if (name == element.end() || !name->is_string()) continue;
-    const std::string text = name->get<std::string>();
-    names.push_back(text.starts_with("/")
-                        ? parameter_name_at(*problem.model, text, SectionLayout::nested)
-                        : text);
-  }
-  return names;
-}
-
 int exit_code(const RunResult& run) {
   if (!run.solve.converged()) return kExitNotConverged;
   return run.all_constraints_hold() ? kExitOk : kExitConstraintViolated;
@@ -91,12 +70,8 @@ int converge_command(const ConvergeOptions& options) {
   std::ostream& report = output && output->is_standard_output() ? std::cerr : std::cout;
   std::optional<nlohmann::json> warm;
   if (options.warm_start_path) warm = read_warm_start(*options.warm_start_path);
-  // The optimisation section is tandem optimize's; a converge run leaves it alone. The
-  // disciplines not assessed are read here, and then every key has been read.
-  const Problem problem = assemble_problem(registry, document, warm ? &(*warm)["outputs"] : nullptr,
-                                           {"optimization", kNotAssessedSection});
-  (void)read_not_assessed(registry, ConfigNode::root(document));
-  document->check_unknown_keys({"optimization"});
+  const Problem problem =
+      assemble_for_converge(registry, document, warm ? &(*warm)["outputs"] : nullptr);
   if (warm) warn_if_other_config(*warm, *options.warm_start_path, problem);
   spdlog::debug("assembled {} components, {} variables, {} parameters, {} coupling variables",
                 problem.model->components().size(), problem.model->variables().size(),

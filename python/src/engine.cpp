@@ -3,8 +3,8 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdio>
 #include <condition_variable>
+#include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -14,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/converge_assembly.hpp"
 #include "core/errors.hpp"
 #include "core/parameters.hpp"
 #include "core/summary.hpp"
@@ -75,29 +76,8 @@ ConfigFile::ConfigFile(const ConfigText& config, const std::string& stem) {
 
 std::shared_ptr<const Problem> assemble_converge(std::shared_ptr<ConfigDocument> document,
                                                  const nlohmann::json* warm_outputs) {
-  auto problem = std::make_shared<Problem>(assemble_problem(
-      registry(), document, warm_outputs, {"optimization", kNotAssessedSection}));
-  (void)read_not_assessed(registry(), ConfigNode::root(document));
-  document->check_unknown_keys({"optimization"});
-  return problem;
-}
-
-std::vector<std::string> optimization_design_variables(const Problem& problem) {
-  const nlohmann::json& config = problem.document->json();
-  const auto section = config.find("optimization");
-  if (section == config.end() || !section->is_object()) return {};
-  const auto list = section->find("design_variables");
-  if (list == section->end() || !list->is_array()) return {};
-  std::vector<std::string> names;
-  for (const auto& element : *list) {
-    const auto name = element.find("name");
-    if (name == element.end() || !name->is_string()) continue;
-    const std::string text = name->get<std::string>();
-    names.push_back(text.starts_with("/")
-                        ? parameter_name_at(*problem.model, text, SectionLayout::nested)
-                        : text);
-  }
-  return names;
+  return std::make_shared<const Problem>(
+      app::assemble_for_converge(registry(), document, warm_outputs));
 }
 
 namespace {
@@ -146,8 +126,8 @@ Slot output_slot(const Problem& problem, const std::string& name) {
   const auto [base, element] = split_index(name);
   const auto v = model.find(base);
   if (!v) {
-    throw InputError("", "unknown variable \"" + name + "\"" +
-                             did_you_mean(base, names_of(model, false)));
+    throw InputError(
+        "", "unknown variable \"" + name + "\"" + did_you_mean(base, names_of(model, false)));
   }
   return {name, element_index(model, *v, element, name), *v};
 }
@@ -161,8 +141,8 @@ std::size_t parameter_variable(const Problem& problem, const std::string& given)
   }
   const auto v = model.find(name);
   if (!v) {
-    throw InputError("", "unknown input \"" + name + "\"" +
-                             did_you_mean(name, names_of(model, true)));
+    throw InputError("",
+                     "unknown input \"" + name + "\"" + did_you_mean(name, names_of(model, true)));
   }
   if (model.variables()[*v].producer) {
     throw InputError("", "\"" + name + "\" is not an input of the model: " +
@@ -404,8 +384,8 @@ void register_exceptions(py::module_& module) {
       const std::string& path = error.path();
       const std::string message =
           path.empty() ? text : text.substr(std::min(text.size(), path.size() + 2));
-      const py::object exception = errors_module().attr("InputError")(
-          message, py::arg("pointer") = path);
+      const py::object exception =
+          errors_module().attr("InputError")(message, py::arg("pointer") = path);
       PyErr_SetObject(exception.get_type().ptr(), exception.ptr());
     } catch (const AnalysisError& error) {
       const py::object exception = errors_module().attr("AnalysisError")(

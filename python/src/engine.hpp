@@ -61,22 +61,16 @@ class ConfigFile {
   std::string path_;
 };
 
-// Assembles a config as `tandem converge` does (app/commands.cpp, converge_command): the
-// optimization and not_assessed sections are driver sections, not_assessed is read and checked,
-// then every key must have been read. `warm_outputs` is a previous result's "outputs".
+// Assembles a config as `tandem converge` does (app/converge_assembly.hpp), shared.
 [[nodiscard]] std::shared_ptr<const Problem> assemble_converge(
     std::shared_ptr<ConfigDocument> document, const nlohmann::json* warm_outputs);
-
-// The design variables of the config's optimization section, for the summary, as
-// converge_command lists them (its optimization_design_variables).
-[[nodiscard]] std::vector<std::string> optimization_design_variables(const Problem& problem);
 
 // A scalar slot of the value vector: a variable by name, an element as name[i], or a parameter
 // by its config pointer ("/wing_placement/area_ratio").
 struct Slot {
-  std::string name;     // as given
-  std::size_t index;    // into the value vector
-  std::size_t variable; // into model.variables()
+  std::string name;      // as given
+  std::size_t index;     // into the value vector
+  std::size_t variable;  // into model.variables()
 };
 // Any variable (an output, a parameter, a coupling variable). Throws InputError.
 [[nodiscard]] Slot output_slot(const Problem& problem, const std::string& name);
@@ -96,8 +90,9 @@ void set_input(const Problem& problem, std::vector<double>& values, const Slot& 
 // every 50 ms and, with the GIL, checks for signals: on KeyboardInterrupt (or any exception a
 // signal handler raises) `stop` is set, the workers are joined (each finishes its current case)
 // and the Python exception propagates. A C++ exception of a worker is rethrown after the join.
-void run_parallel(std::size_t threads,
-                  const std::function<void(std::size_t worker, const std::atomic<bool>& stop)>& work);
+void run_parallel(
+    std::size_t threads,
+    const std::function<void(std::size_t worker, const std::atomic<bool>& stop)>& work);
 
 // Runs `work` on a thread of its own with the GIL released, polling for signals as above. Work
 // that cannot be stopped (an optimisation) is left to finish in the background on Ctrl-C: the

@@ -3,6 +3,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "app/converge_assembly.hpp"
+#include "app/converge_assembly.hpp"
 #include "core/result.hpp"
 #include "core/summary.hpp"
 #include "core/text.hpp"
@@ -22,8 +24,8 @@ double number_or(const nlohmann::json& value, double otherwise) {
 }
 
 ConstraintResult constraint_from_dict(const py::dict& d) {
-  const nlohmann::json json = nlohmann::json::parse(
-      py::module_::import("json").attr("dumps")(d).cast<std::string>());
+  const nlohmann::json json =
+      nlohmann::json::parse(py::module_::import("json").attr("dumps")(d).cast<std::string>());
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   ConstraintResult c;
@@ -74,8 +76,7 @@ void bind_results(py::module_& module) {
       .def_readonly("holds", &ConstraintResult::holds)
       .def_readonly("active_by_sizing", &ConstraintResult::active_by_sizing)
       .def_property_readonly(
-          "bounds",
-          [](const ConstraintResult& c) { return py::make_tuple(c.lower, c.upper); },
+          "bounds", [](const ConstraintResult& c) { return py::make_tuple(c.lower, c.upper); },
           "(lower, upper); an end that is no limit is -inf or inf")
       .def_static("_from_dict", &constraint_from_dict)
       .def("__repr__", [](const ConstraintResult& c) {
@@ -101,13 +102,15 @@ void bind_results(py::module_& module) {
       .def("keys",
            [](const Outputs& o) {
              py::list names;
-             for (const auto& info : o.run->problem->model->variables()) names.append(info.spec.name);
+             for (const auto& info : o.run->problem->model->variables())
+               names.append(info.spec.name);
              return names;
            })
       .def("__iter__",
            [](const Outputs& o) {
              py::list names;
-             for (const auto& info : o.run->problem->model->variables()) names.append(info.spec.name);
+             for (const auto& info : o.run->problem->model->variables())
+               names.append(info.spec.name);
              return names.attr("__iter__")();
            })
       .def("items",
@@ -120,13 +123,14 @@ void bind_results(py::module_& module) {
              }
              return items;
            })
-      .def("get",
-           [](const Outputs& o, const std::string& name, py::object otherwise) -> py::object {
-             const auto v = o.run->problem->model->find(name);
-             if (!v) return otherwise;
-             return variable_value(*o.run->problem, o.run->run.values, *v);
-           },
-           py::arg("name"), py::arg("default") = py::none())
+      .def(
+          "get",
+          [](const Outputs& o, const std::string& name, py::object otherwise) -> py::object {
+            const auto v = o.run->problem->model->find(name);
+            if (!v) return otherwise;
+            return variable_value(*o.run->problem, o.run->run.values, *v);
+          },
+          py::arg("name"), py::arg("default") = py::none())
       .def("to_dict",
            [](const Outputs& o) {
              py::dict d;
@@ -146,8 +150,8 @@ void bind_results(py::module_& module) {
       module, "Result",
       "One converge run: status, iterations, outputs, constraints; json is the CLI's -o file.")
       .def_property_readonly("name", [](const Run& r) { return r.problem->name; })
-      .def_property_readonly("status",
-                             [](const Run& r) { return std::string(to_string(r.run.solve.status)); })
+      .def_property_readonly(
+          "status", [](const Run& r) { return std::string(to_string(r.run.solve.status)); })
       .def_property_readonly("converged", [](const Run& r) { return r.run.solve.converged(); })
       .def_property_readonly("iterations", [](const Run& r) { return r.run.solve.iterations; })
       .def_property_readonly("residual_history",
@@ -224,28 +228,30 @@ void bind_results(py::module_& module) {
           "summary",
           [](const Run& r, bool all) {
             return summary_text(*r.problem, r.run, all ? SummaryDetail::full : SummaryDetail::brief,
-                                optimization_design_variables(*r.problem));
+                                app::optimization_design_variables(*r.problem));
           },
           py::arg("all") = false, "the summary tandem converge prints (--all: every line)")
-      .def("raise_for_status",
-           [](const std::shared_ptr<Run>& r) {
-             if (r->run.solve.converged()) return r;
-             const auto& s = r->run.solve;
-             std::string message = r->problem->name + ": " + to_string(s.status) + " after " +
-                                   std::to_string(s.iterations) + " iteration(s)";
-             if (!s.message.empty()) message += ": " + s.message;
-             else if (!s.worst_variable.empty())
-               message += " (slowest variable " + s.worst_variable + ", from " +
-                          s.worst_component + ")";
-             raise_analysis_error(message, to_string(s.status), s.failed_component, s.iterations);
-           },
-           "returns the result when it converged, else raises tandem.AnalysisError")
+      .def(
+          "raise_for_status",
+          [](const std::shared_ptr<Run>& r) {
+            if (r->run.solve.converged()) return r;
+            const auto& s = r->run.solve;
+            std::string message = r->problem->name + ": " + to_string(s.status) + " after " +
+                                  std::to_string(s.iterations) + " iteration(s)";
+            if (!s.message.empty())
+              message += ": " + s.message;
+            else if (!s.worst_variable.empty())
+              message +=
+                  " (slowest variable " + s.worst_variable + ", from " + s.worst_component + ")";
+            raise_analysis_error(message, to_string(s.status), s.failed_component, s.iterations);
+          },
+          "returns the result when it converged, else raises tandem.AnalysisError")
       .def("__repr__", [](const Run& r) {
-        std::string holds = !r.run.constraints_evaluated()          ? "constraints not evaluated"
-                            : r.run.all_constraints_hold()          ? "every constraint holds"
-                                                                    : "a constraint is violated";
-        return "<tandem.Result " + r.problem->name + ": " + to_string(r.run.solve.status) +
-               " in " + std::to_string(r.run.solve.iterations) + " iterations, " + holds + ">";
+        std::string holds = !r.run.constraints_evaluated() ? "constraints not evaluated"
+                            : r.run.all_constraints_hold() ? "every constraint holds"
+                                                           : "a constraint is violated";
+        return "<tandem.Result " + r.problem->name + ": " + to_string(r.run.solve.status) + " in " +
+               std::to_string(r.run.solve.iterations) + " iterations, " + holds + ">";
       });
 }
 
