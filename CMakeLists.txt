@@ -13,6 +13,36 @@ option(TANDEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(TANDEM_TESTS "Build the Catch2 test suite" ON)
 option(TANDEM_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(TANDEM_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+# The Python module (issue 18, docs/python.md): on by default when CMake finds Python 3 with its
+# headers and pybind11 (python3-dev, pybind11-dev); -DTANDEM_PYTHON=OFF builds everything else
+# without it. The interpreter is /usr/bin/python3 unless Python3_EXECUTABLE names another (one
+# with numpy: a pyenv python3 first on PATH may have none).
+if(NOT DEFINED TANDEM_PYTHON OR TANDEM_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python of the tandem module")
+  endif()
+  find_package(Python3 3.8 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+endif()
+set(tandem_python_found OFF)
+if(Python3_FOUND AND pybind11_FOUND)
+  set(tandem_python_found ON)
+endif()
+option(TANDEM_PYTHON "Build the Python module tandem (needs python3-dev and pybind11-dev)"
+       ${tandem_python_found})
+if(TANDEM_PYTHON AND NOT tandem_python_found)
+  message(FATAL_ERROR "TANDEM_PYTHON is ON but Python 3 with its headers or pybind11 was not found: "
+                      "install python3-dev and pybind11-dev (scripts/setup.sh) or configure with "
+                      "-DTANDEM_PYTHON=OFF")
+endif()
+if(TANDEM_PYTHON)
+  # The engine's static libraries are linked into the module, a shared object. Without semantic
+  # interposition the compiler still inlines and calls directly as in the executables.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -80,6 +110,9 @@ add_subdirectory(disciplines)
 add_subdirectory(optimizers)
 
 add_subdirectory(app)
+if(TANDEM_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(tests)
 # Last: it instruments the libraries declared above.
 if(TANDEM_FUZZ)
