@@ -9,6 +9,7 @@
 #include <map>
 #include <thread>
 
+#include "app/mpi_launch.hpp"
 #include "core/errors.hpp"
 #include "core/output_file.hpp"
 #include "disciplines/all.hpp"
@@ -17,6 +18,9 @@
 #include "optimizers/sweep/runner.hpp"
 #include "optimizers/sweep/statistics.hpp"
 #include "optimizers/sweep/study.hpp"
+#if TANDEM_MPI
+#include "optimizers/sweep/mpi_runner.hpp"
+#endif
 
 namespace tandem::app {
 
@@ -80,18 +84,65 @@ CLI::App* add_sweep_subcommand(CLI::App& app, SweepCommandOptions& options) {
   return command;
 }
 
-int sweep_command(const SweepCommandOptions& options) {
-  // From the start, so that Ctrl-C while the study is read or the database created stops the run
-  // cleanly too (before any case starts, then).
-  StopOnSignal stop_on_signal;
+namespace {
+
+void check_threads(const SweepCommandOptions& options) {
   if (options.threads && (*options.threads < 1 || *options.threads > kMaxThreads)) {
     throw InputError("-j", "the thread count must be in [1, " + std::to_string(kMaxThreads) +
                                "], got " + std::to_string(*options.threads));
   }
-  const Registry registry = make_registry();
+}
+
+sweep::StudyOptions study_options_of(const SweepCommandOptions& options) {
   sweep::StudyOptions study_options;
   if (options.base_config) study_options.base_config = *options.base_config;
-  const sweep::Study study = sweep::read_study(registry, options.study_path, study_options);
+  return study_options;
+}
+
+#if TANDEM_MPI
+// A worker of `mpirun -n N tandem sweep` (rank > 0): reads the study and runs the cases rank 0
+// sends (sweep/mpi_runner.hpp). Rank 0 reports every error, this rank's included.
+int serve_sweep(const SweepCommandOptions& options, sweep::mpi::Session& session) {
+  const std::size_t threads =
+      options.threads && *options.threads >= 1 && *options.threads <= kMaxThreads
+          ? static_cast<std::size_t>(*options.threads)
+          : session.default_threads();
+  const Registry registry = make_registry();
+  std::optional<sweep::Study> study;
+  std::string error;
+  try {
+    study.emplace(sweep::read_study(registry, options.study_path, study_options_of(options)));
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  return sweep::mpi::serve(session, study ? &*study : nullptr, error, threads, g_stop);
+}
+using MpiSession = sweep::mpi::Session;
+using MpiDispatcher = sweep::mpi::Dispatcher;
+#else
+struct MpiSession {};
+struct MpiDispatcher {};
+#endif
+
+// The study on this process's threads (`mpi` null), or, on rank 0 of an MPI job, on the workers.
+int run_sweep(const SweepCommandOptions& options, MpiSession* mpi) {
+  (void)mpi;  // without MPI, always null
+  const Registry registry = make_registry();
+  std::optional<sweep::Study> read;
+  try {
+    check_threads(options);
+    read.emplace(sweep::read_study(registry, options.study_path, study_options_of(options)));
+  } catch (...) {
+#if TANDEM_MPI
+    if (mpi != nullptr) sweep::mpi::Dispatcher::abandon(*mpi, &g_stop);
+#endif
+    throw;
+  }
+  const sweep::Study& study = *read;
+  std::optional<MpiDispatcher> dispatcher;
+#if TANDEM_MPI
+  if (mpi != nullptr) dispatcher.emplace(*mpi, study, &g_stop);
+#endif
 
   std::string db_key = "--db";
   std::string db_name;
@@ -120,10 +171,18 @@ int sweep_command(const SweepCommandOptions& options) {
     inputs.push_back({"the lock file of the study database", sweep::Recorder::lock_path(db_path)});
     csv.emplace("--csv", *options.csv_path, inputs, StandardOutput::allowed);
   }
-  const std::size_t threads =
+  std::size_t threads =
       options.threads ? static_cast<std::size_t>(*options.threads)
                       : std::min<std::size_t>(std::max(1U, std::thread::hardware_concurrency()),
                                               static_cast<std::size_t>(kMaxThreads));
+  // One process, or rank 0 and its workers (rank 0 evaluates no case: the workers' threads).
+  std::size_t ranks = 1;
+#if TANDEM_MPI
+  if (dispatcher) {
+    threads = dispatcher->threads();
+    ranks = dispatcher->workers() + 1;
+  }
+#endif
   // With --csv - the CSV alone goes to standard output; the summary to standard error.
   std::ostream& report = csv && csv->is_standard_output() ? std::cerr : std::cout;
 
@@ -134,7 +193,12 @@ int sweep_command(const SweepCommandOptions& options) {
   sweep::Recorder recorder(db_path, study, options.restart, db_key);
   recorder.set_metadata("last_run_started_at", sweep::utc_now());
   recorder.set_metadata("last_run_threads", std::to_string(threads));
+  recorder.set_metadata("last_run_ranks", std::to_string(ranks));
   recorder.set_metadata("state", "running");
+#if TANDEM_MPI
+  // mpirun's SIGKILL follows its SIGTERM within a second: the mark cannot wait for the workers.
+  if (dispatcher) dispatcher->on_stop([&] { recorder.set_metadata("state", "interrupted"); });
+#endif
   // An uncertainty study's statistics describe every case; they are made again at the end.
   if (study.uncertainty) sweep::drop_report(recorder);
 
@@ -161,11 +225,23 @@ int sweep_command(const SweepCommandOptions& options) {
       }
     }
   };
-  const sweep::RunSummary summary = sweep::run_study(study, recorder.recorded_hashes(), run);
+  sweep::RunSummary summary;
   // The grid complete, its refinement near the requirements' boundaries (design/refine).
   sweep::RefinementSummary refined;
-  if (!summary.interrupted && study.refinement.levels > 0) {
-    refined = sweep::refine_study(study, recorder, threads, &g_stop, report);
+#if TANDEM_MPI
+  if (dispatcher) {
+    summary = dispatcher->run_study(study, recorder.recorded_hashes(), run);
+    if (!summary.interrupted && study.refinement.levels > 0) {
+      refined = dispatcher->refine_study(study, recorder, report);
+    }
+    dispatcher->end();  // the workers are done; what follows is rank 0's alone
+  }
+#endif
+  if (!dispatcher) {
+    summary = sweep::run_study(study, recorder.recorded_hashes(), run);
+    if (!summary.interrupted && study.refinement.levels > 0) {
+      refined = sweep::refine_study(study, recorder, threads, &g_stop, report);
+    }
   }
   const bool interrupted = summary.interrupted || refined.interrupted;
 
@@ -175,14 +251,27 @@ int sweep_command(const SweepCommandOptions& options) {
 
   report << "study " << options.study_path << ": " << study.case_count << " cases ("
          << summary.skipped << " recorded before, " << summary.run << " run now, " << summary.failed
-         << " of them failed) in " << summary.elapsed_s << " s on " << threads
-         << (threads == 1 ? " thread" : " threads") << "\n";
+         << " of them failed) in " << summary.elapsed_s << " s on ";
+  if (ranks > 1) {
+    report << ranks << " ranks (" << ranks - 1 << (ranks == 2 ? " worker, " : " workers, ")
+           << threads << (threads == 1 ? " thread)" : " threads)") << "\n";
+  } else {
+    report << threads << (threads == 1 ? " thread" : " threads") << "\n";
+  }
   if (study.refinement.levels > 0 && !summary.interrupted) {
     report << "refinement: " << refined.run + refined.skipped << " cases (" << refined.skipped
            << " recorded before, " << refined.run << " run now, " << refined.failed
            << " of them failed)\n";
   }
   report << "database: " << db_path.string() << "\n";
+#if TANDEM_MPI
+  if (dispatcher) {
+    for (const std::string& rank : dispatcher->unanswered()) {
+      report << rank << " did not answer (it died, or its node was lost): its cases in flight "
+             << "are not recorded, and the job is aborted\n";
+    }
+  }
+#endif
   if (csv) report << "csv: " << csv->describe() << "\n";
   if (refined.interrupted) {
     report << "interrupted during the refinement; run the same command again to complete it\n";
@@ -201,6 +290,35 @@ int sweep_command(const SweepCommandOptions& options) {
     report << sweep::summary_text(statistics);
   }
   return 0;
+}
+
+}  // namespace
+
+int sweep_command(const SweepCommandOptions& options) {
+  // Under an MPI launcher, MPI first: its initialisation must not replace the stop handlers.
+#if TANDEM_MPI
+  std::optional<sweep::mpi::Session> mpi;
+  if (launched_by_mpi()) mpi.emplace();
+#else
+  if (launched_size() > 1 || launched_rank() > 0) {
+    throw InputError("mpirun", "this tandem was built without MPI (TANDEM_MPI=OFF, or CMake "
+                               "found no MPI), so each of the " +
+                                   std::to_string(launched_size()) +
+                                   " processes would run the whole study: run it as one process "
+                                   "(tandem sweep -j N), or build with Open MPI (docs/cluster.md)");
+  }
+#endif
+  // From the start, so that Ctrl-C while the study is read or the database created stops the run
+  // cleanly too (before any case starts, then).
+  StopOnSignal stop_on_signal;
+#if TANDEM_MPI
+  if (mpi && mpi->size() > 1) {
+    const int code = mpi->rank() == 0 ? run_sweep(options, &*mpi) : serve_sweep(options, *mpi);
+    mpi->set_exit_code(code);
+    return code;
+  }
+#endif
+  return run_sweep(options, nullptr);
 }
 
 }  // namespace tandem::app
