@@ -13,6 +13,25 @@ option(TANDEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(TANDEM_TESTS "Build the Catch2 test suite" ON)
 option(TANDEM_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(TANDEM_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+# `mpirun -n N tandem sweep` (issue 17, docs/cluster.md): AUTO (the default) builds it when CMake's
+# FindMPI finds MPI (Open MPI: libopenmpi-dev), found afresh at every configure; ON requires MPI;
+# OFF leaves it out, and every other feature is built. Only MPI's C API is called: the deprecated
+# MPI-2 C++ bindings are skipped. TANDEM_WITH_MPI is the outcome.
+set(TANDEM_MPI AUTO CACHE STRING "mpirun tandem sweep: AUTO (when MPI is found), ON or OFF")
+set_property(CACHE TANDEM_MPI PROPERTY STRINGS AUTO ON OFF)
+set(TANDEM_WITH_MPI OFF)
+if(TANDEM_MPI STREQUAL "AUTO" OR TANDEM_MPI)
+  set(MPI_CXX_SKIP_MPICXX TRUE)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(TANDEM_WITH_MPI ON)
+  elseif(NOT TANDEM_MPI STREQUAL "AUTO")
+    message(FATAL_ERROR "TANDEM_MPI is ON but CMake's FindMPI found no MPI: install Open MPI "
+                        "(scripts/setup.sh, libopenmpi-dev) or configure with -DTANDEM_MPI=OFF")
+  endif()
+endif()
+message(STATUS "tandem: mpirun tandem sweep ${TANDEM_WITH_MPI} (TANDEM_MPI=${TANDEM_MPI})")
+
 # The Python module (issue 18, docs/python.md): on by default when CMake finds Python 3 with its
 # headers and pybind11 (python3-dev, pybind11-dev); -DTANDEM_PYTHON=OFF builds everything else
 # without it. The interpreter is /usr/bin/python3 unless Python3_EXECUTABLE names another (one

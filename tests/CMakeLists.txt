@@ -19,3 +19,5 @@ if(TARGET bench_converge)
 endif()
 # The example discipline of docs/adding_a_discipline.md (a fixture, not shipped).
 add_subdirectory(example_discipline)
+# `mpirun tandem sweep` (issue 17): only in a build with MPI.
+add_subdirectory(mpi)
