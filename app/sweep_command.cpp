@@ -301,11 +301,12 @@ int sweep_command(const SweepCommandOptions& options) {
   if (launched_by_mpi()) mpi.emplace();
 #else
   if (launched_size() > 1 || launched_rank() > 0) {
-    throw InputError("mpirun", "this tandem was built without MPI (TANDEM_MPI=OFF, or CMake "
-                               "found no MPI), so each of the " +
-                                   std::to_string(launched_size()) +
-                                   " processes would run the whole study: run it as one process "
-                                   "(tandem sweep -j N), or build with Open MPI (docs/cluster.md)");
+    throw InputError("mpirun",
+                     "this tandem was built without MPI (TANDEM_MPI=OFF, or CMake "
+                     "found no MPI), so each of the " +
+                         std::to_string(launched_size()) +
+                         " processes would run the whole study: run it as one process "
+                         "(tandem sweep -j N), or build with Open MPI (docs/cluster.md)");
   }
 #endif
   // From the start, so that Ctrl-C while the study is read or the database created stops the run

@@ -14,8 +14,9 @@ namespace tandem::sweep {
 
 // Assembles the base config (its "without" sections left out) with its optimization section,
 // which it reads and checks; the study's own "optimization" object, if any, is merged over it
-// first (RFC 7386 merge patch: a key replaces the base's, null removes it). Disciplines the section checks at the optimum must be left out
-// (InputError at the study's "run" otherwise): a study records the optimisation alone.
+// first (RFC 7386 merge patch: a key replaces the base's, null removes it). Disciplines the section
+// checks at the optimum must be left out (InputError at the study's "run" otherwise): a study
+// records the optimisation alone.
 void assemble_optimization_run(const ConfigNode& root, const Registry& registry,
                                nlohmann::json& base, Study& study);
 

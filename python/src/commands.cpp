@@ -1,13 +1,14 @@
 // The CLI's commands, called as the CLI calls them (app/commands.cpp, optimize_command.cpp,
 // sweep_command.cpp are compiled into the module): their JSON and their databases are the CLI's
 // by construction. What they print to standard output is captured and returned.
+#include "app/commands.hpp"
+
 #include <pybind11/stl.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "app/commands.hpp"
 #include "app/optimize_command.hpp"
 #include "app/sweep_command.hpp"
 #include "core/errors.hpp"
@@ -38,7 +39,8 @@ py::tuple optimize(const py::object& config) {
     const ConfigFile file(text, "config");
     const TempDirectory directory;
     const std::string output = directory.file("optimum.json");
-    state->summary = capture_stdout([&] { state->code = app::optimize_command(file.path(), output); });
+    state->summary =
+        capture_stdout([&] { state->code = app::optimize_command(file.path(), output); });
     state->json = read_text(output);
   });
   return py::make_tuple(state->code, state->json, state->summary);
@@ -49,8 +51,8 @@ app::ProgressStyle progress_style(const std::string& name) {
   if (name == "lines") return app::ProgressStyle::lines;
   if (name == "bar") return app::ProgressStyle::bar;
   if (name == "auto") return app::ProgressStyle::automatic;
-  throw InputError("progress", "expected \"none\", \"lines\", \"bar\" or \"auto\", got \"" + name +
-                                   "\"");
+  throw InputError("progress",
+                   "expected \"none\", \"lines\", \"bar\" or \"auto\", got \"" + name + "\"");
 }
 
 // tandem sweep STUDY [--base-config] [-j] [--restart] [--db] [--csv] [--progress]: (exit code,

@@ -40,7 +40,8 @@ nlohmann::json warm_outputs(const py::object& warm) {
   nlohmann::json json;
   std::string where = "warm_start";
   if (py::isinstance<py::dict>(warm)) {
-    json = nlohmann::json::parse(py::module_::import("json").attr("dumps")(warm).cast<std::string>());
+    json =
+        nlohmann::json::parse(py::module_::import("json").attr("dumps")(warm).cast<std::string>());
   } else {
     const std::string path = py::module_::import("os").attr("fspath")(warm).cast<std::string>();
     py::gil_scoped_release release;
@@ -92,7 +93,8 @@ void apply_inputs(const Problem& problem, std::vector<double>& values, const py:
     }
     const std::size_t v = parameter_variable(problem, name);
     const VariableInfo& info = problem.model->variables()[v];
-    const auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
+    const auto array =
+        py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
     if (!array) {
       throw InputError("", "\"" + name + "\": expected a number or a sequence of numbers");
     }
@@ -133,7 +135,8 @@ std::vector<std::size_t> constraint_indices(const PyProblem& p, const py::object
     const std::string name = py::cast<std::string>(item);
     const auto it = std::find(p.constraints.begin(), p.constraints.end(), name);
     if (it == p.constraints.end()) {
-      throw InputError("", "unknown constraint \"" + name + "\"" + did_you_mean(name, p.constraints));
+      throw InputError("",
+                       "unknown constraint \"" + name + "\"" + did_you_mean(name, p.constraints));
     }
     indices.push_back(static_cast<std::size_t>(it - p.constraints.begin()));
   }
@@ -212,7 +215,8 @@ std::vector<double> checked_rows(const Problem& problem, const Columns& columns,
       } catch (const InputError& error) {
         const std::string text = error.what();
         const std::string message =
-            error.path().empty() ? text : text.substr(std::min(text.size(), error.path().size() + 2));
+            error.path().empty() ? text
+                                 : text.substr(std::min(text.size(), error.path().size() + 2));
         throw InputError(error.path(), "row " + std::to_string(i) + ", " + columns.inputs[j].name +
                                            ": " + message);
       }
@@ -249,7 +253,8 @@ py::dict evaluate_many(const PyProblem& p, const py::object& x, const py::object
     }
   });
   const auto shaped = [&](const std::vector<double>& v, std::size_t columns_count) {
-    py::array_t<double> a({static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(columns_count)});
+    py::array_t<double> a(
+        {static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(columns_count)});
     std::copy(v.begin(), v.end(), a.mutable_data());
     return a;
   };
@@ -354,10 +359,10 @@ py::dict variable_info(const PyProblem& p, const std::string& name) {
   d["input"] = parameter;
   d["producer"] = info.producer ? py::object(py::str(model.components()[*info.producer]->name()))
                                 : py::object(py::none());
-  d["pointer"] = parameter && info.first_consumer
-                     ? py::object(py::str(parameter_pointer(model, slot.variable,
-                                                            SectionLayout::nested)))
-                     : py::object(py::none());
+  d["pointer"] =
+      parameter && info.first_consumer
+          ? py::object(py::str(parameter_pointer(model, slot.variable, SectionLayout::nested)))
+          : py::object(py::none());
   d["start"] = variable_value(*p.problem, p.problem->start, slot.variable);
   return d;
 }
@@ -373,8 +378,8 @@ py::list specs(std::span<const VariableSpec> list, bool inputs) {
     if (inputs) {
       d["config_key"] = spec.config_key;
       d["bounds"] = py::make_tuple(spec.bounds.lower, spec.bounds.upper);
-      d["default"] = spec.default_value ? py::object(py::float_(*spec.default_value))
-                                        : py::object(py::none());
+      d["default"] =
+          spec.default_value ? py::object(py::float_(*spec.default_value)) : py::object(py::none());
     }
     result.append(d);
   }
@@ -455,8 +460,8 @@ PYBIND11_MODULE(_tandem, m) {
       [](const std::string& level) {
         const auto value = spdlog::level::from_str(level);
         if (value == spdlog::level::off && level != "off") {
-          throw InputError("level", "expected debug, info, warning, error or off, got \"" + level +
-                                        "\"");
+          throw InputError("level",
+                           "expected debug, info, warning, error or off, got \"" + level + "\"");
         }
         spdlog::set_level(value);
       },
@@ -465,18 +470,21 @@ PYBIND11_MODULE(_tandem, m) {
   bind_results(m);
   bind_commands(m);
 
-  m.def("disciplines", [] {
-    py::list list;
-    for (const auto& entry : registry().entries()) {
-      py::dict d;
-      d["name"] = entry.name;
-      d["description"] = entry.description;
-      d["run_position"] = entry.run_position;
-      d["post_convergence"] = entry.post_convergence;
-      list.append(d);
-    }
-    return list;
-  }, "every registered discipline, in the order a converge run executes them");
+  m.def(
+      "disciplines",
+      [] {
+        py::list list;
+        for (const auto& entry : registry().entries()) {
+          py::dict d;
+          d["name"] = entry.name;
+          d["description"] = entry.description;
+          d["run_position"] = entry.run_position;
+          d["post_convergence"] = entry.post_convergence;
+          list.append(d);
+        }
+        return list;
+      },
+      "every registered discipline, in the order a converge run executes them");
   m.def("_structure", &structure, py::arg("config") = py::none());
 
   py::class_<PyProblem>(m, "Problem",
@@ -504,11 +512,10 @@ PYBIND11_MODULE(_tandem, m) {
             return names;
           },
           "every variable of the model")
-      .def_property_readonly("constraint_names",
-                             [](const PyProblem& p) { return p.constraints; })
-      .def_property_readonly("config",
-                             [](const PyProblem& p) { return to_python(p.problem->document->json()); },
-                             "the assembled config (its extends chain resolved)")
+      .def_property_readonly("constraint_names", [](const PyProblem& p) { return p.constraints; })
+      .def_property_readonly(
+          "config", [](const PyProblem& p) { return to_python(p.problem->document->json()); },
+          "the assembled config (its extends chain resolved)")
       .def("info", &variable_info, py::arg("name"),
            "a variable's unit, size, description, range, producer, config pointer and start value")
       .def("converge", &converge_with, py::arg("inputs") = py::none(),
@@ -583,11 +590,13 @@ PYBIND11_MODULE(_tandem, m) {
       .def_property_readonly("margin_names",
                              [](const VectorFunction& f) {
                                std::vector<std::string> n;
-                               for (const auto i : f.columns.constraints) n.push_back(f.p.constraints[i]);
+                               for (const auto i : f.columns.constraints)
+                                 n.push_back(f.p.constraints[i]);
                                return n;
                              })
-      .def_property_readonly("lower", [](const VectorFunction& f) { return bounds_array(f, false); },
-                             "each input's lower limit (its allowed range; -inf when none)")
+      .def_property_readonly(
+          "lower", [](const VectorFunction& f) { return bounds_array(f, false); },
+          "each input's lower limit (its allowed range; -inf when none)")
       .def_property_readonly("upper", [](const VectorFunction& f) { return bounds_array(f, true); })
       .def_property_readonly(
           "x0",
@@ -598,7 +607,8 @@ PYBIND11_MODULE(_tandem, m) {
             return a;
           },
           "the config's values of the inputs")
-      .def_property_readonly("size_in", [](const VectorFunction& f) { return f.columns.inputs.size(); })
+      .def_property_readonly("size_in",
+                             [](const VectorFunction& f) { return f.columns.inputs.size(); })
       .def_property_readonly("size_out", [](const VectorFunction& f) {
         return f.columns.outputs.size() + f.columns.constraints.size();
       });

@@ -4,7 +4,6 @@
 #include <pybind11/stl.h>
 
 #include "app/converge_assembly.hpp"
-#include "app/converge_assembly.hpp"
 #include "core/result.hpp"
 #include "core/summary.hpp"
 #include "core/text.hpp"
