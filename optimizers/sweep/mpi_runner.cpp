@@ -771,80 +771,30 @@ RunSummary Dispatcher::run_study(const Study& study,
 
 RefinementSummary Dispatcher::refine_study(const Study& study, Recorder& recorder,
                                            std::ostream& log) {
-  // refine_study (refinement.cpp), with the level's cases run by the workers.
-  RefinementSummary summary;
-  const std::vector<CaseResult> recorded = recorder.read_cases();
-  std::unordered_map<std::string, const CaseResult*> by_hash;
-  for (const auto& c : recorded) by_hash.emplace(c.hash, &c);
-  std::vector<CaseResult> known;
-  for (const auto& c : recorded) {
-    if (c.index < study.case_count) known.push_back(c);
-  }
-  std::size_t next_index = study.case_count;
-  for (int level = 1; level <= study.refinement.levels; ++level) {
-    const auto points = refinement_points(study, known);
-    if (points.empty()) break;
-    std::vector<CaseResult> results(points.size());
-    std::vector<char> ran(points.size(), 0), saved(points.size(), 0);
-    std::size_t written = 0;
-    auto save = [&] {
-      std::vector<CaseResult> out;
-      for (std::size_t k = 0; k < points.size(); ++k) {
-        if (ran[k] && !saved[k]) {
-          out.push_back(results[k]);
-          saved[k] = 1;
-          summary.failed += succeeded(results[k].status) ? 0 : 1;
-        }
-      }
-      recorder.write(out);
-      written += out.size();
-    };
-    std::size_t k = 0;
+  // refine_levels (refinement.hpp), with each level's cases run by the workers.
+  const LevelRunner on_workers = [&](const RefinementLevel& level, std::vector<CaseResult>& results,
+                                     std::vector<char>& ran, const std::function<void()>& save) {
+    std::size_t j = 0;
     Phase phase;
     phase.next = [&](CaseToRun& c, std::string& hash) {
-      for (; k < points.size(); ++k) {
-        hash = case_hash(study, next_index + k, points[k]);
-        if (by_hash.contains(hash)) continue;
-        c.index = next_index + k;
-        c.inputs = points[k];
-        ++k;
-        return true;
-      }
-      return false;
+      if (j == level.to_run.size()) return false;
+      const std::size_t k = level.to_run[j++];
+      c.index = level.first_index + k;
+      c.inputs = level.points[k];
+      hash = case_hash(study, c.index, c.inputs);
+      return true;
     };
     phase.results = [&](std::vector<CaseResult>&& arrived) {
       for (auto& r : arrived) {
-        const std::size_t at = r.index - next_index;
+        const std::size_t at = r.index - level.first_index;
         results[at] = std::move(r);
         ran[at] = 1;
       }
     };
     phase.stopped = save;
     (void)run_phase(phase);
-    save();
-    summary.run += written;
-    std::size_t level_skipped = 0;
-    for (std::size_t j = 0; j < points.size(); ++j) {
-      if (ran[j]) {
-        known.push_back(results[j]);
-        continue;
-      }
-      const auto before = by_hash.find(case_hash(study, next_index + j, points[j]));
-      if (before == by_hash.end()) {
-        summary.interrupted = true;
-        continue;
-      }
-      known.push_back(*before->second);
-      ++level_skipped;
-    }
-    summary.skipped += level_skipped;
-    log << "refine level " << level << ": " << points.size() << " cases between neighbours that "
-        << "disagree on a requirement (" << written << " run now, " << level_skipped
-        << " recorded before)\n";
-    if (summary.interrupted) break;
-    next_index += points.size();
-  }
-  return summary;
+  };
+  return refine_levels(study, recorder, on_workers, log);
 }
 
 }  // namespace tandem::sweep::mpi

@@ -94,8 +94,8 @@ std::vector<std::vector<double>> refinement_points(const Study& study,
   return {points.begin(), points.end()};
 }
 
-RefinementSummary refine_study(const Study& study, Recorder& recorder, std::size_t threads,
-                               const std::atomic<bool>* stop, std::ostream& log) {
+RefinementSummary refine_levels(const Study& study, Recorder& recorder,
+                                const LevelRunner& run_level, std::ostream& log) {
   RefinementSummary summary;
   const std::vector<CaseResult> recorded = recorder.read_cases();
   std::unordered_map<std::string, const CaseResult*> by_hash;
@@ -109,34 +109,28 @@ RefinementSummary refine_study(const Study& study, Recorder& recorder, std::size
   for (int level = 1; level <= study.refinement.levels; ++level) {
     const auto points = refinement_points(study, known);
     if (points.empty()) break;
-    std::vector<CaseResult> results(points.size());
-    // One byte per case (not vector<bool>, whose bits the threads would share).
-    std::vector<char> ran(points.size(), 0);
-    std::atomic<std::size_t> next{0};
-    const auto worker = [&] {
-      std::vector<double> scratch;
-      for (std::size_t k = next++; k < points.size(); k = next++) {
-        if (stop != nullptr && stop->load()) return;
-        const std::string hash = case_hash(study, next_index + k, points[k]);
-        if (by_hash.contains(hash)) continue;
-        results[k] = run_case(study, next_index + k, points[k], scratch);
-        ran[k] = 1;
-      }
-    };
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < std::min(threads, points.size()); ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& thread : pool) thread.join();
-
-    std::vector<CaseResult> written;
+    RefinementLevel cases{.first_index = next_index, .points = points, .to_run = {}};
     for (std::size_t k = 0; k < points.size(); ++k) {
-      if (ran[k]) {
-        written.push_back(results[k]);
+      if (!by_hash.contains(case_hash(study, next_index + k, points[k]))) cases.to_run.push_back(k);
+    }
+    std::vector<CaseResult> results(points.size());
+    // One byte per case (not vector<bool>, whose bits threads would share).
+    std::vector<char> ran(points.size(), 0), saved(points.size(), 0);
+    std::size_t written = 0;
+    const std::function<void()> save = [&] {
+      std::vector<CaseResult> out;
+      for (std::size_t k = 0; k < points.size(); ++k) {
+        if (!ran[k] || saved[k]) continue;
+        out.push_back(results[k]);
+        saved[k] = 1;
         summary.failed += finished(results[k]) ? 0 : 1;
       }
-    }
-    recorder.write(written);
-    summary.run += written.size();
+      recorder.write(out);
+      written += out.size();
+    };
+    run_level(cases, results, ran, save);
+    save();
+    summary.run += written;
     // The level's cases as recorded (this run's, or an earlier run's), in index order.
     std::size_t level_skipped = 0;
     for (std::size_t k = 0; k < points.size(); ++k) {
@@ -154,12 +148,36 @@ RefinementSummary refine_study(const Study& study, Recorder& recorder, std::size
     }
     summary.skipped += level_skipped;
     log << "refine level " << level << ": " << points.size() << " cases between neighbours that "
-        << "disagree on a requirement (" << written.size() << " run now, " << level_skipped
+        << "disagree on a requirement (" << written << " run now, " << level_skipped
         << " recorded before)\n";
     if (summary.interrupted) break;
     next_index += points.size();
   }
   return summary;
+}
+
+RefinementSummary refine_study(const Study& study, Recorder& recorder, std::size_t threads,
+                               const std::atomic<bool>* stop, std::ostream& log) {
+  const LevelRunner on_threads = [&](const RefinementLevel& level, std::vector<CaseResult>& results,
+                                     std::vector<char>& ran,
+                                     const std::function<void()>& /*save*/) {
+    std::atomic<std::size_t> next{0};
+    const auto worker = [&] {
+      std::vector<double> scratch;
+      for (std::size_t j = next++; j < level.to_run.size(); j = next++) {
+        if (stop != nullptr && stop->load()) return;
+        const std::size_t k = level.to_run[j];
+        results[k] = run_case(study, level.first_index + k, level.points[k], scratch);
+        ran[k] = 1;
+      }
+    };
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < std::min(threads, level.to_run.size()); ++t)
+      pool.emplace_back(worker);
+    worker();
+    for (auto& thread : pool) thread.join();
+  };
+  return refine_levels(study, recorder, on_threads, log);
 }
 
 }  // namespace tandem::sweep

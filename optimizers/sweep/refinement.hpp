@@ -10,6 +10,7 @@
 // uninterrupted one.
 #include <atomic>
 #include <cstddef>
+#include <functional>
 #include <ostream>
 #include <span>
 #include <vector>
@@ -34,9 +35,28 @@ struct RefinementSummary {
   bool interrupted = false;
 };
 
-// Runs the study's refinement levels (Study::refinement) after its grid: each level's points on
-// `threads` threads, written in one transaction per level. `stop` (a signal) ends it after the
-// cases in flight; one line per level goes to `log`.
+// One refinement level to run: case first_index + k has the values points[k]; `to_run` holds
+// the k not recorded before, in order. A level runner runs them (or, on a stop, some of them),
+// filling results[k] and setting ran[k] for each, and may call `save` at any time to record
+// what has run so far.
+struct RefinementLevel {
+  std::size_t first_index = 0;
+  const std::vector<std::vector<double>>& points;
+  std::vector<std::size_t> to_run;
+};
+using LevelRunner =
+    std::function<void(const RefinementLevel& level, std::vector<CaseResult>& results,
+                       std::vector<char>& ran, const std::function<void()>& save)>;
+
+// The refinement levels (Study::refinement) after the grid, whoever runs the cases (threads here,
+// MPI workers in mpi_runner): each level's points from the cases before it, the recorded ones
+// skipped, what ran written (at least once per level), a line per level to `log`. A case neither
+// run nor recorded (a stop) ends it, interrupted.
+RefinementSummary refine_levels(const Study& study, Recorder& recorder,
+                                const LevelRunner& run_level, std::ostream& log);
+
+// The refinement levels on `threads` threads, one transaction per level. `stop` (a signal) ends
+// it after the cases in flight.
 RefinementSummary refine_study(const Study& study, Recorder& recorder, std::size_t threads,
                                const std::atomic<bool>* stop, std::ostream& log);
 
