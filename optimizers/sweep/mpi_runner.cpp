@@ -47,8 +47,6 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-bool succeeded(const std::string& status) { return status == "converged" || status == "evaluated"; }
-
 // Sleeps between polls: short while messages come, up to 1 ms when nothing does.
 class Idle {
  public:
@@ -711,28 +709,13 @@ RunSummary Dispatcher::run_study(const Study& study,
   auto last_progress = Clock::now() - options.progress_interval;
   auto report = [&](bool finished) {
     if (!options.progress) return;
-    Progress p;
-    p.total = study.case_count;
-    p.skipped = skipped;
-    p.done = skipped + summary.run;
-    p.failed = summary.failed;
-    p.elapsed_s = seconds_since(start);
-    p.rate_per_s = p.elapsed_s > 0 ? static_cast<double>(summary.run) / p.elapsed_s : 0.0;
-    p.finished = finished;
-    options.progress(p);
+    options.progress(progress_of(study, summary, skipped, seconds_since(start), finished));
   };
   // As the threaded runner: each batch in case order, one sink call (transaction) each.
   auto flush = [&] {
     last_flush = Clock::now();
     if (batch.empty()) return;
-    std::sort(batch.begin(), batch.end(),
-              [](const CaseResult& a, const CaseResult& b) { return a.index < b.index; });
-    if (options.sink) options.sink(batch);
-    for (const auto& c : batch) {
-      ++summary.run;
-      if (!succeeded(c.status)) ++summary.failed;
-    }
-    batch.clear();
+    hand_to_sink(batch, options, summary);
   };
 
   Phase phase;

@@ -14,7 +14,7 @@ namespace tandem::sweep {
 
 namespace {
 
-bool finished(const CaseResult& c) { return c.status == "converged" || c.status == "evaluated"; }
+bool finished(const CaseResult& c) { return succeeded(c.status); }
 
 // The study's value of each input in a recorded case (the first of its tied names).
 std::vector<double> sampled_values(const Study& study, const CaseResult& c) {

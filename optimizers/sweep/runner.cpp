@@ -1,5 +1,6 @@
 #include "optimizers/sweep/runner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
@@ -33,8 +34,6 @@ void record_constraints(const std::vector<ConstraintResult>& constraints, CaseRe
   }
 }
 
-bool succeeded(const std::string& status) { return status == "converged" || status == "evaluated"; }
-
 std::string clock_text(double seconds) {
   const long s = std::lround(std::max(seconds, 0.0));
   char buffer[32];
@@ -47,6 +46,32 @@ std::string clock_text(double seconds) {
 }
 
 }  // namespace
+
+bool succeeded(std::string_view status) { return status == "converged" || status == "evaluated"; }
+
+Progress progress_of(const Study& study, const RunSummary& summary, std::size_t skipped,
+                     double elapsed_s, bool finished) {
+  Progress p;
+  p.total = study.case_count;
+  p.skipped = skipped;
+  p.done = skipped + summary.run;
+  p.failed = summary.failed;
+  p.elapsed_s = elapsed_s;
+  p.rate_per_s = elapsed_s > 0 ? static_cast<double>(summary.run) / elapsed_s : 0.0;
+  p.finished = finished;
+  return p;
+}
+
+void hand_to_sink(std::vector<CaseResult>& batch, const RunOptions& options, RunSummary& summary) {
+  std::sort(batch.begin(), batch.end(),
+            [](const CaseResult& a, const CaseResult& b) { return a.index < b.index; });
+  if (options.sink) options.sink(batch);
+  for (const auto& c : batch) {
+    ++summary.run;
+    if (!succeeded(c.status)) ++summary.failed;
+  }
+  batch.clear();
+}
 
 CaseResult run_case(const Study& study, std::size_t index, const std::vector<double>& inputs,
                     std::vector<double>& values) {
@@ -185,26 +210,11 @@ RunSummary run_study(const Study& study, const std::unordered_set<std::string>& 
   auto last_progress = Clock::now() - options.progress_interval;
   auto report = [&](bool finished) {
     if (!options.progress) return;
-    Progress p;
     summary.skipped = skipped.load();
-    p.total = study.case_count;
-    p.skipped = summary.skipped;
-    p.done = summary.skipped + summary.run;
-    p.failed = summary.failed;
-    p.elapsed_s = seconds_since(start);
-    p.rate_per_s = p.elapsed_s > 0 ? static_cast<double>(summary.run) / p.elapsed_s : 0.0;
-    p.finished = finished;
-    options.progress(p);
+    options.progress(progress_of(study, summary, summary.skipped, seconds_since(start), finished));
   };
   auto flush = [&] {
-    std::sort(batch.begin(), batch.end(),
-              [](const CaseResult& a, const CaseResult& b) { return a.index < b.index; });
-    if (options.sink) options.sink(batch);
-    for (const auto& c : batch) {
-      ++summary.run;
-      if (!succeeded(c.status)) ++summary.failed;
-    }
-    batch.clear();
+    hand_to_sink(batch, options, summary);
     last_flush = Clock::now();
   };
   bool all_done = false;

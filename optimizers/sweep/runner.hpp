@@ -8,6 +8,7 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <unordered_set>
 #include <vector>
 
@@ -51,6 +52,18 @@ struct RunSummary {
   bool interrupted = false;
   double elapsed_s = 0.0;
 };
+
+// A recorded status that counts as a result: converged (a coupled run, or an optimisation that
+// succeeded) or evaluated (one discipline).
+[[nodiscard]] bool succeeded(std::string_view status);
+
+// The progress of a run so far (`summary` of this run, `skipped` recorded before).
+[[nodiscard]] Progress progress_of(const Study& study, const RunSummary& summary,
+                                   std::size_t skipped, double elapsed_s, bool finished);
+
+// Hands `batch` to the sink in case order (one transaction), counts it into `summary` and
+// clears it: the threaded and the MPI runner record the same way.
+void hand_to_sink(std::vector<CaseResult>& batch, const RunOptions& options, RunSummary& summary);
 
 // Runs every case whose hash is not in `recorded`. The cases are generated as the threads take
 // them, a few at a time, so memory does not grow with the study.
