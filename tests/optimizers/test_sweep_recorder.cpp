@@ -173,7 +173,10 @@ TEST_CASE("a file that is not a study database is refused and not modified", "[s
 TEST_CASE("SIGINT and SIGKILL part-way, then resume, equal an uninterrupted run",
           "[sweep][cli][resume]") {
   const auto dir = temp_dir();
-  const std::size_t total = 400;
+  // Enough cases that the run outlasts several 250 ms flushes on a fast machine (about 0.4 ms a
+  // design since issue 19): with 400 the whole study was recorded in its first batch, before
+  // the signal.
+  const std::size_t total = 2000;
   const auto study = write_study(dir, "lhs.json", converge_study(static_cast<int>(total)));
   const auto reference = dir / "reference.sqlite";
   REQUIRE(run_sweep(study.string() + " -j 2 --db " + reference.string()) == 0);
