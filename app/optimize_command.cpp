@@ -22,12 +22,6 @@ namespace {
 
 constexpr const char* kSection = "optimization";
 
-std::string design_text(const std::vector<double>& design) {
-  std::string text;
-  for (const double x : design) text += (text.empty() ? "" : ", ") + format_number(x);
-  return "[" + text + "]";
-}
-
 int exit_code(const OptimizationResult& result) {
   if (!result.optimum_converged()) return kExitNotConverged;
   if (!result.optimum_feasible()) return kExitConstraintViolated;
@@ -89,8 +83,8 @@ int optimize_command(const std::string& config_path,
   for (std::size_t k = 0; k < result.evaluations.size(); ++k) {
     const Evaluation& e = result.evaluations[k];
     spdlog::debug("evaluation {} ({}): design {}, {}, objective {}{}", k, to_string(e.kind),
-                  design_text(e.design), to_string(e.status), format_number(e.objective),
-                  e.message.empty() ? "" : ": " + e.message);
+                  "[" + format_numbers(e.design) + "]", to_string(e.status),
+                  format_number(e.objective), e.message.empty() ? "" : ": " + e.message);
   }
   if (output) {
     nlohmann::json json = optimization_json(problem, config.spec, result);

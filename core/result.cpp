@@ -8,14 +8,16 @@
 
 namespace tandem {
 
-namespace {
-
 nlohmann::json number_json(double value) {
   if (std::isfinite(value)) return value;
   return nullptr;  // JSON has no NaN or infinity
 }
 
-}  // namespace
+nlohmann::json numbers_json(std::span<const double> values) {
+  nlohmann::json array = nlohmann::json::array();
+  for (const double v : values) array.push_back(number_json(v));
+  return array;
+}
 
 nlohmann::json outputs_json(const Model& model, std::span<const double> values) {
   nlohmann::json outputs = nlohmann::json::object();

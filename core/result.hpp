@@ -7,6 +7,10 @@
 
 namespace tandem {
 
+// A number as JSON, null when it is not finite (JSON has no NaN or infinity); an array of them.
+[[nodiscard]] nlohmann::json number_json(double value);
+[[nodiscard]] nlohmann::json numbers_json(std::span<const double> values);
+
 // Every output by name (scalars as numbers, vectors as arrays).
 [[nodiscard]] nlohmann::json outputs_json(const Model& model, std::span<const double> values);
 [[nodiscard]] nlohmann::json constraints_json(const std::vector<ConstraintResult>& constraints);

@@ -15,6 +15,12 @@ std::string format_number(double value) {
   return buffer;
 }
 
+std::string format_numbers(std::span<const double> values) {
+  std::string text;
+  for (const double x : values) text += (text.empty() ? "" : ", ") + format_number(x);
+  return text;
+}
+
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;

@@ -1,45 +1,26 @@
 #include <cstdio>
 
+#include "core/result.hpp"
 #include "core/text.hpp"
 #include "optimizers/report.hpp"
 
 namespace tandem {
 
-namespace {
-
-nlohmann::json design_json(const std::vector<double>& design) {
-  nlohmann::json array = nlohmann::json::array();
-  for (const double x : design) array.push_back(std::isfinite(x) ? nlohmann::json(x) : nullptr);
-  return array;
-}
-
-nlohmann::json objective_json(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
-
-std::string design_text(const std::vector<double>& design) {
-  std::string text;
-  for (const double x : design) text += (text.empty() ? "" : ", ") + format_number(x);
-  return "(" + text + ")";
-}
-
-}  // namespace
-
 nlohmann::json multi_start_json(const MultiStartOptions& options, const MultiStartResult& result) {
   nlohmann::json runs = nlohmann::json::array();
   for (std::size_t k = 0; k < result.runs.size(); ++k) {
     const OptimizationResult& run = result.runs[k];
-    runs.push_back({{"start", design_json(result.starts[k])},
-                    {"design", design_json(run.design)},
-                    {"objective", objective_json(run.objective)},
+    runs.push_back({{"start", numbers_json(result.starts[k])},
+                    {"design", numbers_json(run.design)},
+                    {"objective", number_json(run.objective)},
                     {"success", run.success},
                     {"termination", run.termination},
                     {"evaluation_count", run.evaluations.size()}});
   }
   nlohmann::json optima = nlohmann::json::array();
   for (const DistinctOptimum& optimum : result.optima) {
-    optima.push_back({{"design", design_json(optimum.design)},
-                      {"objective", objective_json(optimum.objective)},
+    optima.push_back({{"design", numbers_json(optimum.design)},
+                      {"objective", number_json(optimum.objective)},
                       {"success", optimum.success},
                       {"runs", optimum.runs}});
   }
@@ -67,7 +48,7 @@ std::string multi_start_text(const MultiStartOptions& options, const MultiStartR
                   optimum.runs.size(), optimum.runs.size() == 1 ? "" : "s",
                   optimum.success ? "" : " (no success)");
     text += line;
-    text += "      at " + design_text(optimum.design) + "\n";
+    text += "      at (" + format_numbers(optimum.design) + ")\n";
   }
   text += "the reported optimum is run " + std::to_string(result.best + 1) + "'s:\n\n";
   return text;

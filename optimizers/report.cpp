@@ -12,17 +12,6 @@ namespace tandem {
 
 namespace {
 
-nlohmann::json number_json(double value) {
-  if (std::isfinite(value)) return value;
-  return nullptr;  // JSON has no NaN or infinity
-}
-
-nlohmann::json numbers_json(const std::vector<double>& values) {
-  nlohmann::json array = nlohmann::json::array();
-  for (const double v : values) array.push_back(number_json(v));
-  return array;
-}
-
 std::string unit_of(const Problem& problem, const std::string& name) {
   const std::string& unit = problem.model->variable(name).spec.unit;
   return unit == "-" ? std::string() : " " + unit;

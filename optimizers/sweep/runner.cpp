@@ -9,7 +9,6 @@
 #include <thread>
 
 #include "core/errors.hpp"
-#include "optimizers/sweep/study_optimization.hpp"
 
 namespace tandem::sweep {
 
@@ -109,7 +108,17 @@ CaseResult run_case(const Study& study, std::size_t index, const std::vector<dou
       record_constraints(run.constraints, result);
     }
   } else if (study.mode == RunMode::optimize) {
-    run_optimization_case(study, values, result);
+    // From the config's initial design, every point starting from the case's values; the
+    // outputs and margins at the returned design (NaN when it did not converge).
+    const OptimizationResult optimum =
+        study.optimizer->optimize(problem, study.optimization->spec, values);
+    result.status = optimum.success ? "converged" : "optimization_failed";
+    result.iterations = optimum.evaluations.size();
+    if (!optimum.success) result.message = optimum.termination;
+    if (optimum.optimum_converged()) {
+      record_outputs(study, optimum.run.values, result);
+      record_constraints(optimum.run.constraints, result);
+    }
   } else {
     try {
       problem.model->run(values);

@@ -75,21 +75,4 @@ void check_inputs_are_not_design_variables(const Study& study) {
   }
 }
 
-void run_optimization_case(const Study& study, const std::vector<double>& values,
-                           CaseResult& result) {
-  // From the config's initial design, every point starting from the case's values.
-  const OptimizationResult optimum =
-      study.optimizer->optimize(*study.problem, study.optimization->spec, values);
-  result.status = optimum.success ? "converged" : "optimization_failed";
-  result.iterations = optimum.evaluations.size();
-  if (!optimum.success) result.message = optimum.termination;
-  if (!optimum.optimum_converged()) return;
-  for (std::size_t i = 0; i < study.outputs.size(); ++i)
-    result.outputs[i] = optimum.run.values[study.outputs[i].slot];
-  for (std::size_t i = 0; i < optimum.run.constraints.size() && i < result.margins.size(); ++i) {
-    result.margins[i] = optimum.run.constraints[i].margin;
-    result.holds[i] = optimum.run.constraints[i].holds ? 1 : 0;
-  }
-}
-
 }  // namespace tandem::sweep

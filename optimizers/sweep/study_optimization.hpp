@@ -7,7 +7,6 @@
 
 #include "core/config.hpp"
 #include "core/registry.hpp"
-#include "optimizers/sweep/recorder.hpp"
 #include "optimizers/sweep/study.hpp"
 
 namespace tandem::sweep {
@@ -22,11 +21,5 @@ void assemble_optimization_run(const ConfigNode& root, const Registry& registry,
 
 // A study input may not be a design variable of the optimisation (InputError naming the input).
 void check_inputs_are_not_design_variables(const Study& study);
-
-// Runs the optimisation from `values` (the case's start) and records the optimum: status
-// "converged" when the optimisation succeeded, else "optimization_failed" with its termination;
-// iterations are the design convergences it used; outputs and margins at the returned design.
-void run_optimization_case(const Study& study, const std::vector<double>& values,
-                           CaseResult& result);
 
 }  // namespace tandem::sweep

@@ -11,8 +11,10 @@
 
 #include "disciplines/hover/acai.hpp"
 #include "disciplines/hover/hover_model.hpp"
+#include "tests/support/hover_fixtures.hpp"
 
 using namespace tandem::hover;
+using tandem::testing::hover_fixtures::wigeon_columns;  // mirror-image rotors tie
 
 namespace {
 
@@ -29,23 +31,6 @@ std::vector<Column> random_columns(std::mt19937& random, std::size_t n, double c
                                             .spin = ccw(random) ? 1 : -1,
                                             .torque_coefficient_m = 0.1},
                                            cg_x_m, cg_y_m));
-  }
-  return columns;
-}
-
-// The Wigeon's 12 rotors (paper IV), whose mirror-image rotors tie.
-std::vector<Column> wigeon_columns(double cg_x_m) {
-  std::vector<RotorPlacement> placed(12);
-  place_wing_rotors(0.5, 1.0, 4.1, SpinDirection::inboard, std::span(placed).first(6));
-  place_wing_rotors(6.1, 1.0, 4.1, SpinDirection::inboard, std::span(placed).subspan(6));
-  std::vector<Column> columns;
-  for (const auto& p : placed) {
-    columns.push_back(effectiveness_column({.x_m = p.x_m,
-                                            .y_m = p.y_m,
-                                            .max_thrust_n = 1.0,
-                                            .spin = p.spin,
-                                            .torque_coefficient_m = 0.1},
-                                           cg_x_m, 0.0));
   }
   return columns;
 }

@@ -10,30 +10,15 @@
 #include "disciplines/hover/acai.hpp"
 #include "disciplines/hover/hover_component.hpp"
 #include "disciplines/hover/hover_model.hpp"
+#include "tests/support/hover_fixtures.hpp"
 
 using namespace tandem;
 using namespace tandem::hover;
+using tandem::testing::hover_fixtures::wigeon_columns;
 
 namespace {
 
 constexpr double kWeightN = 2790.1 * 9.80665;  // paper Table 1 MTOM, g of wigeon.md section 2
-
-// The Wigeon's 12 rotors (paper IV: 0.5 m and 6.1 m, |y| 1 to 4.1 m, inboard spin), k_mu 0.1.
-std::vector<Column> wigeon_columns(double cg_x_m, double cg_y_m = 0.0) {
-  std::vector<RotorPlacement> placed(12);
-  place_wing_rotors(0.5, 1.0, 4.1, SpinDirection::inboard, std::span(placed).first(6));
-  place_wing_rotors(6.1, 1.0, 4.1, SpinDirection::inboard, std::span(placed).subspan(6));
-  std::vector<Column> columns;
-  for (const auto& p : placed) {
-    columns.push_back(effectiveness_column({.x_m = p.x_m,
-                                            .y_m = p.y_m,
-                                            .max_thrust_n = 1.0,
-                                            .spin = p.spin,
-                                            .torque_coefficient_m = 0.1},
-                                           cg_x_m, cg_y_m));
-  }
-  return columns;
-}
 
 FacetTable built_at(double cg_x_m, double cg_y_m = 0.0) {
   const std::vector<Column> columns = wigeon_columns(cg_x_m, cg_y_m);

@@ -1,8 +1,8 @@
 #pragma once
 
 // The hover tests' shared rotor sets and constants (test_hover.cpp, test_hover_component.cpp,
-// test_hover_cli.cpp): the Wigeon's mass and thrust, its rotor layout, and the Du et al. 2015
-// hexacopter, also as a section of the component.
+// test_hover_cli.cpp, test_hover_facets.cpp, test_hover_bounds.cpp): the Wigeon's mass and thrust,
+// its rotor layout, and the Du et al. 2015 hexacopter, also as a section of the component.
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <span>
@@ -81,6 +81,24 @@ inline nlohmann::json hexacopter_section(double thrust_to_weight = 6.0 * 6.125 /
             {"mass.ixx_kg_m2", 1.0},
             {"mass.iyy_kg_m2", 1.0},
             {"mass.izz_kg_m2", 1.0}}}};
+}
+
+// The Wigeon's effectiveness columns at a CG (test_hover_facets.cpp, test_hover_bounds.cpp).
+// The Wigeon's 12 rotors (paper IV: 0.5 m and 6.1 m, |y| 1 to 4.1 m, inboard spin), k_mu 0.1.
+inline std::vector<Column> wigeon_columns(double cg_x_m, double cg_y_m = 0.0) {
+  std::vector<RotorPlacement> placed(12);
+  place_wing_rotors(0.5, 1.0, 4.1, SpinDirection::inboard, std::span(placed).first(6));
+  place_wing_rotors(6.1, 1.0, 4.1, SpinDirection::inboard, std::span(placed).subspan(6));
+  std::vector<Column> columns;
+  for (const auto& p : placed) {
+    columns.push_back(effectiveness_column({.x_m = p.x_m,
+                                            .y_m = p.y_m,
+                                            .max_thrust_n = 1.0,
+                                            .spin = p.spin,
+                                            .torque_coefficient_m = 0.1},
+                                           cg_x_m, cg_y_m));
+  }
+  return columns;
 }
 
 }  // namespace tandem::testing::hover_fixtures
