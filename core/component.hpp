@@ -52,6 +52,20 @@ class Outputs {
   std::span<const VariableSpec> specs_;
 };
 
+// What a discipline says of itself, once, beside its component (its `kDiscipline`): the
+// component's name and description and its registry entry's come from here.
+struct DisciplineDeclaration {
+  // Also its config section.
+  const char* name;
+  const char* description;
+  // Names its parameters: parameter("x_m") declares "gear.x_m" for the prefix "gear.".
+  const char* variable_prefix;
+  // Where the Model runs it (paper section VII): disciplines run in increasing run_position.
+  int run_position;
+  // Runs once on the converged design instead of in every pass (derivatives, dynamics, control).
+  bool post_convergence = false;
+};
+
 // A discipline of the model: declares its named inputs, outputs and constraints once (in its
 // constructor), and computes outputs from inputs as a pure function, so components can run on
 // many threads at once. Structure that does not change within a study (how many rotors, which
@@ -79,6 +93,10 @@ class Component {
   // for the prefix "gear.".
   Component(std::string name, std::string description, std::string config_section,
             std::string variable_prefix = {});
+  // A discipline's component: its name is also its config section.
+  explicit Component(const DisciplineDeclaration& declaration)
+      : Component(declaration.name, declaration.description, declaration.name,
+                  declaration.variable_prefix) {}
   InputId add_input(VariableSpec spec);
   // A parameter: an input the component's config section gives at `key` (a JSON pointer relative
   // to the section), named variable_prefix + key in the model. Without a fallback the key is

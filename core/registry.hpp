@@ -4,6 +4,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/component.hpp"
@@ -28,6 +29,21 @@ struct DisciplineEntry {
   // A small valid config section, so `tandem list` can show the variables without a config.
   nlohmann::json example = nlohmann::json::object();
 };
+
+// The registry entry of the discipline `declaration` declares, whose component is built from its
+// config section: DisciplineComponent(const ConfigNode& section).
+template <class DisciplineComponent>
+[[nodiscard]] DisciplineEntry declared_discipline(const DisciplineDeclaration& declaration,
+                                                  nlohmann::json example) {
+  return {.name = declaration.name,
+          .description = declaration.description,
+          .run_position = declaration.run_position,
+          .make = [](const ConfigNode& section) -> std::unique_ptr<Component> {
+            return std::make_unique<DisciplineComponent>(section);
+          },
+          .post_convergence = declaration.post_convergence,
+          .example = std::move(example)};
+}
 
 // The disciplines in the order the Model runs them (paper section VII).
 class Registry {

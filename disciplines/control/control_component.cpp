@@ -19,10 +19,14 @@ namespace tandem::control {
 
 namespace {
 
-constexpr const char* kName = "cruise_control";
-constexpr const char* kDescription =
-    "cruise pitch-attitude and heading controllers: tuning, margins, closed-loop poles and step "
-    "responses (paper III.F)";
+constexpr DisciplineDeclaration kDiscipline{.name = "cruise_control",
+                                            .description =
+                                                "cruise pitch-attitude and heading controllers: "
+                                                "tuning, margins, closed-loop poles and step "
+                                                "responses (paper III.F)",
+                                            .variable_prefix = "control.",
+                                            .run_position = 140,
+                                            .post_convergence = true};
 
 using dynamics::AsymmetricDerivatives;
 using dynamics::kAsymmetricKeys;
@@ -34,7 +38,7 @@ using dynamics::SymmetricDerivatives;
 class ControlComponent final : public Component {
  public:
   explicit ControlComponent(const ConfigNode& section)
-      : Component(kName, kDescription, kName, "control."), structure_(read_structure(section)) {
+      : Component(kDiscipline), structure_(read_structure(section)) {
     for (const auto& k : kSymmetricKeys) symmetric_.push_back(open_loop("derivatives.", k.key));
     for (const auto& k : kAsymmetricKeys) asymmetric_.push_back(open_loop("derivatives.", k.key));
     for (const auto& k : kReferenceKeys)
@@ -215,21 +219,12 @@ class ControlComponent final : public Component {
   LoopOutputs pitch_{}, heading_{};
 };
 
-std::unique_ptr<Component> make_control_component(const ConfigNode& section) {
-  return std::make_unique<ControlComponent>(section);
-}
-
 nlohmann::json example_section() { return {{"tune", false}}; }
 
 }  // namespace
 
 DisciplineEntry discipline() {
-  return {.name = kName,
-          .description = kDescription,
-          .run_position = 140,
-          .make = make_control_component,
-          .post_convergence = true,
-          .example = example_section()};
+  return declared_discipline<ControlComponent>(kDiscipline, example_section());
 }
 
 }  // namespace tandem::control

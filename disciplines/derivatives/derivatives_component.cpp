@@ -16,14 +16,17 @@ namespace tandem::derivatives {
 
 namespace {
 
-constexpr const char* kName = "stability_derivatives";
-constexpr const char* kDescription =
-    "stability and control derivatives of Table 5, lateral criteria (paper III.D, Eq 39-65)";
+constexpr DisciplineDeclaration kDiscipline{
+    .name = "stability_derivatives",
+    .description =
+        "stability and control derivatives of Table 5, lateral criteria (paper III.D, Eq 39-65)",
+    .variable_prefix = "derivatives.",
+    .run_position = 120,
+    .post_convergence = true};
 
 class DerivativesComponent final : public Component {
  public:
-  explicit DerivativesComponent(const ConfigNode& section)
-      : Component(kName, kDescription, kName, "derivatives.") {
+  explicit DerivativesComponent(const ConfigNode& section) : Component(kDiscipline) {
     cg_ = section.choice("cg", {"mtom", "aft", "forward", "given"}, "mtom");
     inertia_given_ = section.choice("inertia", {"mass_model", "given"}, "mass_model") == "given";
     front_exposed_ = section.choice("front_roll_damping", {"exposed_span", "full_span"},
@@ -363,10 +366,6 @@ class DerivativesComponent final : public Component {
       dihedral_limit_damping_;
 };
 
-std::unique_ptr<Component> make_derivatives_component(const ConfigNode& section) {
-  return std::make_unique<DerivativesComponent>(section);
-}
-
 nlohmann::json example_section() {
   return {{"cruise_drag_coefficient", 0.05},
           {"front_dihedral_limit_deg", -0.5},
@@ -376,12 +375,7 @@ nlohmann::json example_section() {
 }  // namespace
 
 DisciplineEntry discipline() {
-  return {.name = kName,
-          .description = kDescription,
-          .run_position = 120,
-          .make = make_derivatives_component,
-          .post_convergence = true,
-          .example = example_section()};
+  return declared_discipline<DerivativesComponent>(kDiscipline, example_section());
 }
 
 }  // namespace tandem::derivatives

@@ -21,9 +21,12 @@ namespace tandem::dynamics {
 
 namespace {
 
-constexpr const char* kName = "cruise_dynamics";
-constexpr const char* kDescription =
-    "open-loop cruise eigenmotions, zeros and responses (paper III.E)";
+constexpr DisciplineDeclaration kDiscipline{
+    .name = "cruise_dynamics",
+    .description = "open-loop cruise eigenmotions, zeros and responses (paper III.E)",
+    .variable_prefix = "dynamics.",
+    .run_position = 130,
+    .post_convergence = true};
 
 // Zeros of input -> state (Fig 16): the channel's invariant zeros without the rounding of its
 // infinite ones. A zero beyond 1e4 times the fastest pole (and 1 1/s) is such a rounding: the
@@ -84,8 +87,7 @@ constexpr std::size_t kMaxZeros = 3;
 
 class DynamicsComponent final : public Component {
  public:
-  explicit DynamicsComponent(const ConfigNode& section)
-      : Component(kName, kDescription, kName, "dynamics.") {
+  explicit DynamicsComponent(const ConfigNode& section) : Component(kDiscipline) {
     if (const auto responses = section.optional_object("responses")) declare_responses(*responses);
     for (const auto& k : kSymmetricKeys) symmetric_.push_back(derivative(k.key));
     for (const auto& k : kAsymmetricKeys) asymmetric_.push_back(derivative(k.key));
@@ -395,10 +397,6 @@ class DynamicsComponent final : public Component {
   OutputId sym_hurwitz_, sym_constant_, sym_square_, sym_cubic_, asym_routh_, asym_roll_;
 };
 
-std::unique_ptr<Component> make_dynamics_component(const ConfigNode& section) {
-  return std::make_unique<DynamicsComponent>(section);
-}
-
 nlohmann::json example_section() {
   return {{"Cma", -0.5}, {"Cmq", -10.0}, {"CZa", -4.0},  {"CXu", -0.1},     {"CZ0", -0.5},
           {"CYb", -0.3}, {"Clb", -0.05}, {"Clp", -0.5},  {"Cnb", 0.05},     {"Cnr", -0.1},
@@ -409,12 +407,7 @@ nlohmann::json example_section() {
 }  // namespace
 
 DisciplineEntry discipline() {
-  return {.name = kName,
-          .description = kDescription,
-          .run_position = 130,
-          .make = make_dynamics_component,
-          .post_convergence = true,
-          .example = example_section()};
+  return declared_discipline<DynamicsComponent>(kDiscipline, example_section());
 }
 
 }  // namespace tandem::dynamics

@@ -13,15 +13,17 @@ namespace tandem::fuselage {
 
 namespace {
 
-constexpr const char* kName = "fuselage";
-constexpr const char* kDescription =
-    "fuselage geometry (the one owner of its dimensions) and class-II mass at the MTOM of the "
-    "iterate (reference section 5.2)";
+constexpr DisciplineDeclaration kDiscipline{
+    .name = "fuselage",
+    .description =
+        "fuselage geometry (the one owner of its dimensions) and class-II mass at the MTOM of the "
+        "iterate (reference section 5.2)",
+    .variable_prefix = "fuselage.",
+    .run_position = 20};
 
 class FuselageComponent final : public Component {
  public:
-  explicit FuselageComponent(const ConfigNode& section)
-      : Component(kName, kDescription, kName, "fuselage.") {
+  explicit FuselageComponent(const ConfigNode& section) : Component(kDiscipline) {
     length_ = geometry("length_m", "fuselage length l_f (nose to tail end)");
     width_ = geometry("width_m", "fuselage maximum width");
     height_ = geometry("height_m", "fuselage height (the tail root sits on top)");
@@ -85,10 +87,6 @@ class FuselageComponent final : public Component {
   OutputId mass_out_, x_cg_, z_cg_, perimeter_out_;
 };
 
-std::unique_ptr<Component> make_fuselage_component(const ConfigNode& section) {
-  return std::make_unique<FuselageComponent>(section);
-}
-
 nlohmann::json example_section() {
   return {{"length_m", 7.348879},
           {"width_m", 1.38},
@@ -100,11 +98,7 @@ nlohmann::json example_section() {
 }  // namespace
 
 DisciplineEntry discipline() {
-  return {.name = kName,
-          .description = kDescription,
-          .run_position = 20,
-          .make = make_fuselage_component,
-          .example = example_section()};
+  return declared_discipline<FuselageComponent>(kDiscipline, example_section());
 }
 
 }  // namespace tandem::fuselage

@@ -19,8 +19,15 @@ namespace tandem::gear {
 
 namespace {
 
-constexpr const char* kName = "landing_gear";
-constexpr const char* kDescription =
+// The gear's component describes the wheels or the skids it places; its registry entry both.
+constexpr DisciplineDeclaration declaration(const char* description) {
+  return {.name = "landing_gear",
+          .description = description,
+          .variable_prefix = "gear.",
+          .run_position = 70};
+}
+
+constexpr const char* kWheelsDescription =
     "landing-gear placement: height and track width from turn-over (Eq 83), wing clearance (Eq "
     "84), rotor clearance, tip-back and nose-wheel load (paper VI, Fig 28)";
 constexpr const char* kSkidsDescription =
@@ -43,8 +50,7 @@ class LandingGearComponent final : public Component {
 
  private:
   LandingGearComponent(const ConfigNode& section, GearType type)
-      : Component(kName, type == GearType::skids ? kSkidsDescription : kDescription, kName,
-                  "gear."),
+      : Component(declaration(type == GearType::skids ? kSkidsDescription : kWheelsDescription)),
         skids_(type == GearType::skids) {
     check_given_relations(section, type);
     // The rotor discs come from the layout (hover_controllability owns it); given lists of
@@ -491,10 +497,6 @@ class LandingGearComponent final : public Component {
       main_item_x_, item_x_, item_z_, front_cg_angle_, required_front_cg_angle_;
 };
 
-std::unique_ptr<Component> make_landing_gear_component(const ConfigNode& section) {
-  return std::make_unique<LandingGearComponent>(section);
-}
-
 nlohmann::json example_section() {
   return {{"nose_wheel_x_m", 1.36},
           {"main_wheel_x_m", 4.76},
@@ -515,11 +517,8 @@ nlohmann::json example_section() {
 }  // namespace
 
 DisciplineEntry discipline() {
-  return {.name = kName,
-          .description = kRegistryDescription,
-          .run_position = 70,
-          .make = make_landing_gear_component,
-          .example = example_section()};
+  return declared_discipline<LandingGearComponent>(declaration(kRegistryDescription),
+                                                   example_section());
 }
 
 }  // namespace tandem::gear

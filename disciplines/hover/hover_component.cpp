@@ -22,9 +22,11 @@ namespace tandem::hover {
 
 namespace {
 
-constexpr const char* kName = "hover_controllability";
-constexpr const char* kDescription =
-    "hover ACAI with rotor failures, thrust-to-weight sizing (paper IV)";
+constexpr DisciplineDeclaration kDiscipline{
+    .name = "hover_controllability",
+    .description = "hover ACAI with rotor failures, thrust-to-weight sizing (paper IV)",
+    .variable_prefix = "hover.",
+    .run_position = 40};
 
 constexpr double kStandardGravity_m_s2 = 9.80665;
 
@@ -57,7 +59,7 @@ struct StationOutputs {
 class HoverComponent final : public Component {
  public:
   explicit HoverComponent(const ConfigNode& section)
-      : Component(kName, kDescription, kName, "hover."),
+      : Component(kDiscipline),
         layout_(section,
                 [this](VariableSpec spec) {
                   return spec.config_key.empty() ? add_input(std::move(spec))
@@ -288,10 +290,6 @@ class HoverComponent final : public Component {
       front_rotor_mass_, rear_rotor_mass_;
 };
 
-std::unique_ptr<Component> make_hover_component(const ConfigNode& section) {
-  return std::make_unique<HoverComponent>(section);
-}
-
 nlohmann::json example_section() {
   return {{"layout", "tandem_wing"},
           {"front_rotors_per_half_wing", 3},
@@ -311,11 +309,7 @@ nlohmann::json example_section() {
 }  // namespace
 
 DisciplineEntry discipline() {
-  return {.name = kName,
-          .description = kDescription,
-          .run_position = 40,
-          .make = make_hover_component,
-          .example = example_section()};
+  return declared_discipline<HoverComponent>(kDiscipline, example_section());
 }
 
 }  // namespace tandem::hover

@@ -19,10 +19,14 @@ namespace tandem::mass {
 
 namespace {
 
-constexpr const char* kName = "cg_excursion";
-constexpr const char* kDescription =
-    "CG excursion: loading diagram of each boarding order, CG envelope and its loading states, CG "
-    "at OEM and MTOM, cruise and hover (paper II, Fig 2)";
+constexpr DisciplineDeclaration kDiscipline{
+    .name = "cg_excursion",
+    .description =
+        "CG excursion: loading diagram of each boarding order, CG envelope and its loading states, "
+        "CG "
+        "at OEM and MTOM, cruise and hover (paper II, Fig 2)",
+    .variable_prefix = "cg.",
+    .run_position = 60};
 
 // Loading steps that name a category: every luggage item, every pilot item, every passenger row
 // (one step per row, in the boarding order).
@@ -36,8 +40,7 @@ bool is_base(Category category) {
 
 class CgExcursionComponent final : public Component {
  public:
-  explicit CgExcursionComponent(const ConfigNode& section)
-      : Component(kName, kDescription, kName, "cg.") {
+  explicit CgExcursionComponent(const ConfigNode& section) : Component(kDiscipline) {
     const ConfigNode root = ConfigNode::root(section.document());
     const bool own_items = section.has("items");
     const bool in_model = !section.pointer().empty() && root.has("mass");
@@ -388,10 +391,6 @@ class CgExcursionComponent final : public Component {
   OutputId hover_x_mtom_, hover_z_mtom_, hover_x_fwd_, hover_x_aft_, hover_z_max_;
 };
 
-std::unique_ptr<Component> make_cg_excursion_component(const ConfigNode& section) {
-  return std::make_unique<CgExcursionComponent>(section);
-}
-
 nlohmann::json cg_excursion_example() {
   // The mass discipline's example items, standing alone, with the loading orders.
   nlohmann::json section = mass_discipline().example;
@@ -404,11 +403,7 @@ nlohmann::json cg_excursion_example() {
 
 // After the mass build-up, whose item list and positions it reads (paper section VII).
 DisciplineEntry cg_excursion_discipline() {
-  return {.name = kName,
-          .description = kDescription,
-          .run_position = 60,
-          .make = make_cg_excursion_component,
-          .example = cg_excursion_example()};
+  return declared_discipline<CgExcursionComponent>(kDiscipline, cg_excursion_example());
 }
 
 }  // namespace tandem::mass

@@ -17,9 +17,12 @@ namespace tandem::mass {
 
 namespace {
 
-constexpr const char* kName = "mass";
-constexpr const char* kDescription =
-    "mass build-up: OEM, MTOM, inertia, the items with their hover and cruise positions (paper II)";
+constexpr DisciplineDeclaration kDiscipline{.name = "mass",
+                                            .description =
+                                                "mass build-up: OEM, MTOM, inertia, the items with "
+                                                "their hover and cruise positions (paper II)",
+                                            .variable_prefix = "mass.",
+                                            .run_position = 50};
 
 // The keys the combined mass-and-CG component used to read; they now belong to "cg_excursion".
 const std::vector<std::string> kMovedKeys = {"loading_order", "boarding_orders", "cg_margin_m"};
@@ -56,8 +59,7 @@ struct Item {
 
 class MassComponent final : public Component {
  public:
-  explicit MassComponent(const ConfigNode& section)
-      : Component(kName, kDescription, kName, "mass.") {
+  explicit MassComponent(const ConfigNode& section) : Component(kDiscipline) {
     for (const auto& key : kMovedKeys) {
       if (section.has(key)) {
         throw InputError(section.pointer_of(key),
@@ -301,10 +303,6 @@ class MassComponent final : public Component {
   std::array<OutputId, 3> hover_, cruise_;
 };
 
-std::unique_ptr<Component> make_mass_component(const ConfigNode& section) {
-  return std::make_unique<MassComponent>(section);
-}
-
 nlohmann::json example_section() {
   const auto item = [](const char* name, const char* category, double mass_kg, double x_m) {
     return nlohmann::json{{"name", name}, {"category", category}, {"mass_kg", mass_kg},
@@ -320,11 +318,7 @@ nlohmann::json example_section() {
 }  // namespace
 
 DisciplineEntry mass_discipline() {
-  return {.name = kName,
-          .description = kDescription,
-          .run_position = 50,
-          .make = make_mass_component,
-          .example = example_section()};
+  return declared_discipline<MassComponent>(kDiscipline, example_section());
 }
 
 }  // namespace tandem::mass

@@ -17,10 +17,14 @@ namespace tandem::tail {
 
 namespace {
 
-constexpr const char* kName = "aileron";
-constexpr const char* kDescription =
-    "aileron sizing inside the elevon: inner edge and area ratio for 60 deg of bank in 1.3 s at "
-    "V_MC (paper III.C.3, Eq 32-38), or the roll check of elevons that are also the ailerons";
+constexpr DisciplineDeclaration kDiscipline{
+    .name = "aileron",
+    .description =
+        "aileron sizing inside the elevon: inner edge and area ratio for 60 deg of bank in 1.3 s "
+        "at "
+        "V_MC (paper III.C.3, Eq 32-38), or the roll check of elevons that are also the ailerons",
+    .variable_prefix = "aileron.",
+    .run_position = 110};
 
 // How S_a/S_i is found (config key `sizing`).
 enum class AileronSizing {
@@ -62,8 +66,7 @@ struct AileronPoint {
 
 class AileronComponent final : public Component {
  public:
-  explicit AileronComponent(const ConfigNode& section)
-      : Component(kName, kDescription, kName, "aileron.") {
+  explicit AileronComponent(const ConfigNode& section) : Component(kDiscipline) {
     const std::string sizing =
         section.choice("sizing",
                        {"tapered_elevon_intersection", "constant_chord_intersection",
@@ -344,10 +347,6 @@ class AileronComponent final : public Component {
   OutputId roll_rate_, required_rate_, area_in_elevon_, roll_deflection_;
 };
 
-std::unique_ptr<Component> make_aileron_component(const ConfigNode& section) {
-  return std::make_unique<AileronComponent>(section);
-}
-
 nlohmann::json aileron_example_section() {
   return {
       {"max_deflection_deg", 30.0}, {"front_airfoil_cd0", 0.00347}, {"rear_airfoil_cd0", 0.00347}};
@@ -356,11 +355,7 @@ nlohmann::json aileron_example_section() {
 }  // namespace
 
 DisciplineEntry aileron_discipline() {
-  return {.name = kName,
-          .description = kDescription,
-          .run_position = 110,
-          .make = make_aileron_component,
-          .example = aileron_example_section()};
+  return declared_discipline<AileronComponent>(kDiscipline, aileron_example_section());
 }
 
 }  // namespace tandem::tail

@@ -15,10 +15,13 @@ namespace tandem::tail {
 
 namespace {
 
-constexpr const char* kName = "elevon";
-constexpr const char* kDescription =
-    "elevon sizing: the smallest chord ratio that pitches the aircraft up at stall at the forward "
-    "CG (paper III.C.2, Eq 29-31, 37, 1)";
+constexpr DisciplineDeclaration kDiscipline{.name = "elevon",
+                                            .description =
+                                                "elevon sizing: the smallest chord ratio that "
+                                                "pitches the aircraft up at stall at the forward "
+                                                "CG (paper III.C.2, Eq 29-31, 37, 1)",
+                                            .variable_prefix = "elevon.",
+                                            .run_position = 90};
 
 // The wing inputs and the elevon outputs of one wing ("front" or "rear").
 struct ElevonWing : wing::WingInputIds {
@@ -38,8 +41,7 @@ struct ElevonOnWing {
 
 class ElevonComponent final : public Component {
  public:
-  explicit ElevonComponent(const ConfigNode& section)
-      : Component(kName, kDescription, kName, "elevon.") {
+  explicit ElevonComponent(const ConfigNode& section) : Component(kDiscipline) {
     fixed_ = section.choice("sizing", {"smallest_chord_ratio", "fixed_chord_ratio"},
                             "smallest_chord_ratio") == "fixed_chord_ratio";
     if (fixed_) {
@@ -214,10 +216,6 @@ class ElevonComponent final : public Component {
   OutputId chord_ratio_out_, stall_cm_;
 };
 
-std::unique_ptr<Component> make_elevon_component(const ConfigNode& section) {
-  return std::make_unique<ElevonComponent>(section);
-}
-
 // The Wigeon's elevon (paper III.C.2), for `tandem list`.
 nlohmann::json elevon_example_section() {
   return {{"max_chord_ratio", 0.25},
@@ -229,11 +227,7 @@ nlohmann::json elevon_example_section() {
 }  // namespace
 
 DisciplineEntry elevon_discipline() {
-  return {.name = kName,
-          .description = kDescription,
-          .run_position = 90,
-          .make = make_elevon_component,
-          .example = elevon_example_section()};
+  return declared_discipline<ElevonComponent>(kDiscipline, elevon_example_section());
 }
 
 }  // namespace tandem::tail

@@ -19,16 +19,19 @@ namespace tandem::tail {
 
 namespace {
 
-constexpr const char* kName = "vertical_tail";
-constexpr const char* kDescription =
-    "vertical tail and rudder sizing: C_n_beta target (Eq 17-21) and engine-out yaw trim (Eq "
-    "22-28), with the arm of the sized tail (Eq 11-16) (paper III.C.1); one centreline fin, or a "
-    "pair of canted tip fins on the rear wing without a rudder (then no engine-out case)";
+constexpr DisciplineDeclaration kDiscipline{
+    .name = "vertical_tail",
+    .description =
+        "vertical tail and rudder sizing: C_n_beta target (Eq 17-21) and engine-out yaw trim (Eq "
+        "22-28), with the arm of the sized tail (Eq 11-16) (paper III.C.1); one centreline fin, or "
+        "a "
+        "pair of canted tip fins on the rear wing without a rudder (then no engine-out case)",
+    .variable_prefix = "tail.",
+    .run_position = 80};
 
 class VerticalTailComponent final : public Component {
  public:
-  explicit VerticalTailComponent(const ConfigNode& section)
-      : Component(kName, kDescription, kName, "tail.") {
+  explicit VerticalTailComponent(const ConfigNode& section) : Component(kDiscipline) {
     tip_fins_ = section.choice("arrangement", {"centreline_fin", "tip_fins"}) == "tip_fins";
     if (!section.has("rudder")) {
       throw InputError(section.pointer_of("rudder"),
@@ -465,10 +468,6 @@ class VerticalTailComponent final : public Component {
   OutputId cant_out_, side_force_slope_, no_rudder_span_ratio_;
 };
 
-std::unique_ptr<Component> make_vertical_tail_component(const ConfigNode& section) {
-  return std::make_unique<VerticalTailComponent>(section);
-}
-
 // The Wigeon's fin (paper III.C.1, Table 2) with the design code's engine-out arms.
 nlohmann::json vertical_tail_example_section() {
   return {{"arrangement", "centreline_fin"},
@@ -487,11 +486,7 @@ nlohmann::json vertical_tail_example_section() {
 }  // namespace
 
 DisciplineEntry vertical_tail_discipline() {
-  return {.name = kName,
-          .description = kDescription,
-          .run_position = 80,
-          .make = make_vertical_tail_component,
-          .example = vertical_tail_example_section()};
+  return declared_discipline<VerticalTailComponent>(kDiscipline, vertical_tail_example_section());
 }
 
 }  // namespace tandem::tail

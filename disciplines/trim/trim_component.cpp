@@ -22,10 +22,13 @@ namespace tandem::trim {
 
 namespace {
 
-constexpr const char* kName = "cruise_trim";
-constexpr const char* kDescription =
-    "cruise trim: lift = weight, C_m = 0 (Eq 1), thrust = drag at MTOM and both CG extremes; "
-    "alpha, elevon, thrust, power (reference section 5.4)";
+constexpr DisciplineDeclaration kDiscipline{
+    .name = "cruise_trim",
+    .description =
+        "cruise trim: lift = weight, C_m = 0 (Eq 1), thrust = drag at MTOM and both CG extremes; "
+        "alpha, elevon, thrust, power (reference section 5.4)",
+    .variable_prefix = "trim.",
+    .run_position = 100};
 
 // The inputs of one wing ("front" or "rear"), all owned by the wing placement or the elevon.
 struct WingIds : wing::WingInputIds {
@@ -39,8 +42,7 @@ struct StateIds {
 
 class CruiseTrimComponent final : public Component {
  public:
-  explicit CruiseTrimComponent(const ConfigNode& section)
-      : Component(kName, kDescription, kName, "trim.") {
+  explicit CruiseTrimComponent(const ConfigNode& section) : Component(kDiscipline) {
     tandem_ = section.choice("polar", {"per_wing", "tandem"}, "per_wing") == "tandem";
     from_layout_ =
         section.choice("thrust_split", {"rotor_layout", "given"}, "rotor_layout") == "rotor_layout";
@@ -312,10 +314,6 @@ class CruiseTrimComponent final : public Component {
   StateIds mtom_state_{}, fwd_state_{}, aft_state_{};
 };
 
-std::unique_ptr<Component> make_cruise_trim_component(const ConfigNode& section) {
-  return std::make_unique<CruiseTrimComponent>(section);
-}
-
 nlohmann::json example_section() {
   return {{"front_incidence_deg", 0.0},
           {"rear_incidence_deg", 0.0},
@@ -333,11 +331,7 @@ nlohmann::json example_section() {
 // After the elevon, whose lift per radian it reads; the wing placement and the tail read its
 // cruise state in the next pass (starting values in solver.initial_values).
 DisciplineEntry discipline() {
-  return {.name = kName,
-          .description = kDescription,
-          .run_position = 100,
-          .make = make_cruise_trim_component,
-          .example = example_section()};
+  return declared_discipline<CruiseTrimComponent>(kDiscipline, example_section());
 }
 
 }  // namespace tandem::trim

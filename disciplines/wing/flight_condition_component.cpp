@@ -13,14 +13,16 @@ namespace tandem::wing {
 
 namespace {
 
-constexpr const char* kName = "flight_condition";
-constexpr const char* kDescription =
-    "ISA cruise air, Mach, dynamic pressure and minimum control speed V_MC (paper Table 1-2)";
+constexpr DisciplineDeclaration kDiscipline{
+    .name = "flight_condition",
+    .description =
+        "ISA cruise air, Mach, dynamic pressure and minimum control speed V_MC (paper Table 1-2)",
+    .variable_prefix = "flight.",
+    .run_position = 10};
 
 class FlightConditionComponent final : public Component {
  public:
-  explicit FlightConditionComponent(const ConfigNode& section)
-      : Component(kName, kDescription, kName, "flight.") {
+  explicit FlightConditionComponent(const ConfigNode& section) : Component(kDiscipline) {
     require_increasing(section, "stall_speed_m_s", "cruise_speed_m_s", "m/s",
                        "the aircraft cruises above its stall speed");
     altitude_ = parameter("altitude_m", "m", "cruise altitude (ISA troposphere)",
@@ -83,10 +85,6 @@ class FlightConditionComponent final : public Component {
   OutputId density_, temperature_, pressure_, sound_, mach_, dynamic_pressure_, min_control_speed_;
 };
 
-std::unique_ptr<Component> make_flight_condition_component(const ConfigNode& section) {
-  return std::make_unique<FlightConditionComponent>(section);
-}
-
 nlohmann::json flight_condition_example() {
   return {{"altitude_m", 1000.0}, {"cruise_speed_m_s", 72.18676}, {"stall_speed_m_s", 40.0}};
 }
@@ -94,11 +92,7 @@ nlohmann::json flight_condition_example() {
 }  // namespace
 
 DisciplineEntry flight_condition_discipline() {
-  return {.name = kName,
-          .description = kDescription,
-          .run_position = 10,
-          .make = make_flight_condition_component,
-          .example = flight_condition_example()};
+  return declared_discipline<FlightConditionComponent>(kDiscipline, flight_condition_example());
 }
 
 }  // namespace tandem::wing

@@ -20,10 +20,13 @@ namespace tandem::wing {
 
 namespace {
 
-constexpr const char* kName = "wing_placement";
-constexpr const char* kDescription =
-    "wing placement and sizing: neutral point, static margin, pitch-control CG limit (paper "
-    "III.A-B, Eq 1-10)";
+constexpr DisciplineDeclaration kDiscipline{
+    .name = "wing_placement",
+    .description =
+        "wing placement and sizing: neutral point, static margin, pitch-control CG limit (paper "
+        "III.A-B, Eq 1-10)",
+    .variable_prefix = "wing.",
+    .run_position = 30};
 
 // Where each wing's cruise C_L (and the thrust terms of Eq 1 and the shaft power of Eq 7) come
 // from: given, equal on both wings at W/(q S), or the cruise trim.
@@ -48,8 +51,7 @@ struct WingIds {
 
 class WingPlacementComponent final : public Component {
  public:
-  explicit WingPlacementComponent(const ConfigNode& section)
-      : Component(kName, kDescription, kName, "wing.") {
+  explicit WingPlacementComponent(const ConfigNode& section) : Component(kDiscipline) {
     const std::string lift =
         section.choice("cruise_lift", kCruiseLiftSources, "per_wing_coefficients");
     cruise_lift_ = static_cast<CruiseLift>(
@@ -362,10 +364,6 @@ class WingPlacementComponent final : public Component {
   OutputId static_margin_, cg_limit_, cruise_cm_, induced_drag_, drag_;
 };
 
-std::unique_ptr<Component> make_wing_placement_component(const ConfigNode& section) {
-  return std::make_unique<WingPlacementComponent>(section);
-}
-
 nlohmann::json wing_placement_example() {
   nlohmann::json section = {{"total_area_m2", 19.821342},
                             {"area_ratio", 1.0},
@@ -396,11 +394,7 @@ nlohmann::json wing_placement_example() {
 }  // namespace
 
 DisciplineEntry wing_placement_discipline() {
-  return {.name = kName,
-          .description = kDescription,
-          .run_position = 30,
-          .make = make_wing_placement_component,
-          .example = wing_placement_example()};
+  return declared_discipline<WingPlacementComponent>(kDiscipline, wing_placement_example());
 }
 
 }  // namespace tandem::wing

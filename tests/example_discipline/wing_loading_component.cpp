@@ -6,14 +6,16 @@ namespace tandem::example {
 
 namespace {
 
-constexpr const char* kName = "wing_loading";
-constexpr const char* kDescription =
-    "wing loading W/S at MTOM against a limit (the example of docs/adding_a_discipline.md)";
+constexpr DisciplineDeclaration kDiscipline{
+    .name = "wing_loading",
+    .description =
+        "wing loading W/S at MTOM against a limit (the example of docs/adding_a_discipline.md)",
+    .variable_prefix = "loading.",
+    .run_position = 115};
 
 class WingLoadingComponent final : public Component {
  public:
-  explicit WingLoadingComponent(const ConfigNode& /*section*/)
-      : Component(kName, kDescription, kName, "loading.") {
+  explicit WingLoadingComponent(const ConfigNode& /*section*/) : Component(kDiscipline) {
     // Read by name: the mass build-up, the flight condition and the wing placement own these.
     mtom_ = coupled("mass.mtom_kg", "kg", "maximum take-off mass", positive());
     gravity_ = coupled("flight.gravity_m_s2", "m/s2", "gravitational acceleration", positive());
@@ -38,18 +40,11 @@ class WingLoadingComponent final : public Component {
   OutputId loading_;
 };
 
-std::unique_ptr<Component> make_wing_loading_component(const ConfigNode& section) {
-  return std::make_unique<WingLoadingComponent>(section);
-}
-
 }  // namespace
 
 DisciplineEntry wing_loading_discipline() {
-  return {.name = kName,
-          .description = kDescription,
-          .run_position = 115,
-          .make = make_wing_loading_component,
-          .example = {{"max_wing_loading_n_m2", 1500.0}}};
+  return declared_discipline<WingLoadingComponent>(kDiscipline,
+                                                   {{"max_wing_loading_n_m2", 1500.0}});
 }
 
 }  // namespace tandem::example
