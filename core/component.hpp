@@ -120,6 +120,12 @@ class Component {
   // An output by its name, unit and description; `key` shows it in the run summary.
   OutputId output(std::string name, std::string unit, std::string description, bool key = false,
                   std::size_t size = 1);
+  // The same for an output named variable_prefix + quantity, as parameter() names its
+  // parameters: prefixed_output("track_width_m", ...) declares "gear.track_width_m".
+  OutputId prefixed_output(const std::string& quantity, std::string unit, std::string description,
+                           bool key = false) {
+    return output(variable_prefix_ + quantity, std::move(unit), std::move(description), key);
+  }
   void add_constraint(ConstraintSpec spec);
   // For the physics: an AnalysisError carrying this component's name.
   [[noreturn]] void fail(const std::string& message) const;

@@ -3,7 +3,11 @@
 // The names of the stability and control derivatives (paper Table 5) and of the reference
 // quantities of the equations of motion, mapped onto the dynamics structs. Every discipline that
 // produces or reads them by name ("derivatives.<key>", "dynamics.<key>") uses these tables.
+#include <cstddef>
+#include <vector>
+
 #include "core/bounds.hpp"
+#include "core/component.hpp"
 #include "disciplines/dynamics/state_space.hpp"
 
 namespace tandem::dynamics {
@@ -61,5 +65,30 @@ inline const ReferenceKey kReferenceKeys[] = {
     {"V0_m_s", "m/s", "trim airspeed", positive(), &ReferenceQuantities::V0_m_s},
     {"chord_m", "m", "reference chord c-bar (Eq 3)", positive(), &ReferenceQuantities::chord_m},
     {"span_m", "m", "reference span b", positive(), &ReferenceQuantities::span_m}};
+
+// A discipline's inputs for the equations of motion (Eq 76-79): one per entry of the key tables
+// above, in their order.
+struct EquationsOfMotionInputs {
+  std::vector<InputId> symmetric, asymmetric, reference;
+};
+
+// The derivatives and reference quantities the equations of motion take, read from the inputs.
+struct EquationsOfMotion {
+  SymmetricDerivatives symmetric;
+  AsymmetricDerivatives asymmetric;
+  ReferenceQuantities reference;
+};
+
+[[nodiscard]] inline EquationsOfMotion read_equations_of_motion(
+    const Inputs& in, const EquationsOfMotionInputs& ids) {
+  EquationsOfMotion m;
+  for (std::size_t i = 0; i < ids.symmetric.size(); ++i)
+    m.symmetric.*kSymmetricKeys[i].member = in[ids.symmetric[i]];
+  for (std::size_t i = 0; i < ids.asymmetric.size(); ++i)
+    m.asymmetric.*kAsymmetricKeys[i].member = in[ids.asymmetric[i]];
+  for (std::size_t i = 0; i < ids.reference.size(); ++i)
+    m.reference.*kReferenceKeys[i].member = in[ids.reference[i]];
+  return m;
+}
 
 }  // namespace tandem::dynamics

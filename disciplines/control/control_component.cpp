@@ -39,10 +39,12 @@ class ControlComponent final : public Component {
  public:
   explicit ControlComponent(const ConfigNode& section)
       : Component(kDiscipline), structure_(read_structure(section)) {
-    for (const auto& k : kSymmetricKeys) symmetric_.push_back(open_loop("derivatives.", k.key));
-    for (const auto& k : kAsymmetricKeys) asymmetric_.push_back(open_loop("derivatives.", k.key));
+    for (const auto& k : kSymmetricKeys)
+      motion_.symmetric.push_back(open_loop("derivatives.", k.key));
+    for (const auto& k : kAsymmetricKeys)
+      motion_.asymmetric.push_back(open_loop("derivatives.", k.key));
     for (const auto& k : kReferenceKeys)
-      reference_.push_back(open_loop("dynamics.", k.key, k.unit, k.bounds));
+      motion_.reference.push_back(open_loop("dynamics.", k.key, k.unit, k.bounds));
     for (const auto& k : kSettings) {
       settings_.push_back(parameter({.name = std::string("control.") + k.loop + "_" + k.key,
                                      .unit = k.unit,
@@ -168,15 +170,10 @@ class ControlComponent final : public Component {
   }
 
   void do_compute(const Inputs& in, Outputs& o) const override {
-    SymmetricDerivatives sd;
-    AsymmetricDerivatives ad;
-    ReferenceQuantities rq;
-    for (std::size_t i = 0; i < symmetric_.size(); ++i)
-      sd.*kSymmetricKeys[i].member = in[symmetric_[i]];
-    for (std::size_t i = 0; i < asymmetric_.size(); ++i)
-      ad.*kAsymmetricKeys[i].member = in[asymmetric_[i]];
-    for (std::size_t i = 0; i < reference_.size(); ++i)
-      rq.*kReferenceKeys[i].member = in[reference_[i]];
+    const dynamics::EquationsOfMotion motion = dynamics::read_equations_of_motion(in, motion_);
+    const AsymmetricDerivatives& ad = motion.asymmetric;
+    const SymmetricDerivatives& sd = motion.symmetric;
+    const ReferenceQuantities& rq = motion.reference;
     Settings s{};
     for (std::size_t i = 0; i < settings_.size(); ++i) s.*kSettings[i].member = in[settings_[i]];
     if (dynamics::symmetric_c1_singular(sd, rq) || dynamics::asymmetric_c1_singular(ad, rq)) {
@@ -213,7 +210,8 @@ class ControlComponent final : public Component {
   inline static const std::string kInfinite = " (" + format_number(kInfiniteMargin) + ": infinite)";
 
   Structure structure_;
-  std::vector<InputId> symmetric_, asymmetric_, reference_, settings_;
+  dynamics::EquationsOfMotionInputs motion_;
+  std::vector<InputId> settings_;
   OutputId pitch_kp_, pitch_ki_, rudder_gm_, rudder_pm_;
   std::vector<OutputId> heading_gains_out_;
   LoopOutputs pitch_{}, heading_{};

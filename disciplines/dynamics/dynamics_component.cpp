@@ -89,10 +89,10 @@ class DynamicsComponent final : public Component {
  public:
   explicit DynamicsComponent(const ConfigNode& section) : Component(kDiscipline) {
     if (const auto responses = section.optional_object("responses")) declare_responses(*responses);
-    for (const auto& k : kSymmetricKeys) symmetric_.push_back(derivative(k.key));
-    for (const auto& k : kAsymmetricKeys) asymmetric_.push_back(derivative(k.key));
+    for (const auto& k : kSymmetricKeys) motion_.symmetric.push_back(derivative(k.key));
+    for (const auto& k : kAsymmetricKeys) motion_.asymmetric.push_back(derivative(k.key));
     for (const auto& k : kReferenceKeys) {
-      reference_.push_back(parameter(k.key, k.unit, k.description, k.bounds));
+      motion_.reference.push_back(parameter(k.key, k.unit, k.description, k.bounds));
     }
     min_spiral_double_ =
         parameter("min_spiral_time_to_double_s", "s",
@@ -201,15 +201,10 @@ class DynamicsComponent final : public Component {
   }
 
   void do_compute(const Inputs& in, Outputs& out) const override {
-    SymmetricDerivatives s;
-    AsymmetricDerivatives a;
-    ReferenceQuantities r;
-    for (std::size_t i = 0; i < symmetric_.size(); ++i)
-      s.*kSymmetricKeys[i].member = in[symmetric_[i]];
-    for (std::size_t i = 0; i < asymmetric_.size(); ++i)
-      a.*kAsymmetricKeys[i].member = in[asymmetric_[i]];
-    for (std::size_t i = 0; i < reference_.size(); ++i)
-      r.*kReferenceKeys[i].member = in[reference_[i]];
+    const EquationsOfMotion motion = read_equations_of_motion(in, motion_);
+    const SymmetricDerivatives& s = motion.symmetric;
+    const AsymmetricDerivatives& a = motion.asymmetric;
+    const ReferenceQuantities& r = motion.reference;
     if (symmetric_c1_singular(s, r)) {
       fail(
           "the symmetric C1 matrix (Eq 67) is singular: muc, KY2 and CZadot - 2 muc must be "
@@ -384,7 +379,7 @@ class DynamicsComponent final : public Component {
     OutputId re, im, count;
   };
 
-  std::vector<InputId> symmetric_, asymmetric_, reference_;
+  EquationsOfMotionInputs motion_;
   InputId min_spiral_double_, min_dutch_damping_;
   std::vector<ZeroOutputs> zero_outputs_;
   std::size_t steps_ = 0;

@@ -228,14 +228,6 @@ class LandingGearComponent final : public Component {
                       "x of the rear wing (its rotors; matters for unequal tracks)", any_value());
   }
 
-  OutputId out(const std::string& quantity, std::string unit, std::string description,
-               bool key = false) {
-    return add_output({.name = "gear." + quantity,
-                       .unit = std::move(unit),
-                       .description = std::move(description),
-                       .key = key});
-  }
-
   // Skids have no nose track, no wheel loads and no nose/main split of the mass (not
   // applicable), and add the tip-forward angle; the other outputs are the wheels', with the skid
   // and the ends of its contact where the wheels have the tipping line and the main wheels.
@@ -243,97 +235,111 @@ class LandingGearComponent final : public Component {
     const auto wheels_or_skids = [&](std::string wheels, std::string skids) {
       return skids_ ? std::move(skids) : std::move(wheels);
     };
-    height_ = out("height_m", "m",
-                  wheels_or_skids("gear height: fuselage bottom above the ground",
-                                  "gear height: fuselage bottom above the ground (skid height)"),
-                  true);
-    track_ = out(
+    height_ = prefixed_output(
+        "height_m", "m",
+        wheels_or_skids("gear height: fuselage bottom above the ground",
+                        "gear height: fuselage bottom above the ground (skid height)"),
+        true);
+    track_ = prefixed_output(
         "track_width_m", "m",
         wheels_or_skids("main-wheel track width", "skid track width (centreline to centreline)"),
         true);
     if (!skids_) {
-      nose_track_ = out("nose_track_width_m", "m", "nose-wheel track width");
-      widest_track_ = out("widest_track_width_m", "m", "the wider of the two track widths");
+      nose_track_ = prefixed_output("nose_track_width_m", "m", "nose-wheel track width");
+      widest_track_ =
+          prefixed_output("widest_track_width_m", "m", "the wider of the two track widths");
     }
-    outboard_ = out("outboard_m", "m",
-                    "how far the " + wheels_or_skids("main gears", "skids") +
-                        " stand outboard of the fuselage side",
-                    true);
+    outboard_ = prefixed_output("outboard_m", "m",
+                                "how far the " + wheels_or_skids("main gears", "skids") +
+                                    " stand outboard of the fuselage side",
+                                true);
     if (!skids_) {
-      nose_outboard_ =
-          out("nose_outboard_m", "m", "how far the nose gears stand outboard of the fuselage side");
+      nose_outboard_ = prefixed_output(
+          "nose_outboard_m", "m", "how far the nose gears stand outboard of the fuselage side");
     }
-    height_driver_ = out("height_driver", "-",
-                         "requirement setting the height: 0 none (fuselage on the ground), 1 wing "
-                         "clearance (Eq 84), 2 rotor clearance, 3 tail strike (tip-back angle)",
-                         true);
-    track_driver_ =
-        out("track_driver", "-",
-            "requirement setting the track: 1 turn-over (Eq 83), 2 " +
-                wheels_or_skids("tip-back (widened so a lower gear keeps the CG ahead)",
-                                "tip-back or tip-forward (widened so a lower gear keeps the CG "
-                                "inside the skid contact)") +
-                ", 3 maximum track (turn-over not met)",
-            true);
-    feasible_ = out("placement_feasible", "-",
-                    "1 when the placement meets every criterion, 0 when no placement does", true);
-    cg_distance_ = out("cg_distance_m", "m",
-                       wheels_or_skids("CG distance inboard of the tipping line (most critical "
-                                       "x_cg)",
-                                       "CG distance inboard of the skid (half the track)"));
-    turnover_distance_ = out("turnover_required_distance_m", "m",
-                             "distance the maximum turn-over angle needs, (z_cg + h) / tan(psi) "
-                             "(Eq 83)");
-    turnover_angle_ = out("turnover_angle_rad", "rad",
-                          wheels_or_skids("turn-over angle (Eq 83, Fig 28)",
-                                          "turn-over angle about the skid (Eq 83)"));
+    height_driver_ =
+        prefixed_output("height_driver", "-",
+                        "requirement setting the height: 0 none (fuselage on the ground), 1 wing "
+                        "clearance (Eq 84), 2 rotor clearance, 3 tail strike (tip-back angle)",
+                        true);
+    track_driver_ = prefixed_output(
+        "track_driver", "-",
+        "requirement setting the track: 1 turn-over (Eq 83), 2 " +
+            wheels_or_skids("tip-back (widened so a lower gear keeps the CG ahead)",
+                            "tip-back or tip-forward (widened so a lower gear keeps the CG "
+                            "inside the skid contact)") +
+            ", 3 maximum track (turn-over not met)",
+        true);
+    feasible_ = prefixed_output(
+        "placement_feasible", "-",
+        "1 when the placement meets every criterion, 0 when no placement does", true);
+    cg_distance_ =
+        prefixed_output("cg_distance_m", "m",
+                        wheels_or_skids("CG distance inboard of the tipping line (most critical "
+                                        "x_cg)",
+                                        "CG distance inboard of the skid (half the track)"));
+    turnover_distance_ =
+        prefixed_output("turnover_required_distance_m", "m",
+                        "distance the maximum turn-over angle needs, (z_cg + h) / tan(psi) "
+                        "(Eq 83)");
+    turnover_angle_ = prefixed_output("turnover_angle_rad", "rad",
+                                      wheels_or_skids("turn-over angle (Eq 83, Fig 28)",
+                                                      "turn-over angle about the skid (Eq 83)"));
     if (!skids_) {
-      nose_load_min_ = out("nose_load_fraction_min", "-",
-                           "share of the weight on the nose wheels at the aft CG");
-      nose_load_max_ = out("nose_load_fraction_max", "-",
-                           "share of the weight on the nose wheels at the forward CG");
-      main_load_min_ = out("main_load_fraction_min", "-",
-                           "share of the weight on the main wheels at the forward CG");
+      nose_load_min_ = prefixed_output("nose_load_fraction_min", "-",
+                                       "share of the weight on the nose wheels at the aft CG");
+      nose_load_max_ = prefixed_output("nose_load_fraction_max", "-",
+                                       "share of the weight on the nose wheels at the forward CG");
+      main_load_min_ = prefixed_output("main_load_fraction_min", "-",
+                                       "share of the weight on the main wheels at the forward CG");
     }
     const std::string pivot =
         wheels_or_skids("the main wheels", "the rear end of the skid contact");
-    wing_height_ = out("wing_clearance_height_m", "m",
-                       "gear height the front wing rotated vertical needs at this track (Eq 84)");
-    wing_outboard_ = out("wing_point_outboard_m", "m",
-                         "lowest point of the rotated wing outboard of the " +
-                             wheels_or_skids("tipping line", "skid") +
-                             " (<= 0: inboard, only its height counts)");
-    rotor_height_ = out("rotor_clearance_height_m", "m",
+    wing_height_ =
+        prefixed_output("wing_clearance_height_m", "m",
+                        "gear height the front wing rotated vertical needs at this track (Eq 84)");
+    wing_outboard_ = prefixed_output("wing_point_outboard_m", "m",
+                                     "lowest point of the rotated wing outboard of the " +
+                                         wheels_or_skids("tipping line", "skid") +
+                                         " (<= 0: inboard, only its height counts)");
+    rotor_height_ =
+        prefixed_output("rotor_clearance_height_m", "m",
                         "gear height the rotor discs need at this track, wings horizontal");
-    tail_height_ = out("tail_strike_height_m", "m", "gear height the minimum tip-back angle needs");
-    tip_back_ = out("tip_back_angle_rad", "rad",
-                    "tip-back angle: nose-up pitch about " + pivot + " until the tail strikes");
-    cg_angle_ = out("cg_angle_from_vertical_rad", "rad",
-                    "angle from the vertical at " + pivot + " to the aft, highest CG");
-    required_cg_angle_ = out("required_cg_angle_rad", "rad",
-                             "the larger of the tip-back angle and the minimum tip-back angle");
+    tail_height_ = prefixed_output("tail_strike_height_m", "m",
+                                   "gear height the minimum tip-back angle needs");
+    tip_back_ =
+        prefixed_output("tip_back_angle_rad", "rad",
+                        "tip-back angle: nose-up pitch about " + pivot + " until the tail strikes");
+    cg_angle_ = prefixed_output("cg_angle_from_vertical_rad", "rad",
+                                "angle from the vertical at " + pivot + " to the aft, highest CG");
+    required_cg_angle_ =
+        prefixed_output("required_cg_angle_rad", "rad",
+                        "the larger of the tip-back angle and the minimum tip-back angle");
     if (skids_) {
-      front_cg_angle_ = out("front_cg_angle_from_vertical_rad", "rad",
-                            "angle from the vertical at the front end of the skid contact to the "
-                            "forward, highest CG (tip-forward; negative: CG ahead of the contact)");
-      required_front_cg_angle_ =
-          out("required_front_cg_angle_rad", "rad", "min_tip_forward_angle_deg in radians");
+      front_cg_angle_ =
+          prefixed_output("front_cg_angle_from_vertical_rad", "rad",
+                          "angle from the vertical at the front end of the skid contact to the "
+                          "forward, highest CG (tip-forward; negative: CG ahead of the contact)");
+      required_front_cg_angle_ = prefixed_output("required_front_cg_angle_rad", "rad",
+                                                 "min_tip_forward_angle_deg in radians");
     }
-    mass_ = out("mass_kg", "kg", wheels_or_skids("gear mass", "skid mass") + " (fraction of MTOM)",
-                true);
+    mass_ = prefixed_output(
+        "mass_kg", "kg", wheels_or_skids("gear mass", "skid mass") + " (fraction of MTOM)", true);
     if (!skids_) {
-      nose_mass_ = out("nose_mass_kg", "kg", "mass of the two nose gears");
-      main_mass_ = out("main_mass_kg", "kg", "mass of the two main gears");
-      nose_item_x_ = out("nose_x_m", "m", "x of the nose gears");
-      main_item_x_ = out("main_x_m", "m", "x of the main gears");
+      nose_mass_ = prefixed_output("nose_mass_kg", "kg", "mass of the two nose gears");
+      main_mass_ = prefixed_output("main_mass_kg", "kg", "mass of the two main gears");
+      nose_item_x_ = prefixed_output("nose_x_m", "m", "x of the nose gears");
+      main_item_x_ = prefixed_output("main_x_m", "m", "x of the main gears");
     }
-    item_x_ = out("x_m", "m",
-                  wheels_or_skids("x of the whole gear's mass centre (mass-weighted)",
-                                  "x of the skids' mass centre: mid-contact (our assumption)"));
-    item_z_ = out("z_m", "m",
-                  "z of the " + wheels_or_skids("gear's", "skids'") +
-                      " mass centre: half the gear height below the fuselage bottom (our "
-                      "assumption)");
+    item_x_ = prefixed_output(
+        "x_m", "m",
+        wheels_or_skids("x of the whole gear's mass centre (mass-weighted)",
+                        "x of the skids' mass centre: mid-contact (our assumption)"));
+    item_z_ =
+        prefixed_output("z_m", "m",
+                        "z of the " + wheels_or_skids("gear's", "skids'") +
+                            " mass centre: half the gear height below the fuselage bottom (our "
+                            "assumption)");
   }
 
   void declare_constraints() {

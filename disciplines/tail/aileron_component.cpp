@@ -159,41 +159,43 @@ class AileronComponent final : public Component {
   }
 
   void declare_outputs() {
-    const auto out = [&](std::string quantity, std::string unit, std::string description,
-                         bool key = false) {
-      return add_output({.name = "aileron." + quantity,
-                         .unit = std::move(unit),
-                         .description = std::move(description),
-                         .key = key});
-    };
-    area_ratio_out_ = out("area_ratio", "-", "aileron area ratio S_a / S_i", true);
-    inner_edge_ = out("inner_edge_fraction", "-", "inner edge b1 over the half span", true);
-    outer_edge_out_ = out("outer_edge_fraction", "-", "outer edge b2 over the half span");
-    effectiveness_ = out("effectiveness", "-", "aileron effectiveness tau_a (Eq 37)", true);
-    derivative_ = out("cl_delta_a_per_rad", "1/rad", "roll control derivative (Eq 34, 36)", true);
-    damping_ = out("roll_damping_cl_p", "-", "roll damping C_l_p (Eq 35, 36)");
-    roll_rate_ =
-        out("roll_rate_rad_s", "rad/s", "steady roll rate at full aileron, V_MC (Eq 33)", true);
-    required_rate_ = out("required_roll_rate_rad_s", "rad/s",
-                         "roll rate of the requirement: bank angle over time (Eq 33)");
-    area_in_elevon_ = out("max_area_ratio_in_elevon", "-",
-                          "area ratio the elevon offers between b1 and b2 (Eq 38)");
-    front_.inner_edge_y = out("front_inner_edge_y_m", "m", "inner edge b1 on the front wing");
-    front_.aileron_span = out("front_span_m", "m", "aileron span b2 - b1 on the front wing");
-    rear_.inner_edge_y = out("rear_inner_edge_y_m", "m", "inner edge b1 on the rear wing");
-    rear_.aileron_span = out("rear_span_m", "m", "aileron span b2 - b1 on the rear wing");
+    area_ratio_out_ = prefixed_output("area_ratio", "-", "aileron area ratio S_a / S_i", true);
+    inner_edge_ =
+        prefixed_output("inner_edge_fraction", "-", "inner edge b1 over the half span", true);
+    outer_edge_out_ =
+        prefixed_output("outer_edge_fraction", "-", "outer edge b2 over the half span");
+    effectiveness_ =
+        prefixed_output("effectiveness", "-", "aileron effectiveness tau_a (Eq 37)", true);
+    derivative_ =
+        prefixed_output("cl_delta_a_per_rad", "1/rad", "roll control derivative (Eq 34, 36)", true);
+    damping_ = prefixed_output("roll_damping_cl_p", "-", "roll damping C_l_p (Eq 35, 36)");
+    roll_rate_ = prefixed_output("roll_rate_rad_s", "rad/s",
+                                 "steady roll rate at full aileron, V_MC (Eq 33)", true);
+    required_rate_ = prefixed_output("required_roll_rate_rad_s", "rad/s",
+                                     "roll rate of the requirement: bank angle over time (Eq 33)");
+    area_in_elevon_ = prefixed_output("max_area_ratio_in_elevon", "-",
+                                      "area ratio the elevon offers between b1 and b2 (Eq 38)");
+    front_.inner_edge_y =
+        prefixed_output("front_inner_edge_y_m", "m", "inner edge b1 on the front wing");
+    front_.aileron_span =
+        prefixed_output("front_span_m", "m", "aileron span b2 - b1 on the front wing");
+    rear_.inner_edge_y =
+        prefixed_output("rear_inner_edge_y_m", "m", "inner edge b1 on the rear wing");
+    rear_.aileron_span =
+        prefixed_output("rear_span_m", "m", "aileron span b2 - b1 on the rear wing");
     for (auto& [w, side] : {std::pair<AileronWing&, std::string>{front_, "front"},
                             std::pair<AileronWing&, std::string>{rear_, "rear"}}) {
-      w.aileron_root_chord = out(
+      w.aileron_root_chord = prefixed_output(
           side + "_root_chord_m", "m",
           "elevon chord at b1 on the " + side + " wing: the aileron's root chord c_a,r (Eq 38)");
-      w.aileron_tip_chord = out(side + "_tip_chord_m", "m",
-                                "elevon chord at the tip on the " + side +
-                                    " wing: the aileron's tip chord c_a,t (Eq 38)");
+      w.aileron_tip_chord = prefixed_output(side + "_tip_chord_m", "m",
+                                            "elevon chord at the tip on the " + side +
+                                                " wing: the aileron's tip chord c_a,t (Eq 38)");
     }
     if (shared_) {
-      roll_deflection_ = out("roll_deflection_deg", "deg",
-                             "deflection the shared surface has for roll: (1 - s_max) delta_e,max");
+      roll_deflection_ =
+          prefixed_output("roll_deflection_deg", "deg",
+                          "deflection the shared surface has for roll: (1 - s_max) delta_e,max");
     }
     add_constraint({.name = "aileron.roll_rate",
                     .variable = "aileron.roll_rate_rad_s",

@@ -211,79 +211,87 @@ class VerticalTailComponent final : public Component {
   }
 
   void declare_outputs() {
-    const auto out = [&](std::string quantity, std::string unit, std::string description,
-                         bool key = false) {
-      return add_output({.name = "tail." + quantity,
-                         .unit = std::move(unit),
-                         .description = std::move(description),
-                         .key = key});
-    };
     const std::string each = tip_fins_ ? " of each tip fin" : "";
-    area_ = out("vertical_area_m2", "m2",
-                tip_fins_ ? "area S_v of both tip fins together (Eq 21)"
-                          : "vertical tail area S_v: the larger requirement",
-                true);
-    stability_area_ = out("stability_area_m2", "m2",
-                          "area the C_n_beta target needs, with the arm of that tail (Eq 21)");
+    area_ = prefixed_output("vertical_area_m2", "m2",
+                            tip_fins_ ? "area S_v of both tip fins together (Eq 21)"
+                                      : "vertical tail area S_v: the larger requirement",
+                            true);
+    stability_area_ =
+        prefixed_output("stability_area_m2", "m2",
+                        "area the C_n_beta target needs, with the arm of that tail (Eq 21)");
     if (rudder_) {
-      control_area_ = out("control_area_m2", "m2",
+      control_area_ =
+          prefixed_output("control_area_m2", "m2",
                           "area the engine-out yaw trim at V_MC needs, with its arm (Eq 28)");
-      sizing_ =
-          out("sizing_requirement", "-",
-              "requirement that sizes the tail: 0 stability (Eq 21), 1 engine-out (Eq 28)", true);
+      sizing_ = prefixed_output(
+          "sizing_requirement", "-",
+          "requirement that sizes the tail: 0 stability (Eq 21), 1 engine-out (Eq 28)", true);
     }
-    class_one_area_ = out("class_one_area_m2", "m2",
-                          tip_fins_ ? "class-I estimate with the fins' root at the rear wing tip "
-                                      "(Eq 11)"
-                                    : "class-I estimate with x_v = l_fus (Eq 11)");
-    span_ = out("span_m", "m", "tail span (height) b_v" + each + ", along the fin", true);
-    projected_span_ =
-        out("projected_span_m", "m", "height b_v cos(cant)" + each + " above its root (Eq 59)");
-    root_chord_ = out("root_chord_m", "m", "tail root chord" + each + " (Eq 13)", true);
-    tip_chord_ = out("tip_chord_m", "m", "tail tip chord" + each, true);
-    mac_ = out("mac_m", "m", "tail mean aerodynamic chord" + each + " (Eq 12)");
-    z_mac_ = out("z_mac_m", "m",
-                 tip_fins_ ? "z of the tip fins' MAC: rear wing tip + y_MAC cos(cant)"
-                           : "z of the tail's MAC: fuselage height + b_v/3 (1+2l)/(1+l) "
-                             "(erratum 12)");
-    sweep_le_ = out("sweep_leading_edge_rad", "rad", "tail leading-edge sweep");
-    arm_ = out("arm_m", "m", "tail arm l_v the sizing used (Eq 14 with erratum 11)", true);
-    x_ac_ = out("x_ac_m", "m", "x of the sized tail's aerodynamic centre (Eq 14)");
-    lift_slope_ = out("lift_slope_per_rad", "1/rad", "tail lift slope CL_alpha_v (Eq 10)");
-    cant_out_ = out("fin_cant_rad", "rad",
-                    "cant of the fins from the vertical (0: a centreline fin), which the "
-                    "derivatives read");
-    side_force_slope_ = out("side_force_slope_per_rad", "1/rad",
-                            "side-force slope CL_alpha_v cos^2(cant) (Eq 20, 57)");
+    class_one_area_ =
+        prefixed_output("class_one_area_m2", "m2",
+                        tip_fins_ ? "class-I estimate with the fins' root at the rear wing tip "
+                                    "(Eq 11)"
+                                  : "class-I estimate with x_v = l_fus (Eq 11)");
+    span_ =
+        prefixed_output("span_m", "m", "tail span (height) b_v" + each + ", along the fin", true);
+    projected_span_ = prefixed_output("projected_span_m", "m",
+                                      "height b_v cos(cant)" + each + " above its root (Eq 59)");
+    root_chord_ = prefixed_output("root_chord_m", "m", "tail root chord" + each + " (Eq 13)", true);
+    tip_chord_ = prefixed_output("tip_chord_m", "m", "tail tip chord" + each, true);
+    mac_ = prefixed_output("mac_m", "m", "tail mean aerodynamic chord" + each + " (Eq 12)");
+    z_mac_ =
+        prefixed_output("z_mac_m", "m",
+                        tip_fins_ ? "z of the tip fins' MAC: rear wing tip + y_MAC cos(cant)"
+                                  : "z of the tail's MAC: fuselage height + b_v/3 (1+2l)/(1+l) "
+                                    "(erratum 12)");
+    sweep_le_ = prefixed_output("sweep_leading_edge_rad", "rad", "tail leading-edge sweep");
+    arm_ =
+        prefixed_output("arm_m", "m", "tail arm l_v the sizing used (Eq 14 with erratum 11)", true);
+    x_ac_ = prefixed_output("x_ac_m", "m", "x of the sized tail's aerodynamic centre (Eq 14)");
+    lift_slope_ =
+        prefixed_output("lift_slope_per_rad", "1/rad", "tail lift slope CL_alpha_v (Eq 10)");
+    cant_out_ =
+        prefixed_output("fin_cant_rad", "rad",
+                        "cant of the fins from the vertical (0: a centreline fin), which the "
+                        "derivatives read");
+    side_force_slope_ = prefixed_output("side_force_slope_per_rad", "1/rad",
+                                        "side-force slope CL_alpha_v cos^2(cant) (Eq 20, 57)");
     if (rudder_) {
-      rudder_span_ = out("rudder_span_m", "m", "rudder span b_r");
-      rudder_chord_ = out("rudder_chord_m", "m", "rudder mean chord (c_r/c_v) MAC_v");
-      rudder_tau_ = out("rudder_effectiveness", "-", "rudder effectiveness tau_r (Eq 27)");
-      cn_delta_r_ = out("cn_delta_r_per_rad", "1/rad", "C_n_delta_r of the sized tail (Eq 26)");
-    } else {
+      rudder_span_ = prefixed_output("rudder_span_m", "m", "rudder span b_r");
+      rudder_chord_ = prefixed_output("rudder_chord_m", "m", "rudder mean chord (c_r/c_v) MAC_v");
       rudder_tau_ =
-          out("rudder_effectiveness", "-", "no rudder: tau_r = 0 (Table 4 rudder rows 0)");
-      no_rudder_span_ratio_ = out("rudder_span_ratio", "-", "no rudder: b_r / b_v = 0");
+          prefixed_output("rudder_effectiveness", "-", "rudder effectiveness tau_r (Eq 27)");
+      cn_delta_r_ =
+          prefixed_output("cn_delta_r_per_rad", "1/rad", "C_n_delta_r of the sized tail (Eq 26)");
+    } else {
+      rudder_tau_ = prefixed_output("rudder_effectiveness", "-",
+                                    "no rudder: tau_r = 0 (Table 4 rudder rows 0)");
+      no_rudder_span_ratio_ = prefixed_output("rudder_span_ratio", "-", "no rudder: b_r / b_v = 0");
     }
     dynamic_pressure_ratio_ =
-        out("dynamic_pressure_ratio", "-",
-            "(V_v/V)^2 at the tail, which the derivatives read (Eq 20, 57-61)");
-    mass_ =
-        out("mass_kg", "kg", "vertical tail mass (Roskam's law per fin, or area times areal mass)");
-    cn_beta_ = out("cn_beta_per_rad", "1/rad", "C_n_beta with the sized tail (Eq 17-20)", true);
-    cn_wings_ = out("cn_beta_wings_per_rad", "1/rad", "C_n_beta of both wings (Eq 17)");
-    cn_fuselage_ = out("cn_beta_fuselage_per_rad", "1/rad", "C_n_beta of the fuselage (Eq 18)");
-    cn_tail_ = out("cn_beta_tail_per_rad", "1/rad", "C_n_beta of the sized tail (Eq 20)");
+        prefixed_output("dynamic_pressure_ratio", "-",
+                        "(V_v/V)^2 at the tail, which the derivatives read (Eq 20, 57-61)");
+    mass_ = prefixed_output("mass_kg", "kg",
+                            "vertical tail mass (Roskam's law per fin, or area times areal mass)");
+    cn_beta_ = prefixed_output("cn_beta_per_rad", "1/rad",
+                               "C_n_beta with the sized tail (Eq 17-20)", true);
+    cn_wings_ = prefixed_output("cn_beta_wings_per_rad", "1/rad", "C_n_beta of both wings (Eq 17)");
+    cn_fuselage_ =
+        prefixed_output("cn_beta_fuselage_per_rad", "1/rad", "C_n_beta of the fuselage (Eq 18)");
+    cn_tail_ =
+        prefixed_output("cn_beta_tail_per_rad", "1/rad", "C_n_beta of the sized tail (Eq 20)");
     add_constraint({.name = "tail.cn_beta_target",
                     .variable = "tail.cn_beta_per_rad",
                     .description = "directional stability reaches the C_n_beta target (Eq 21)",
                     .lower = limit("tail.cn_beta_target_per_rad"),
                     .sized = true});
     if (!rudder_) return;
-    oei_moment_ = out("oei_yaw_moment_n_m", "N m",
-                      "yaw moment N_a = N_E + N_D with one side's engines out (Eq 22-24)");
-    rudder_moment_ = out("rudder_yaw_moment_n_m", "N m",
-                         "yaw moment the rudder holds at full deflection and V_MC (Eq 25-28)");
+    oei_moment_ =
+        prefixed_output("oei_yaw_moment_n_m", "N m",
+                        "yaw moment N_a = N_E + N_D with one side's engines out (Eq 22-24)");
+    rudder_moment_ =
+        prefixed_output("rudder_yaw_moment_n_m", "N m",
+                        "yaw moment the rudder holds at full deflection and V_MC (Eq 25-28)");
     add_constraint({.name = "tail.oei_yaw_trim",
                     .variable = "tail.rudder_yaw_moment_n_m",
                     .description = "the rudder trims the yaw of one side's engines out at V_MC "
