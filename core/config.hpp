@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "core/bounds.hpp"
@@ -147,6 +148,23 @@ class ConfigNode {
 
 // The JSON type of a value for messages: "a string", "an array", ...
 [[nodiscard]] std::string describe_json_type(const nlohmann::json& value);
+
+// One entry of an options table (the solver's, an optimiser backend's) read into its field, by
+// the field's type: a boolean, a number in `bounds`, or a whole number in `bounds`. The field's
+// value is the default.
+template <class Field>
+void read_option(const ConfigNode& section, std::string_view key, std::string_view unit,
+                 const Bounds& bounds, Field& field) {
+  if constexpr (std::is_same_v<Field, bool>) {
+    field = section.boolean(key, field);
+  } else if constexpr (std::is_same_v<Field, double>) {
+    field = section.number(key, unit, bounds, field);
+  } else {
+    field = static_cast<Field>(section.integer(key, static_cast<long>(bounds.lower),
+                                               static_cast<long>(bounds.upper),
+                                               static_cast<long>(field)));
+  }
+}
 
 // Checks one number against its range; throws InputError naming pointer, value, unit, range.
 void check_number(const std::string& pointer, const nlohmann::json& value, std::string_view unit,

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
 #include <variant>
 
 #include "core/errors.hpp"
@@ -18,17 +17,7 @@ FixedPointOptions read_options(const ConfigNode& solver) {
   for (const SolverOption& option : kSolverOptions) {
     std::visit(
         [&](auto member) {
-          auto& field = options.*member;
-          using Field = std::remove_reference_t<decltype(field)>;
-          if constexpr (std::is_same_v<Field, bool>) {
-            field = solver.boolean(option.name, field);
-          } else if constexpr (std::is_same_v<Field, double>) {
-            field = solver.number(option.name, option.unit, option.bounds, field);
-          } else {
-            field = static_cast<Field>(
-                solver.integer(option.name, static_cast<long>(option.bounds.lower),
-                               static_cast<long>(option.bounds.upper), static_cast<long>(field)));
-          }
+          read_option(solver, option.name, option.unit, option.bounds, options.*member);
         },
         option.member);
   }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -160,15 +159,7 @@ OptimizationConfig read_optimization_config(const ConfigNode& section, const Pro
   for (const BackendOption& option : kBackendOptions) {
     std::visit(
         [&](auto member) {
-          auto& field = options.*member;
-          using Field = std::remove_reference_t<decltype(field)>;
-          if constexpr (std::is_same_v<Field, double>) {
-            field = section.number(option.name, "-", option.bounds, field);
-          } else {
-            field = static_cast<Field>(
-                section.integer(option.name, static_cast<long>(option.bounds.lower),
-                                static_cast<long>(option.bounds.upper), static_cast<long>(field)));
-          }
+          read_option(section, option.name, "-", option.bounds, options.*member);
         },
         option.member);
   }

@@ -1,6 +1,7 @@
 #include "optimizers/optimizer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/config.hpp"
@@ -63,15 +64,9 @@ const char* to_string(FiniteDifference scheme) {
 }
 
 const char* to_string(EvaluationKind kind) {
-  switch (kind) {
-    case EvaluationKind::point:
-      return "point";
-    case EvaluationKind::gradient:
-      return "gradient";
-    case EvaluationKind::sensitivity:
-      return "sensitivity";
-  }
-  return "point";
+  // In the order of the enumerators.
+  static constexpr std::array<const char*, 3> kNames = {"point", "gradient", "sensitivity"};
+  return kNames.at(static_cast<std::size_t>(kind));
 }
 
 bool OptimizationResult::optimum_feasible() const {

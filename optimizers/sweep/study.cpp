@@ -1,6 +1,7 @@
 #include "optimizers/sweep/study.hpp"
 
 #include <algorithm>
+#include <array>
 #include <set>
 
 #include "core/errors.hpp"
@@ -99,15 +100,9 @@ void read_refinement(const ConfigNode& refine, Study& study) {
 }  // namespace
 
 const char* to_string(RunMode mode) {
-  switch (mode) {
-    case RunMode::converge:
-      return "converge";
-    case RunMode::discipline:
-      return "discipline";
-    case RunMode::optimize:
-      return "optimize";
-  }
-  return "converge";
+  // In the order of the enumerators.
+  static constexpr std::array<const char*, 3> kNames = {"converge", "discipline", "optimize"};
+  return kNames.at(static_cast<std::size_t>(mode));
 }
 
 const char* to_string(Design design) {

@@ -4,7 +4,6 @@
 
 #include "core/errors.hpp"
 #include "core/summary.hpp"
-#include "core/text.hpp"
 #include "optimizers/config_reader.hpp"
 
 namespace tandem::sweep {
