@@ -67,9 +67,9 @@ double du_index(std::size_t facets_used, double min_distance, double min_abs_dis
 // Raises scale (>= 0) to the smallest s >= 0 with s * slope >= needed (slope >= 0) when that is
 // larger. The product test skips the division where the quotient cannot exceed scale: a margin of
 // four roundings keeps the result that of max(scale, needed / slope).
+constexpr double kRaiseMargin = 1.0 - 4.0 * std::numeric_limits<double>::epsilon();
 void raise_to_lower_bound(double slope, double needed, double& scale) {
-  constexpr double kMargin = 1.0 - 4.0 * std::numeric_limits<double>::epsilon();
-  if (needed <= 0.0 || needed < kMargin * scale * slope) return;
+  if (needed <= 0.0 || needed < kRaiseMargin * scale * slope) return;
   scale = std::max(scale, slope > 0.0 ? needed / slope : kInfinity);
 }
 
@@ -94,6 +94,9 @@ void build_facets(std::span<const Column> columns, std::span<const double> max_t
   table.negative_support.resize(capacity);
   table.largest_positive_contribution.resize(capacity);
   table.largest_negative_contribution.resize(capacity);
+  table.positive_support_without.resize(capacity * m);
+  table.negative_support_without.resize(capacity * m);
+  table.unspanned_facet_count.fill(0);
   table.normal.resize(capacity);
   table.generator.resize(m);
   table.smallest_facet_ratio = kInfinity;
@@ -169,6 +172,15 @@ void build_facets(std::span<const Column> columns, std::span<const double> max_t
         table.negative_support[f] = negative;
         table.largest_positive_contribution[f] = largest_positive;
         table.largest_negative_contribution[f] = largest_negative;
+        double* positive_without = &table.positive_support_without[f * m];
+        double* negative_without = &table.negative_support_without[f * m];
+        for (std::size_t g = 0; g < m; ++g) {
+          const bool spans = ((spanning >> g) & 1U) != 0U;
+          const double c = row[g];
+          positive_without[g] = spans ? kInfinity : c > 0.0 ? positive - c : positive;
+          negative_without[g] = spans ? kInfinity : c > 0.0 ? negative : negative + c;
+          if (!spans) ++table.unspanned_facet_count[g];
+        }
       }
     }
   }
@@ -247,29 +259,6 @@ double acai(const FacetTable& table, const FacetFrame& frame, double weight_n, d
 
 namespace {
 
-// Calls visit(k, positive, negative, g) for facet j and every rotor k that does not span it, with
-// facet j's support values without rotor k at the columns of `frame` (as supports_without gives
-// them for the mask of rotor k) and n.G.
-template <typename Visit>
-void for_each_single_failure(const FacetTable& table, const FacetFrame& frame, std::size_t j,
-                             double weight_n, Visit&& visit) {
-  const double* row = &table.contribution[j * table.rotor_count];
-  const double positive = table.positive_support[j], negative = table.negative_support[j];
-  const double inverse_length = frame.inverse_length[j];
-  const double g = frame.thrust_normal[j] * weight_n;
-  const RotorMask members = table.members[j];
-  for (std::size_t k = 0; k < table.rotor_count; ++k) {
-    if (((members >> k) & 1U) != 0U) continue;
-    const double c = row[k];
-    visit(k, (c > 0.0 ? positive - c : positive) * inverse_length,
-          (c > 0.0 ? negative : negative + c) * inverse_length, g);
-  }
-}
-
-}  // namespace
-
-namespace {
-
 // Bounds on the single-failure sweeps are as safe as their bounding of rounded values: an
 // ordinary slack of this fraction of the problem's scale (weight plus sum |b_k| K_k), on top of
 // the monotonicity of every rounded operation, which alone keeps each bound on its side.
@@ -310,7 +299,7 @@ double largest_smallest_unspanned(const FacetTable& table, const FacetValues& va
 }
 
 // Facet j's distance min(s h+ - g, s h- + g) with its supports lowered by `lowered_*` (0 for
-// the nominal distance), computed as for_each_single_failure's visit sees it.
+// the nominal distance), computed as FailureMinima::visit computes a failure's distance.
 double facet_distance(const FacetTable& table, const FacetFrame& frame, std::size_t j,
                       double weight_n, double thrust_scale, double lowered_positive,
                       double lowered_negative) {
@@ -321,26 +310,16 @@ double facet_distance(const FacetTable& table, const FacetFrame& frame, std::siz
       thrust_scale * ((table.negative_support[j] - lowered_negative) * inverse_length) + g);
 }
 
-// Facet j's required scale with every rotor working, as raise_to_lower_bound gives it.
-double facet_required_scale(const FacetTable& table, const FacetFrame& frame, std::size_t j,
-                            double weight_n, double threshold) {
-  const double inverse_length = frame.inverse_length[j];
-  const double g = frame.thrust_normal[j] * weight_n;
-  double scale = 0.0;
-  raise_to_lower_bound(table.positive_support[j] * inverse_length, threshold + g, scale);
-  raise_to_lower_bound(table.negative_support[j] * inverse_length, threshold - g, scale);
-  return scale;
-}
-
-// True when facet j, with its supports lowered by their largest contributions, requires less than
-// `scale`: each side needs nothing, or has a positive slope with needed < scale * slope (no
-// division).
+// True when no single failure can make facet j require more than `scale`: on each side the
+// supports lowered by their largest contribution need nothing, or pass raise_to_lower_bound's own
+// test for keeping `scale`. A failure's slope is at least the lowered one (rounding is monotone),
+// so raise_to_lower_bound then keeps `scale` for every failure.
 bool lowered_requirement_below(const FacetTable& table, const FacetFrame& frame, std::size_t j,
                                double weight_n, double threshold, double scale) {
   const double inverse_length = frame.inverse_length[j];
   const double g = frame.thrust_normal[j] * weight_n;
   const auto below = [&](double slope, double needed) {
-    return needed <= 0.0 || (slope > 0.0 && needed < scale * slope);
+    return needed <= 0.0 || needed < kRaiseMargin * scale * slope;
   };
   return below(
              (table.positive_support[j] - table.largest_positive_contribution[j]) * inverse_length,
@@ -354,23 +333,29 @@ bool lowered_requirement_below(const FacetTable& table, const FacetFrame& frame,
 struct FailureMinima {
   std::array<double, kMaxRotors> distance;
   std::array<double, kMaxRotors> abs_distance;
-  std::array<std::size_t, kMaxRotors> used{};
 
   FailureMinima() {
     distance.fill(kInfinity);
     abs_distance.fill(kInfinity);
   }
 
-  // Facet j's distance for every failure it survives, in the order acai() takes them.
+  // Facet j's distance for every failure, as acai() computes it for the facets a failure leaves.
+  // Where rotor k spans the facet its supports without k are +infinity, so the distance is
+  // +infinity (or NaN at thrust_scale 0), which std::min(minimum, d) never takes. Branch-free
+  // over the rotors, so the loop vectorises.
   void visit(const FacetTable& table, const FacetFrame& frame, std::size_t j, double weight_n,
              double thrust_scale) {
-    for_each_single_failure(
-        table, frame, j, weight_n, [&](std::size_t k, double positive, double negative, double g) {
-          const double d = std::min(thrust_scale * positive - g, thrust_scale * negative + g);
-          distance[k] = std::min(distance[k], d);
-          abs_distance[k] = std::min(abs_distance[k], std::abs(d));
-          ++used[k];
-        });
+    const std::size_t m = table.rotor_count;
+    const double* positive = &table.positive_support_without[j * m];
+    const double* negative = &table.negative_support_without[j * m];
+    const double inverse_length = frame.inverse_length[j];
+    const double g = frame.thrust_normal[j] * weight_n;
+    for (std::size_t k = 0; k < m; ++k) {
+      const double d = std::min(thrust_scale * (positive[k] * inverse_length) - g,
+                                thrust_scale * (negative[k] * inverse_length) + g);
+      distance[k] = std::min(distance[k], d);
+      abs_distance[k] = std::min(abs_distance[k], std::abs(d));
+    }
   }
 };
 
@@ -413,37 +398,44 @@ double single_failure_acai(const FacetTable& table, const FacetFrame& frame, dou
   }
   const double tolerance = kZeroTolerance * scale;
   for (std::size_t k = 0; k < table.rotor_count; ++k) {
-    result[k] = du_index(minima.used[k], minima.distance[k], minima.abs_distance[k], tolerance);
+    result[k] = du_index(table.unspanned_facet_count[k], minima.distance[k], minima.abs_distance[k],
+                         tolerance);
   }
   return du_index(table.facet_count, min_distance, min_abs_distance, tolerance);
 }
 
-void single_failure_required_thrust_scale(const FacetTable& table, const FacetFrame& frame,
-                                          double weight_n, double threshold,
-                                          std::span<double> result, double ceiling) {
-  assert(threshold > 0.0 && result.size() == table.rotor_count);
-  // -(the largest nominal requirement among the facets a rotor does not span), per facet.
-  FacetValues negated;
-  for (std::size_t j = 0; j < table.facet_count; ++j) {
-    negated[j] = -facet_required_scale(table, frame, j, weight_n, threshold);
+double worst_single_failure_required_thrust_scale(const FacetTable& table, const FacetFrame& frame,
+                                                  double weight_n, double threshold,
+                                                  std::size_t& deciding_facet, double ceiling) {
+  assert(threshold > 0.0);
+  const std::size_t m = table.rotor_count;
+  // A rotor that spans every facet leaves none when it fails: no scale suffices.
+  for (std::size_t k = 0; k < m; ++k) {
+    if (table.unspanned_facet_count[k] == 0) return kInfinity;
   }
-  const double bound = -largest_smallest_unspanned(table, negated) * (1.0 - kBoundSlack);
-  std::array<double, kMaxRotors> scale{};
-  std::array<std::size_t, kMaxRotors> used{};
   double largest = 0.0;
+  const auto visit = [&](std::size_t j) {
+    const double* positive = &table.positive_support_without[j * m];
+    const double* negative = &table.negative_support_without[j * m];
+    const double inverse_length = frame.inverse_length[j];
+    const double g = frame.thrust_normal[j] * weight_n;
+    const double before = largest;
+    for (std::size_t k = 0; k < m; ++k) {
+      if (((table.members[j] >> k) & 1U) != 0U) continue;
+      raise_to_lower_bound(positive[k] * inverse_length, threshold + g, largest);
+      raise_to_lower_bound(negative[k] * inverse_length, threshold - g, largest);
+    }
+    if (largest > before) deciding_facet = j;
+  };
+  const std::size_t first = deciding_facet;
+  if (first < table.facet_count) visit(first);
   for (std::size_t j = 0; j < table.facet_count && largest < ceiling; ++j) {
-    if (lowered_requirement_below(table, frame, j, weight_n, threshold, bound)) continue;
-    for_each_single_failure(table, frame, j, weight_n,
-                            [&](std::size_t k, double positive, double negative, double g) {
-                              raise_to_lower_bound(positive, threshold + g, scale[k]);
-                              raise_to_lower_bound(negative, threshold - g, scale[k]);
-                              largest = std::max(largest, scale[k]);
-                              ++used[k];
-                            });
+    if (j == first || lowered_requirement_below(table, frame, j, weight_n, threshold, largest)) {
+      continue;
+    }
+    visit(j);
   }
-  for (std::size_t k = 0; k < table.rotor_count; ++k) {
-    result[k] = used[k] == 0 ? kInfinity : scale[k];
-  }
+  return largest;
 }
 
 double required_thrust_scale(const FacetTable& table, const FacetFrame& frame, double weight_n,

@@ -73,6 +73,14 @@ struct FacetTable {
   // cannot decide any failure's result).
   std::vector<double> largest_positive_contribution;
   std::vector<double> largest_negative_contribution;
+  // Each facet's supports with one rotor failed, facet-major, rotor_count per facet: h_j(+-n)
+  // less rotor k's contribution where it adds to that side, and +infinity where rotor k spans
+  // facet j (the facet does not exist with k out). They do not change under a CG shift (the
+  // contributions do not), so the single-failure sweep reads them instead of branching per rotor.
+  std::vector<double> positive_support_without;
+  std::vector<double> negative_support_without;
+  // How many facets each rotor does not span (the facets left when it fails).
+  std::array<std::size_t, kMaxRotors> unspanned_facet_count{};
   std::vector<Column> normal;     // n_j, unit at the columns built from
   std::vector<Column> generator;  // b_k K_k of the columns built from
   // The rank test's margins (|cross product| / (|u| |v| |w|)): the smallest among the facets and
@@ -146,17 +154,18 @@ inline double single_failure_acai(const FacetTable& table, double weight_n, doub
   return required_thrust_scale(table, table.frame, weight_n, threshold, failed);
 }
 
-// required_thrust_scale() for each single failure in turn: result[k] has rotor k out, in one pass
-// over the facets (no allocation). result.size() must equal table.rotor_count. The pass stops
-// once some failure needs at least `ceiling` (a sizing capped there need not know by how much):
-// the largest result is then >= ceiling, and the others are not to be used. As single_failure_acai,
-// it skips the facets that cannot decide a result: a failure raises a facet's required scale to at
-// most that of its supports lowered by their largest contributions, and every result is at least
-// L, the smallest over the rotors of the largest nominal requirement among the facets a rotor does
-// not span; a facet whose raised requirement stays below L is skipped.
-void single_failure_required_thrust_scale(const FacetTable& table, const FacetFrame& frame,
-                                          double weight_n, double threshold,
-                                          std::span<double> result,
-                                          double ceiling = std::numeric_limits<double>::infinity());
+// The largest over the single failures k of required_thrust_scale(table, frame, weight_n,
+// threshold, 1 << k): the smallest common scale that keeps every single failure controllable,
+// bit for bit, in one pass over the facets (no allocation). That is the largest over the facets j
+// and the rotors k that do not span j of j's required scale with k out, so a facet whose supports,
+// lowered by their largest contributions, need no more than the largest found so far cannot raise
+// it and is skipped (without a division). The pass visits `deciding_facet` first when it names a
+// facet (the one that decided the last call, at a nearby CG or thrust, is a good guess; the result
+// does not depend on it) and sets it to the facet that decided this result. It stops once the
+// result reaches `ceiling` (a sizing capped there need not know by how much): the result is then
+// >= ceiling, and not to be used otherwise. +infinity when no scale suffices.
+[[nodiscard]] double worst_single_failure_required_thrust_scale(
+    const FacetTable& table, const FacetFrame& frame, double weight_n, double threshold,
+    std::size_t& deciding_facet, double ceiling = std::numeric_limits<double>::infinity());
 
 }  // namespace tandem::hover

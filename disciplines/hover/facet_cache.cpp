@@ -40,11 +40,12 @@ CgFacets FacetCache::at(std::span<const RotorPlacement> placed, double torque_co
   unit_columns(placed, torque_coefficient_m, reference_x_m, columns);
   Reference& reference = find_or_build(columns);
   if (shear_facets(reference.table, cg_x_m - reference_x_m, 0.0, frames_[extreme])) {
-    return {&reference.table, &frames_[extreme]};
+    return {&reference.table, &frames_[extreme], &reference.sizing_facet};
   }
   unit_columns(placed, torque_coefficient_m, cg_x_m, columns);
   build_facets(columns, unit_thrust(columns.size()), direct_[extreme]);
-  return {&direct_[extreme], &direct_[extreme].frame};
+  direct_sizing_facet_[extreme] = kNoFacet;
+  return {&direct_[extreme], &direct_[extreme].frame, &direct_sizing_facet_[extreme]};
 }
 
 FacetCache::Reference& FacetCache::find_or_build(std::span<const Column> columns) {
@@ -61,6 +62,7 @@ FacetCache::Reference& FacetCache::find_or_build(std::span<const Column> columns
   reference.rotor_count = columns.size();
   std::copy(columns.begin(), columns.end(), reference.columns.begin());
   build_facets(columns, unit_thrust(columns.size()), reference.table);
+  reference.sizing_facet = kNoFacet;
   return reference;
 }
 

@@ -10,10 +10,13 @@
 // facets are those of acai.hpp).
 namespace tandem::hover {
 
-// The facets at one CG: a table and the frame of that CG.
+// The facets at one CG: a table, the frame of that CG, and the facet of the table that decided
+// the last sizing on it (worst_single_failure_required_thrust_scale visits it first; a guess that
+// speeds the search and never changes its result).
 struct CgFacets {
   const FacetTable* table;
   const FacetFrame* frame;
+  std::size_t* sizing_facet;
 };
 
 // Facet tables kept per thread between evaluations, so that neither a sweep of the CG nor a
@@ -35,10 +38,14 @@ class FacetCache {
  private:
   static constexpr double kReferenceStep_m = 1.0;
 
+  // No facet yet: the first sizing on a table searches without a guess.
+  static constexpr std::size_t kNoFacet = static_cast<std::size_t>(-1);
+
   struct Reference {
     std::size_t rotor_count = 0;
     std::array<Column, kMaxRotors> columns{};
     FacetTable table;
+    std::size_t sizing_facet = kNoFacet;
   };
 
   // The table kept for these reference columns, or a new one in place of the table used least
@@ -49,6 +56,7 @@ class FacetCache {
   std::size_t last_used_ = 0;
   std::array<FacetFrame, 2> frames_;
   std::array<FacetTable, 2> direct_;
+  std::array<std::size_t, 2> direct_sizing_facet_{kNoFacet, kNoFacet};
 };
 
 }  // namespace tandem::hover

@@ -207,14 +207,12 @@ class HoverComponent final : public Component {
     const double ceiling_n =
         kCeilingMargin * in[max_tw_] * weight_n / static_cast<double>(rotor_count_);
     double required_n = 0.0;
-    std::array<double, kMaxRotors> by_failure;
-    const std::span<double> singles(by_failure.data(), rotor_count_);
     for (std::size_t c = 0; c < cg_count && required_n < ceiling_n; ++c) {
       const FacetTable& table = *facets[c].table;
       const FacetFrame& frame = *facets[c].frame;
-      single_failure_required_thrust_scale(table, frame, weight_n, in[threshold_], singles,
-                                           ceiling_n);
-      required_n = std::max(required_n, *std::max_element(singles.begin(), singles.end()));
+      required_n = std::max(required_n, worst_single_failure_required_thrust_scale(
+                                            table, frame, weight_n, in[threshold_],
+                                            *facets[c].sizing_facet, ceiling_n));
       for_each_pair([&](RotorMask failed) {
         if (required_n >= ceiling_n) return;
         required_n = std::max(
@@ -228,6 +226,8 @@ class HoverComponent final : public Component {
 
     double nominal = std::numeric_limits<double>::infinity();
     WorstCase single, pair;
+    std::array<double, kMaxRotors> by_failure;
+    const std::span<double> singles(by_failure.data(), rotor_count_);
     auto by_rotor = out.vector(single_by_rotor_);
     std::fill(by_rotor.begin(), by_rotor.end(), std::numeric_limits<double>::infinity());
     for (std::size_t c = 0; c < cg_count; ++c) {

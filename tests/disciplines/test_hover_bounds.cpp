@@ -35,15 +35,17 @@ std::vector<Column> random_columns(std::mt19937& random, std::size_t n, double c
   return columns;
 }
 
-// Both sweeps against one full search per failure, at thrust scales from far too little
-// (every failure outside the set) to plenty, and the sizing at several thresholds.
+// Both sweeps against one full search per failure, at thrust scales from none (where the
+// failure sweep's +infinity supports of a spanned facet give NaN distances, which it must ignore)
+// and far too little (every failure outside the set) to plenty, and the sizing at several
+// thresholds.
 void check_against_full_search(const std::vector<Column>& columns, double weight_n) {
   const std::vector<double> unit(columns.size(), 1.0);
   FacetTable table;
   build_facets(columns, unit, table);
   const std::size_t n = columns.size();
   std::vector<double> singles(n), scales(n);
-  for (const double per_rotor : {0.02, 0.1, 0.15, 0.2, 0.3, 0.5, 1.0}) {
+  for (const double per_rotor : {0.0, 0.02, 0.1, 0.15, 0.2, 0.3, 0.5, 1.0}) {
     const double thrust_n = per_rotor * weight_n;
     INFO("thrust per rotor " << thrust_n << " N");
     CHECK(single_failure_acai(table, weight_n, thrust_n, singles) ==
@@ -54,16 +56,27 @@ void check_against_full_search(const std::vector<Column>& columns, double weight
   }
   for (const double threshold : {1e-3 * weight_n, 0.01 * weight_n, 0.1 * weight_n}) {
     INFO("threshold " << threshold << " N");
-    single_failure_required_thrust_scale(table, table.frame, weight_n, threshold, scales);
-    std::vector<double> full(n);
+    double full = 0.0;
     for (std::size_t k = 0; k < n; ++k) {
-      full[k] = required_thrust_scale(table, weight_n, threshold, RotorMask{1} << k);
+      full = std::max(full, required_thrust_scale(table, weight_n, threshold, RotorMask{1} << k));
     }
-    // A failure that no thrust makes controllable stops the pass (the ceiling is +infinity):
-    // then only the largest result counts.
-    const bool stopped = std::isinf(*std::max_element(scales.begin(), scales.end()));
-    CHECK(stopped == std::isinf(*std::max_element(full.begin(), full.end())));
-    for (std::size_t k = 0; k < n && !stopped; ++k) CHECK(scales[k] == full[k]);
+    // Whatever facet the sizing visits first (none, each facet, one past the table), it gives the
+    // same bits, and the facet it reports decides that result when visited first.
+    std::size_t deciding = static_cast<std::size_t>(-1);
+    const double worst = worst_single_failure_required_thrust_scale(table, table.frame, weight_n,
+                                                                    threshold, deciding);
+    CHECK(worst == full);
+    for (std::size_t first = 0; first <= table.facet_count; ++first) {
+      std::size_t guess = first;
+      CHECK(worst_single_failure_required_thrust_scale(table, table.frame, weight_n, threshold,
+                                                       guess) == full);
+    }
+    // Stopped at a ceiling below the answer, it reports at least the ceiling.
+    if (std::isfinite(full) && full > 0.0) {
+      std::size_t guess = static_cast<std::size_t>(-1);
+      CHECK(worst_single_failure_required_thrust_scale(table, table.frame, weight_n, threshold,
+                                                       guess, 0.5 * full) >= 0.5 * full);
+    }
   }
 }
 

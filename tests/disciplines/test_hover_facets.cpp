@@ -54,11 +54,14 @@ TEST_CASE("A sheared facet table gives the full search's ACAI, failures and sizi
       for (std::size_t k = 0; k < 12; ++k) {
         CHECK(sheared[k] == Approx(full[k]).epsilon(kRoundingRelative));
       }
-      single_failure_required_thrust_scale(reference, frame, kWeightN, 1.0, sheared);
+      std::size_t deciding = static_cast<std::size_t>(-1);
+      double full_worst = 0.0;
       for (std::size_t k = 0; k < 12; ++k) {
-        CHECK(sheared[k] == Approx(required_thrust_scale(rebuilt, kWeightN, 1.0, RotorMask{1} << k))
-                                .epsilon(kRoundingRelative));
+        full_worst =
+            std::max(full_worst, required_thrust_scale(rebuilt, kWeightN, 1.0, RotorMask{1} << k));
       }
+      CHECK(worst_single_failure_required_thrust_scale(reference, frame, kWeightN, 1.0, deciding) ==
+            Approx(full_worst).epsilon(kRoundingRelative));
       const RotorMask pair = 0b000100000100;
       CHECK(acai(reference, frame, kWeightN, thrust_n, pair) ==
             Approx(acai(rebuilt, kWeightN, thrust_n, pair)).epsilon(kRoundingRelative));
@@ -81,14 +84,18 @@ TEST_CASE("A shear that could move a subset across the rank test is refused",
 TEST_CASE("The one-pass single-failure sweeps equal one acai() per failure, bit for bit",
           "[hover][acai]") {
   const FacetTable table = built_at(2.541);
-  std::vector<double> singles(12), scales(12);
+  std::vector<double> singles(12);
   single_failure_acai(table, kWeightN, 3745.0, singles);
-  single_failure_required_thrust_scale(table, table.frame, kWeightN, 1.0, scales);
+  double worst_scale = 0.0;
   for (std::size_t k = 0; k < 12; ++k) {
     INFO("rotor " << k);
     CHECK(singles[k] == acai(table, kWeightN, 3745.0, RotorMask{1} << k));
-    CHECK(scales[k] == required_thrust_scale(table, kWeightN, 1.0, RotorMask{1} << k));
+    worst_scale =
+        std::max(worst_scale, required_thrust_scale(table, kWeightN, 1.0, RotorMask{1} << k));
   }
+  std::size_t deciding = static_cast<std::size_t>(-1);
+  CHECK(worst_single_failure_required_thrust_scale(table, table.frame, kWeightN, 1.0, deciding) ==
+        worst_scale);
 }
 
 TEST_CASE("The hover component's results do not depend on what it evaluated before",
