@@ -1,5 +1,6 @@
-#include <cstdio>
 #include <cstring>
+#include <string>
+#include <string_view>
 
 #include "core/config.hpp"
 #include "optimizers/sweep/study_reading.hpp"
@@ -46,26 +47,67 @@ std::string study_hash(const nlohmann::json& study, const nlohmann::json& base) 
 
 }  // namespace detail
 
-std::string hash_text(std::string_view text) {
-  std::uint64_t hash = 1469598103934665603ULL;
-  for (const char c : text) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 1099511628211ULL;
+namespace {
+
+// FNV-1a 64-bit, fed piece by piece: the hash of the concatenated pieces.
+class Fnv1a {
+ public:
+  void add(std::string_view text) {
+    for (const char c : text) add(c);
   }
-  char buffer[17];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(hash));
-  return buffer;
+  void add(char c) {
+    hash_ ^= static_cast<unsigned char>(c);
+    hash_ *= 1099511628211ULL;
+  }
+  // The 16 lower-case hex digits of `bits`, as "%016llx" prints them.
+  void add_hex(std::uint64_t bits) {
+    for (int shift = 60; shift >= 0; shift -= 4) add(kHexDigits[(bits >> shift) & 0xFU]);
+  }
+  [[nodiscard]] std::uint64_t value() const { return hash_; }
+
+  static constexpr std::string_view kHexDigits = "0123456789abcdef";
+
+ private:
+  std::uint64_t hash_ = 1469598103934665603ULL;
+};
+
+// 16 lower-case hex digits of `bits`.
+std::string hex_text(std::uint64_t bits) {
+  std::string text(16, '0');
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    text[i] = Fnv1a::kHexDigits[(bits >> (60 - 4 * i)) & 0xFU];
+  }
+  return text;
 }
 
+}  // namespace
+
+std::string hash_text(std::string_view text) {
+  Fnv1a hash;
+  hash.add(text);
+  return hex_text(hash.value());
+}
+
+// The hash of the text "case=INDEX;" (uncertainty studies only) followed by "NAME=BITS;" for each
+// name of each input, BITS the value's 16 hex digits: computed without building the text or
+// formatting a number (the runner hashes every case, twice when it resumes).
 std::string case_hash(const Study& study, std::uint64_t index, const std::vector<double>& values) {
-  std::string text = study.hash_by_index ? "case=" + std::to_string(index) + ";" : "";
-  for (std::size_t i = 0; i < study.inputs.size(); ++i) {
-    char buffer[17];
-    std::snprintf(buffer, sizeof buffer, "%016llx",
-                  static_cast<unsigned long long>(detail::bits_of(values[i])));
-    for (const auto& name : study.inputs[i].names) text += name + "=" + buffer + ";";
+  Fnv1a hash;
+  if (study.hash_by_index) {
+    hash.add("case=");
+    hash.add(std::to_string(index));
+    hash.add(';');
   }
-  return hash_text(text);
+  for (std::size_t i = 0; i < study.inputs.size(); ++i) {
+    const std::uint64_t bits = detail::bits_of(values[i]);
+    for (const auto& name : study.inputs[i].names) {
+      hash.add(name);
+      hash.add('=');
+      hash.add_hex(bits);
+      hash.add(';');
+    }
+  }
+  return hex_text(hash.value());
 }
 
 }  // namespace tandem::sweep

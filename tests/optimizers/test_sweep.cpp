@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <set>
@@ -374,4 +375,27 @@ TEST_CASE("class 4: the lazy generators give the eager designs bit for bit", "[s
         std::string(type) == "sobol" ? sobol(300, 2, 11) : latin_hypercube(300, 2, 11);
     CHECK(all_cases(study) == scale(unit, {0.8, 5.0}, {1.2, 8.0}));
   }
+}
+
+TEST_CASE("A case hash is FNV-1a of the case's text form, as the databases recorded it",
+          "[sweep][hash]") {
+  // case_hash no longer builds "NAME=BITS;..." or formats numbers; the keys of databases recorded
+  // before must stay valid. The pinned key is case 0 of configs/studies/fig26_acai_cg.json as the
+  // engine of beab204 (snprintf of each value's bits) recorded it.
+  Study study;
+  StudyInput input;
+  input.names = {"cg.hover_x_fwd_m", "cg.hover_x_aft_m"};
+  study.inputs.push_back(input);
+  CHECK(case_hash(study, 0, {0.5}) == "2b4e6508f10baba7");
+  std::uint64_t bits = 0;
+  const double value = 0.50112;
+  std::memcpy(&bits, &value, sizeof bits);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(bits));
+  const std::string text =
+      std::string("cg.hover_x_fwd_m=") + hex + ";cg.hover_x_aft_m=" + hex + ";";
+  CHECK(case_hash(study, 1, {value}) == hash_text(text));
+  CHECK(case_hash(study, 1, {value}) == "6cae6c5b404fd8fb");
+  study.hash_by_index = true;
+  CHECK(case_hash(study, 42, {value}) == hash_text("case=42;" + text));
 }
