@@ -23,6 +23,10 @@ using detail::Statement;
 
 constexpr const char* kSchemaVersion = "1";
 
+// One thread uses a Recorder's connection (the runner's main thread, or MPI rank 0), so SQLite's
+// per-connection mutex (taken on every bind and step) is left out.
+constexpr int kOpenFlags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX;
+
 }  // namespace
 
 std::string utc_now() {
@@ -99,7 +103,7 @@ void Recorder::close() {
 }
 
 void Recorder::open(const std::string& key) {
-  if (sqlite3_open_v2(path_.c_str(), &db_, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
+  if (sqlite3_open_v2(path_.c_str(), &db_, kOpenFlags, nullptr) != SQLITE_OK) {
     const std::string message = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
@@ -116,8 +120,7 @@ void Recorder::open(const std::string& key) {
 // renamed into place only once they are committed: the database is either absent or valid.
 void Recorder::create_whole(const Study& study, const std::string& key) {
   TemporaryFile temporary(path_, key);
-  if (sqlite3_open_v2(temporary.path().c_str(), &db_, SQLITE_OPEN_READWRITE, nullptr) !=
-      SQLITE_OK) {
+  if (sqlite3_open_v2(temporary.path().c_str(), &db_, kOpenFlags, nullptr) != SQLITE_OK) {
     const std::string message = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;

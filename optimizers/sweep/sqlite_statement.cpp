@@ -26,8 +26,7 @@ Statement::Statement(sqlite3* db, const std::string& sql) {
 Statement::~Statement() { sqlite3_finalize(statement_); }
 
 void bind_text(sqlite3_stmt* statement, int column, const std::string& text) {
-  sqlite3_bind_text(statement, column, text.c_str(), static_cast<int>(text.size()),
-                    SQLITE_TRANSIENT);
+  sqlite3_bind_text(statement, column, text.c_str(), static_cast<int>(text.size()), SQLITE_STATIC);
 }
 
 void bind_number(sqlite3_stmt* statement, int column, double value) {

@@ -23,6 +23,8 @@ class Statement {
   sqlite3_stmt* statement_ = nullptr;
 };
 
+// Binds `text` without a copy (SQLITE_STATIC): it must stay unchanged until the statement has
+// been stepped for the last time with this binding.
 void bind_text(sqlite3_stmt* statement, int column, const std::string& text);
 // NaN (a failed case's outputs) is stored as NULL.
 void bind_number(sqlite3_stmt* statement, int column, double value);
