@@ -242,8 +242,7 @@ class HoverComponent final : public Component {
         pair.update(acai(table, frame, weight_n, thrust_n, failed), failed, cg_x[c], weight_n);
       });
     }
-    const int rank =
-        controllability_rank(hover_state_space(in[mtom_], in[ixx_], in[iyy_], in[izz_]));
+    const int rank = hover_controllability_rank(in[mtom_], in[ixx_], in[iyy_], in[izz_]);
 
     out[tw_] = sized_tw;
     out[required_tw_] = required_tw;

@@ -1,7 +1,10 @@
 #include "disciplines/hover/hover_model.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 namespace tandem::hover {
 
@@ -31,6 +34,21 @@ int controllability_rank(const HoverStateSpace& model) {
   }
   if (c.cols() == 0) return 0;
   return static_cast<int>(Eigen::FullPivLU<decltype(c)>(c).rank());
+}
+
+int hover_controllability_rank(double mass_kg, double ixx_kg_m2, double iyy_kg_m2,
+                               double izz_kg_m2) {
+  const std::array<double, kHoverInputs> pivots = {1.0 / mass_kg, 1.0 / ixx_kg_m2, 1.0 / iyy_kg_m2,
+                                                   1.0 / izz_kg_m2};
+  // Eigen::FullPivLU::rank(): |pivot| > |largest pivot| * (diagonal size * epsilon).
+  const double threshold =
+      *std::max_element(pivots.begin(), pivots.end()) *
+      (static_cast<double>(kHoverStates) * std::numeric_limits<double>::epsilon());
+  int rank = 0;
+  for (const double pivot : pivots) {
+    if (pivot > threshold) rank += 2;  // once in B, once in AB
+  }
+  return rank;
 }
 
 void place_wing_rotors(double x_m, double inner_y_m, double outer_y_m, SpinDirection spin,

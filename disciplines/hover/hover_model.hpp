@@ -27,6 +27,14 @@ struct HoverStateSpace {
 [[nodiscard]] int controllability_rank(const HoverStateSpace& model);
 inline constexpr int kControllableRank = kHoverStates;
 
+// Eq 82 for the model of Eq 79-81 in closed form: controllability_rank(hover_state_space(mass_kg,
+// ixx_kg_m2, iyy_kg_m2, izz_kg_m2)) without building or factoring the matrix. C(A, B) = [B AB]
+// holds each of 1/m, 1/Ixx, 1/Iyy, 1/Izz twice, alone in its row and column, so the full-pivoting
+// LU takes exactly these entries as its pivots (no fill-in), and the rank counts those above
+// Eigen's threshold: 8 epsilon times the largest. Inputs positive and finite.
+[[nodiscard]] int hover_controllability_rank(double mass_kg, double ixx_kg_m2, double iyy_kg_m2,
+                                             double izz_kg_m2);
+
 // Which way the rotors of the generated layout turn. inboard (paper IV): port rotors
 // counter-clockwise (spin +1), starboard clockwise (-1), as reference section 1 states it;
 // outboard is the reverse. The ACAI depends only on which rotors share a spin.

@@ -3,6 +3,7 @@
 // component is in test_hover_component.cpp, the CLI in test_hover_cli.cpp.
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
@@ -325,6 +326,29 @@ TEST_CASE("Hover model controllability rank (Eq 79-82)", "[hover][rank]") {
   HoverStateSpace no_yaw = hover_state_space(1.0, 1.0, 1.0, 1.0);
   no_yaw.b(7, 3) = 0.0;
   CHECK(controllability_rank(no_yaw) == 6);
+}
+
+TEST_CASE("The closed-form hover rank is the rank of C(A, B) (Eq 82)", "[hover][rank]") {
+  // Wigeon and Du's hexacopter, then inertias that put one channel's entry 1/I just above, at and
+  // below Eigen's threshold (8 epsilon of the largest entry), and random magnitudes.
+  const double eps8 = 8.0 * std::numeric_limits<double>::epsilon();
+  std::vector<std::array<double, 4>> cases = {{2722.32, 8223.42, 17849.35, 32689.13},
+                                              {kDuMassKg, 0.0411, 0.0478, 0.0599}};
+  for (const double factor : {0.5, 0.999, 1.0, 1.001, 2.0}) {
+    cases.push_back({1.0, 1.0, 1.0, factor / eps8});
+    cases.push_back({factor / eps8, 1.0, factor / eps8, 1.0});
+  }
+  std::mt19937 random(82);
+  std::uniform_real_distribution<double> exponent(-20.0, 20.0);
+  for (int i = 0; i < 200; ++i) {
+    cases.push_back({std::pow(10.0, exponent(random)), std::pow(10.0, exponent(random)),
+                     std::pow(10.0, exponent(random)), std::pow(10.0, exponent(random))});
+  }
+  for (const auto& [m, ixx, iyy, izz] : cases) {
+    INFO(m << " " << ixx << " " << iyy << " " << izz);
+    CHECK(hover_controllability_rank(m, ixx, iyy, izz) ==
+          controllability_rank(hover_state_space(m, ixx, iyy, izz)));
+  }
 }
 
 TEST_CASE("Generated tandem layout, rotor mass law, thrust-to-weight", "[hover][layout]") {
