@@ -1,5 +1,8 @@
 add_library(tandem_hover acai.cpp hover_model.cpp facet_cache.cpp rotor_layout.cpp hover_component.cpp)
 target_link_libraries(tandem_hover PUBLIC tandem_core Eigen3::Eigen)
+# The facet loops take square roots of sums of squares, never of a negative number: without
+# errno for std::sqrt they run in vector registers (the results are the same bits).
+target_compile_options(tandem_hover PRIVATE -fno-math-errno)
 tandem_add_test(hover
   SOURCES ${PROJECT_SOURCE_DIR}/tests/disciplines/test_hover.cpp
           ${PROJECT_SOURCE_DIR}/tests/disciplines/test_hover_component.cpp

@@ -97,7 +97,7 @@ void build_facets(std::span<const Column> columns, std::span<const double> max_t
   table.positive_support_without.resize(capacity * m);
   table.negative_support_without.resize(capacity * m);
   table.unspanned_facet_count.fill(0);
-  table.normal.resize(capacity);
+  for (std::vector<double>& component : table.normal) component.resize(capacity);
   table.generator.resize(m);
   table.smallest_facet_ratio = kInfinity;
   table.largest_rejected_ratio = -kInfinity;
@@ -166,7 +166,7 @@ void build_facets(std::span<const Column> columns, std::span<const double> max_t
             largest_negative = std::max(largest_negative, -c);
           }
         }
-        table.normal[f] = n;
+        for (std::size_t r = 0; r < n.size(); ++r) table.normal[r][f] = n[r];
         table.members[f] = spanning;
         table.positive_support[f] = positive;
         table.negative_support[f] = negative;
@@ -187,7 +187,7 @@ void build_facets(std::span<const Column> columns, std::span<const double> max_t
   FacetFrame& frame = table.frame;
   frame.thrust_normal.resize(table.facet_count);
   frame.inverse_length.assign(table.facet_count, 1.0);
-  for (std::size_t f = 0; f < table.facet_count; ++f) frame.thrust_normal[f] = table.normal[f][0];
+  std::copy_n(table.normal[0].begin(), table.facet_count, frame.thrust_normal.begin());
   frame.generator_norm_sum = generator_norm_sum;
 }
 
@@ -206,14 +206,18 @@ bool shear_facets(const FacetTable& table, double cg_shift_x_m, double cg_shift_
   if (!facets_stay || !rejected_stay) return false;
   frame.thrust_normal.resize(table.facet_count);
   frame.inverse_length.resize(table.facet_count);
+  const double* n0 = table.normal[0].data();
+  const double* n1 = table.normal[1].data();
+  const double* n2 = table.normal[2].data();
+  const double* n3 = table.normal[3].data();
+  double* thrust_normal = frame.thrust_normal.data();
+  double* inverse_length = frame.inverse_length.data();
   for (std::size_t f = 0; f < table.facet_count; ++f) {
-    const Column& n = table.normal[f];
     // S^-T n: only the thrust component changes.
-    const double thrust = n[0] - cg_shift_y_m * n[1] - cg_shift_x_m * n[2];
-    const double inverse_length =
-        1.0 / std::sqrt(thrust * thrust + n[1] * n[1] + n[2] * n[2] + n[3] * n[3]);
-    frame.thrust_normal[f] = thrust * inverse_length;
-    frame.inverse_length[f] = inverse_length;
+    const double thrust = n0[f] - cg_shift_y_m * n1[f] - cg_shift_x_m * n2[f];
+    inverse_length[f] =
+        1.0 / std::sqrt(thrust * thrust + n1[f] * n1[f] + n2[f] * n2[f] + n3[f] * n3[f]);
+    thrust_normal[f] = thrust * inverse_length[f];
   }
   frame.generator_norm_sum = 0.0;
   for (const Column& g : table.generator) {
@@ -272,13 +276,16 @@ using FacetValues = std::array<double, kMaxFacets>;
 // max over the rotors k of min over the facets j that k does not span of values[j]: every rotor
 // but the three of the smallest facet may use that facet; a second pass finds the smallest facet
 // each of those three does not span. -infinity with no rotor, +infinity when a rotor spans every
-// facet.
-double largest_smallest_unspanned(const FacetTable& table, const FacetValues& values) {
+// facet. `smallest` is set to the smallest value (+infinity with no facet).
+double largest_smallest_unspanned(const FacetTable& table, const FacetValues& values,
+                                  double& smallest) {
+  smallest = kInfinity;
   if (table.facet_count == 0) return kInfinity;
   std::size_t best = 0;
   for (std::size_t j = 1; j < table.facet_count; ++j) {
     if (values[j] < values[best]) best = j;
   }
+  smallest = values[best];
   std::array<int, 3> own{};
   RotorMask bits = table.members[best];
   for (int& rotor : own) {
@@ -366,18 +373,25 @@ double single_failure_acai(const FacetTable& table, const FacetFrame& frame, dou
   assert(result.size() == table.rotor_count);
   // Every facet's nominal distance (which also gives acai() with every rotor working) and its
   // distance with the supports lowered by their largest contributions, below any failure's.
+  // (No reduction in this loop, so that it runs in vector registers.)
   FacetValues nominal, lowered;
-  double min_distance = kInfinity, min_abs_distance = kInfinity;
   for (std::size_t j = 0; j < table.facet_count; ++j) {
     nominal[j] = facet_distance(table, frame, j, weight_n, thrust_scale, 0.0, 0.0);
     lowered[j] = facet_distance(table, frame, j, weight_n, thrust_scale,
                                 table.largest_positive_contribution[j],
                                 table.largest_negative_contribution[j]);
-    min_distance = std::min(min_distance, nominal[j]);
-    min_abs_distance = std::min(min_abs_distance, std::abs(nominal[j]));
   }
   const double scale = weight_n + thrust_scale * frame.generator_norm_sum;
-  const double bound = largest_smallest_unspanned(table, nominal) + kBoundSlack * scale;
+  double min_distance = kInfinity;
+  const double bound =
+      largest_smallest_unspanned(table, nominal, min_distance) + kBoundSlack * scale;
+  // Du's index reads the smallest |distance| only when some distance is negative.
+  double min_abs_distance = kInfinity;
+  if (min_distance < 0.0) {
+    for (std::size_t j = 0; j < table.facet_count; ++j) {
+      min_abs_distance = std::min(min_abs_distance, std::abs(nominal[j]));
+    }
+  }
   FailureMinima minima;
   for (std::size_t j = 0; j < table.facet_count; ++j) {
     if (!(lowered[j] > bound)) minima.visit(table, frame, j, weight_n, thrust_scale);

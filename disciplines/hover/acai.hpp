@@ -81,7 +81,9 @@ struct FacetTable {
   std::vector<double> negative_support_without;
   // How many facets each rotor does not span (the facets left when it fails).
   std::array<std::size_t, kMaxRotors> unspanned_facet_count{};
-  std::vector<Column> normal;     // n_j, unit at the columns built from
+  // n_j by component, n_j[r] = normal[r][j] (one array per component, so that a shear runs
+  // over the facets in vector registers), unit at the columns built from.
+  std::array<std::vector<double>, 4> normal;
   std::vector<Column> generator;  // b_k K_k of the columns built from
   // The rank test's margins (|cross product| / (|u| |v| |w|)): the smallest among the facets and
   // the largest among the subsets left out; shear_facets keeps every decision on its side.
