@@ -66,11 +66,11 @@ void place_wing_rotors(double x_m, double inner_y_m, double outer_y_m, SpinDirec
 }
 
 TiltedRotorStation tilted_rotor_station(double pivot_x_m, double pivot_z_m, double forward_offset_m,
-                                        double up_offset_m, double tilt_rad) {
+                                        double up_offset_m, const WingTilt& tilt) {
   // Nose-up rotation by theta: the forward direction (-1, 0) in (x, z) becomes
   // (-cos theta, sin theta), the up direction (0, 1) becomes (sin theta, cos theta).
-  const double c = std::cos(tilt_rad);
-  const double s = std::sin(tilt_rad);
+  const double c = tilt.cos;
+  const double s = tilt.sin;
   return {.cruise_x_m = pivot_x_m - forward_offset_m,
           .cruise_z_m = pivot_z_m + up_offset_m,
           .hover_x_m = pivot_x_m - forward_offset_m * c + up_offset_m * s,

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <span>
 
 // Hover model, rotor layout and rotor mass of the hover controllability discipline (paper
@@ -63,9 +64,15 @@ struct TiltedRotorStation {
   double hover_x_m;
   double hover_z_m;
 };
+// The tilt angle with its cosine and sine, taken once for every rotor of a wing.
+struct WingTilt {
+  explicit WingTilt(double tilt_rad) : cos(std::cos(tilt_rad)), sin(std::sin(tilt_rad)) {}
+  double cos;
+  double sin;
+};
 [[nodiscard]] TiltedRotorStation tilted_rotor_station(double pivot_x_m, double pivot_z_m,
                                                       double forward_offset_m, double up_offset_m,
-                                                      double tilt_rad);
+                                                      const WingTilt& tilt);
 
 // y of a wing's outermost rotor: the half span less the tip inset (paper IV: 4.1 m on the
 // Wigeon's 8.2093 m span).

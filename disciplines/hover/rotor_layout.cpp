@@ -168,14 +168,17 @@ void RotorLayout::place_stations(const Inputs& in, std::span<const RotorPlacemen
     return;
   }
   const std::size_t front_count = 2 * front_per_half_wing_;
+  // Each wing's dihedral slope and the tilt, once for all its rotors.
+  const double front_slope = std::tan(in[front_dihedral_] * kRadPerDeg);
+  const double rear_slope = std::tan(in[rear_dihedral_] * kRadPerDeg);
+  const WingTilt tilt(in[tilt_] * kRadPerDeg);
   for (std::size_t i = 0; i < rotor_count_; ++i) {
     const bool front = i < front_count;
-    const double dihedral_rad = in[front ? front_dihedral_ : rear_dihedral_] * kRadPerDeg;
     // The pivot of the wing's aerodynamic centre, at the rotor's station on the dihedral line.
-    const double pivot_z_m =
-        in[front ? front_z_ : rear_z_] + std::abs(placed[i].y_m) * std::tan(dihedral_rad);
-    const TiltedRotorStation t = tilted_rotor_station(placed[i].x_m, pivot_z_m, in[forward_offset_],
-                                                      in[up_offset_], in[tilt_] * kRadPerDeg);
+    const double pivot_z_m = in[front ? front_z_ : rear_z_] +
+                             std::abs(placed[i].y_m) * (front ? front_slope : rear_slope);
+    const TiltedRotorStation t =
+        tilted_rotor_station(placed[i].x_m, pivot_z_m, in[forward_offset_], in[up_offset_], tilt);
     stations[i] = {.hover_x_m = t.hover_x_m,
                    .y_m = placed[i].y_m,
                    .hover_z_m = t.hover_z_m,

@@ -378,17 +378,18 @@ TEST_CASE("Generated tandem layout, rotor mass law, thrust-to-weight", "[hover][
 
 TEST_CASE("A tilting rotor station: cruise ahead of the pivot, hover above it", "[hover]") {
   // Hand check: pivot (2, 1), hub 0.5 m ahead and 0.1 m above the chord line in cruise.
-  const TiltedRotorStation up = tilted_rotor_station(2.0, 1.0, 0.5, 0.1, std::numbers::pi / 2.0);
+  const TiltedRotorStation up =
+      tilted_rotor_station(2.0, 1.0, 0.5, 0.1, WingTilt(std::numbers::pi / 2.0));
   CHECK(up.cruise_x_m == 1.5);
   CHECK(up.cruise_z_m == 1.1);
   CHECK(up.hover_x_m == Approx(2.1).epsilon(1e-15));  // the hub's up offset now points aft
   CHECK(up.hover_z_m == Approx(1.5).epsilon(1e-15));
   // No tilt: the same place in both; 30 deg: rotated by 30 deg about the pivot.
-  const TiltedRotorStation fixed = tilted_rotor_station(2.0, 1.0, 0.5, 0.1, 0.0);
+  const TiltedRotorStation fixed = tilted_rotor_station(2.0, 1.0, 0.5, 0.1, WingTilt(0.0));
   CHECK(fixed.hover_x_m == fixed.cruise_x_m);
   CHECK(fixed.hover_z_m == fixed.cruise_z_m);
   const double t = std::numbers::pi / 6.0;
-  const TiltedRotorStation part = tilted_rotor_station(2.0, 1.0, 0.5, 0.1, t);
+  const TiltedRotorStation part = tilted_rotor_station(2.0, 1.0, 0.5, 0.1, WingTilt(t));
   CHECK(part.hover_x_m == Approx(2.0 - 0.5 * std::cos(t) + 0.1 * std::sin(t)).epsilon(1e-15));
   CHECK(std::hypot(part.hover_x_m - 2.0, part.hover_z_m - 1.0) ==
         Approx(std::hypot(0.5, 0.1)).epsilon(1e-15));
