@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <ctime>
 #include <functional>
@@ -173,9 +175,15 @@ void Recorder::create(const Study& study) {
   for (const auto& constraint : study.constraints) add("holds:" + constraint);
   exec("CREATE TABLE IF NOT EXISTS metadata (key TEXT PRIMARY KEY, value TEXT NOT NULL)");
   exec("CREATE TABLE IF NOT EXISTS cases (" + columns + ")");
-  insert_sql_ = "INSERT INTO cases (" + names + ") VALUES (?";
-  for (std::size_t i = 1; i < count; ++i) insert_sql_ += ", ?";
-  insert_sql_ += ")";
+  std::string row = "(?";
+  for (std::size_t i = 1; i < count; ++i) row += ", ?";
+  row += ")";
+  insert_one_sql_ = "INSERT INTO cases (" + names + ") VALUES " + row;
+  const auto parameter_limit =
+      static_cast<std::size_t>(sqlite3_limit(db_, SQLITE_LIMIT_VARIABLE_NUMBER, -1));
+  rows_per_insert_ = std::clamp<std::size_t>(parameter_limit / count, 1, kMaxRowsPerInsert);
+  insert_many_sql_ = insert_one_sql_;
+  for (std::size_t i = 1; i < rows_per_insert_; ++i) insert_many_sql_ += ", " + row;
   if (metadata("study_hash").empty()) {
     set_metadata("schema_version", kSchemaVersion);
     set_metadata("study_hash", study.study_hash);
@@ -226,25 +234,45 @@ std::size_t Recorder::case_count() const {
 void Recorder::write(std::span<const CaseResult> cases) {
   if (cases.empty()) return;
   const std::string now = utc_now();
+  // Binds every column of case c from `column` on (no binding is left from a previous row).
+  const auto bind_case = [&](sqlite3_stmt* s, int& column, const CaseResult& c) {
+    assert(c.inputs.size() == input_columns_ && c.outputs.size() == output_columns_ &&
+           c.margins.size() == constraint_count_ && c.holds.size() == constraint_count_);
+    sqlite3_bind_int64(s, column++, static_cast<sqlite3_int64>(c.index));
+    bind_text(s, column++, c.hash);
+    bind_text(s, column++, c.status);
+    sqlite3_bind_int64(s, column++, static_cast<sqlite3_int64>(c.iterations));
+    bind_text(s, column++, c.message);
+    sqlite3_bind_double(s, column++, c.seconds);
+    bind_text(s, column++, now);
+    for (const double v : c.inputs) bind_number(s, column++, v);
+    for (const double v : c.outputs) bind_number(s, column++, v);
+    for (const double v : c.margins) bind_number(s, column++, v);
+    for (const int h : c.holds) sqlite3_bind_int(s, column++, h);
+  };
   transaction([&] {
-    Statement statement(db_, insert_sql_);
-    sqlite3_stmt* s = statement.get();
-    for (const CaseResult& c : cases) {
-      sqlite3_reset(s);
-      sqlite3_clear_bindings(s);
-      int column = 1;
-      sqlite3_bind_int64(s, column++, static_cast<sqlite3_int64>(c.index));
-      bind_text(s, column++, c.hash);
-      bind_text(s, column++, c.status);
-      sqlite3_bind_int64(s, column++, static_cast<sqlite3_int64>(c.iterations));
-      bind_text(s, column++, c.message);
-      sqlite3_bind_double(s, column++, c.seconds);
-      bind_text(s, column++, now);
-      for (const double v : c.inputs) bind_number(s, column++, v);
-      for (const double v : c.outputs) bind_number(s, column++, v);
-      for (const double v : c.margins) bind_number(s, column++, v);
-      for (const int h : c.holds) sqlite3_bind_int(s, column++, h);
-      step_done(s);
+    // rows_per_insert_ rows a statement while they last (one statement's set-up and halt for
+    // many rows), then one row a statement.
+    std::size_t next = 0;
+    if (rows_per_insert_ > 1 && cases.size() >= rows_per_insert_) {
+      Statement many(db_, insert_many_sql_);
+      for (; next + rows_per_insert_ <= cases.size(); next += rows_per_insert_) {
+        sqlite3_reset(many.get());
+        int column = 1;
+        for (std::size_t r = 0; r < rows_per_insert_; ++r) {
+          bind_case(many.get(), column, cases[next + r]);
+        }
+        step_done(many.get());
+      }
+    }
+    if (next < cases.size()) {
+      Statement one(db_, insert_one_sql_);
+      for (; next < cases.size(); ++next) {
+        sqlite3_reset(one.get());
+        int column = 1;
+        bind_case(one.get(), column, cases[next]);
+        step_done(one.get());
+      }
     }
   });
 }

@@ -91,7 +91,12 @@ class Recorder {
   sqlite3* db_ = nullptr;
   int lock_fd_ = -1;
   std::filesystem::path path_;
-  std::string insert_sql_;
+  // Rows of one multi-row INSERT: at most kMaxRowsPerInsert, and as many as SQLite's limit on
+  // bound parameters allows for the study's columns (1 for a very wide study).
+  static constexpr std::size_t kMaxRowsPerInsert = 16;
+  std::size_t rows_per_insert_ = 1;
+  std::string insert_one_sql_;
+  std::string insert_many_sql_;  // rows_per_insert_ rows
   std::size_t input_columns_ = 0;
   std::size_t output_columns_ = 0;
   std::size_t constraint_count_ = 0;

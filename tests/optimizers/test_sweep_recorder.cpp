@@ -109,6 +109,55 @@ TEST_CASE("the recorder resumes: recorded cases are skipped, none is written twi
   CHECK(std::count(text.begin(), text.end(), '\n') == 31);
 }
 
+TEST_CASE("batches written many rows a statement read back as written, in every split",
+          "[sweep][recorder]") {
+  // The recorder inserts up to 16 rows a statement, then one a statement: batches of 3 (single
+  // rows only), 16 (one full statement) and 37 (two, then five single rows) give the rows
+  // run_study gives, and a duplicate in a full statement fails the whole batch.
+  const auto dir = temp_dir();
+  const Study study = read_study(
+      registry(),
+      write_study(dir, "s.json",
+                  wing_study({{{"name", "wing.area_ratio"},
+                               {"linspace", {{"from", 0.5}, {"to", 1.5}, {"count", 56}}}}})));
+  const auto all = run_all(study, 1);
+  const auto db = dir / "batches.sqlite";
+  {
+    Recorder recorder(db, study, false, "--db");
+    std::size_t next = 0;
+    for (const std::size_t size : {3U, 16U, 37U}) {
+      recorder.write(std::span(all).subspan(next, size));
+      next += size;
+    }
+    CHECK(recorder.case_count() == 56);
+    // One full statement whose last row repeats a recorded case: nothing of it is written.
+    auto duplicates = std::vector<CaseResult>(all.begin(), all.begin() + 16);
+    for (std::size_t i = 0; i + 1 < duplicates.size(); ++i) {
+      duplicates[i].index = 1000 + i;
+      duplicates[i].hash = "new-" + std::to_string(i);
+    }
+    CHECK_THROWS(recorder.write(duplicates));
+    CHECK(recorder.case_count() == 56);
+    const std::vector<CaseResult> read = recorder.read_cases();
+    REQUIRE(read.size() == all.size());
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      INFO("case " << i);
+      CHECK(read[i].index == all[i].index);
+      CHECK(read[i].hash == all[i].hash);
+      CHECK(read[i].status == all[i].status);
+      CHECK(read[i].inputs == all[i].inputs);
+      CHECK(read[i].outputs == all[i].outputs);
+      CHECK(read[i].holds == all[i].holds);
+    }
+  }
+  const auto one_by_one = dir / "one.sqlite";
+  {
+    Recorder recorder(one_by_one, study, false, "--db");
+    for (const CaseResult& c : all) recorder.write(std::span(&c, 1));
+  }
+  CHECK(database_rows(db) == database_rows(one_by_one));
+}
+
 TEST_CASE("study hashes are those the databases of earlier versions hold", "[sweep][recorder]") {
   // Recorded by /work/baseline/tandem (commit 72336f8, before issue 20 split make_study): a
   // changed hash would refuse every existing database as another study.
