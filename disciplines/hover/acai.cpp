@@ -397,17 +397,27 @@ double single_failure_acai(const FacetTable& table, const FacetFrame& frame, dou
     if (!(lowered[j] > bound)) minima.visit(table, frame, j, weight_n, thrust_scale);
   }
   // A negative failure reports its smallest |distance|: the facets left out whose distances,
-  // all in [lowered, nominal], can come closer to 0 than the largest such |distance| found.
-  double largest_abs = -kInfinity;
-  for (std::size_t k = 0; k < table.rotor_count; ++k) {
-    if (minima.distance[k] < 0.0) largest_abs = std::max(largest_abs, minima.abs_distance[k]);
-  }
+  // all in [lowered, nominal], can come closer to 0 than the largest such |distance| found. The
+  // facets left out cannot lower any failure's distance (each is above the bound), so the
+  // negative failures are those found now, and their |distance|s only shrink as facets are
+  // visited: the reach is taken again after each visit, and a facet skipped against it stays
+  // out of reach of every negative failure's final |distance|.
+  const auto largest_negative_abs = [&] {
+    double largest = -kInfinity;
+    for (std::size_t k = 0; k < table.rotor_count; ++k) {
+      if (minima.distance[k] < 0.0) largest = std::max(largest, minima.abs_distance[k]);
+    }
+    return largest;
+  };
+  const double largest_abs = largest_negative_abs();
   if (largest_abs >= 0.0) {
-    const double reach = largest_abs + kBoundSlack * scale;
+    double reach = largest_abs + kBoundSlack * scale;
     for (std::size_t j = 0; j < table.facet_count; ++j) {
       if (!(lowered[j] > bound)) continue;  // visited above
       const double gap = lowered[j] > 0.0 ? lowered[j] : nominal[j] < 0.0 ? -nominal[j] : 0.0;
-      if (!(gap > reach)) minima.visit(table, frame, j, weight_n, thrust_scale);
+      if (gap > reach) continue;
+      minima.visit(table, frame, j, weight_n, thrust_scale);
+      reach = largest_negative_abs() + kBoundSlack * scale;
     }
   }
   const double tolerance = kZeroTolerance * scale;
