@@ -156,7 +156,8 @@ RunSummary run_study(const Study& study, const std::unordered_set<std::string>& 
     std::uint64_t index = 0;
     std::vector<double> inputs;
     while (out.size() < kTake && !abandon.load() && cursor.next(index, inputs)) {
-      if (recorded.contains(case_hash(study, index, inputs))) {
+      // A fresh database holds nothing to skip: no case is hashed twice then.
+      if (!recorded.empty() && recorded.contains(case_hash(study, index, inputs))) {
         ++skipped;
         continue;
       }
