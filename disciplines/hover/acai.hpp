@@ -131,8 +131,10 @@ using RotorMask = std::uint32_t;
 // facet's distance by at most its largest contribution, and never raises it; so with U the
 // largest over the rotors of the smallest nominal distance among the facets a rotor does not span
 // (an upper bound on every result), a facet whose lowered distance exceeds U decides nothing and
-// is skipped. When some result is negative (G outside the set, where Du's index is the smallest
-// |distance|, which the bound does not cover) every facet is visited.
+// is skipped from the distances. When some result is negative (G outside the set, where Du's
+// index is the smallest |distance|), a skipped facet is visited after all unless its distances,
+// all at least its lowered one, stay farther from 0 than every negative failure's smallest
+// |distance| found so far.
 // Returns acai(table, frame, weight_n, thrust_scale), the index with every rotor working, which
 // the bound computes on the way.
 double single_failure_acai(const FacetTable& table, const FacetFrame& frame, double weight_n,
