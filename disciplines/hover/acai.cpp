@@ -67,9 +67,9 @@ double du_index(std::size_t facets_used, double min_distance, double min_abs_dis
 // Raises scale (>= 0) to the smallest s >= 0 with s * slope >= needed (slope >= 0) when that is
 // larger. The product test skips the division where the quotient cannot exceed scale: a margin of
 // four roundings keeps the result that of max(scale, needed / slope).
+constexpr double kRaiseMargin = 1.0 - 4.0 * std::numeric_limits<double>::epsilon();
 void raise_to_lower_bound(double slope, double needed, double& scale) {
-  constexpr double kMargin = 1.0 - 4.0 * std::numeric_limits<double>::epsilon();
-  if (needed <= 0.0 || needed < kMargin * scale * slope) return;
+  if (needed <= 0.0 || needed < kRaiseMargin * scale * slope) return;
   scale = std::max(scale, slope > 0.0 ? needed / slope : kInfinity);
 }
 
@@ -94,7 +94,10 @@ void build_facets(std::span<const Column> columns, std::span<const double> max_t
   table.negative_support.resize(capacity);
   table.largest_positive_contribution.resize(capacity);
   table.largest_negative_contribution.resize(capacity);
-  table.normal.resize(capacity);
+  table.positive_support_without.resize(capacity * m);
+  table.negative_support_without.resize(capacity * m);
+  table.unspanned_facet_count.fill(0);
+  for (std::vector<double>& component : table.normal) component.resize(capacity);
   table.generator.resize(m);
   table.smallest_facet_ratio = kInfinity;
   table.largest_rejected_ratio = -kInfinity;
@@ -163,19 +166,28 @@ void build_facets(std::span<const Column> columns, std::span<const double> max_t
             largest_negative = std::max(largest_negative, -c);
           }
         }
-        table.normal[f] = n;
+        for (std::size_t r = 0; r < n.size(); ++r) table.normal[r][f] = n[r];
         table.members[f] = spanning;
         table.positive_support[f] = positive;
         table.negative_support[f] = negative;
         table.largest_positive_contribution[f] = largest_positive;
         table.largest_negative_contribution[f] = largest_negative;
+        double* positive_without = &table.positive_support_without[f * m];
+        double* negative_without = &table.negative_support_without[f * m];
+        for (std::size_t g = 0; g < m; ++g) {
+          const bool spans = ((spanning >> g) & 1U) != 0U;
+          const double c = row[g];
+          positive_without[g] = spans ? kInfinity : c > 0.0 ? positive - c : positive;
+          negative_without[g] = spans ? kInfinity : c > 0.0 ? negative : negative + c;
+          if (!spans) ++table.unspanned_facet_count[g];
+        }
       }
     }
   }
   FacetFrame& frame = table.frame;
   frame.thrust_normal.resize(table.facet_count);
   frame.inverse_length.assign(table.facet_count, 1.0);
-  for (std::size_t f = 0; f < table.facet_count; ++f) frame.thrust_normal[f] = table.normal[f][0];
+  std::copy_n(table.normal[0].begin(), table.facet_count, frame.thrust_normal.begin());
   frame.generator_norm_sum = generator_norm_sum;
 }
 
@@ -194,14 +206,18 @@ bool shear_facets(const FacetTable& table, double cg_shift_x_m, double cg_shift_
   if (!facets_stay || !rejected_stay) return false;
   frame.thrust_normal.resize(table.facet_count);
   frame.inverse_length.resize(table.facet_count);
+  const double* n0 = table.normal[0].data();
+  const double* n1 = table.normal[1].data();
+  const double* n2 = table.normal[2].data();
+  const double* n3 = table.normal[3].data();
+  double* thrust_normal = frame.thrust_normal.data();
+  double* inverse_length = frame.inverse_length.data();
   for (std::size_t f = 0; f < table.facet_count; ++f) {
-    const Column& n = table.normal[f];
     // S^-T n: only the thrust component changes.
-    const double thrust = n[0] - cg_shift_y_m * n[1] - cg_shift_x_m * n[2];
-    const double inverse_length =
-        1.0 / std::sqrt(thrust * thrust + n[1] * n[1] + n[2] * n[2] + n[3] * n[3]);
-    frame.thrust_normal[f] = thrust * inverse_length;
-    frame.inverse_length[f] = inverse_length;
+    const double thrust = n0[f] - cg_shift_y_m * n1[f] - cg_shift_x_m * n2[f];
+    inverse_length[f] =
+        1.0 / std::sqrt(thrust * thrust + n1[f] * n1[f] + n2[f] * n2[f] + n3[f] * n3[f]);
+    thrust_normal[f] = thrust * inverse_length[f];
   }
   frame.generator_norm_sum = 0.0;
   for (const Column& g : table.generator) {
@@ -247,29 +263,6 @@ double acai(const FacetTable& table, const FacetFrame& frame, double weight_n, d
 
 namespace {
 
-// Calls visit(k, positive, negative, g) for facet j and every rotor k that does not span it, with
-// facet j's support values without rotor k at the columns of `frame` (as supports_without gives
-// them for the mask of rotor k) and n.G.
-template <typename Visit>
-void for_each_single_failure(const FacetTable& table, const FacetFrame& frame, std::size_t j,
-                             double weight_n, Visit&& visit) {
-  const double* row = &table.contribution[j * table.rotor_count];
-  const double positive = table.positive_support[j], negative = table.negative_support[j];
-  const double inverse_length = frame.inverse_length[j];
-  const double g = frame.thrust_normal[j] * weight_n;
-  const RotorMask members = table.members[j];
-  for (std::size_t k = 0; k < table.rotor_count; ++k) {
-    if (((members >> k) & 1U) != 0U) continue;
-    const double c = row[k];
-    visit(k, (c > 0.0 ? positive - c : positive) * inverse_length,
-          (c > 0.0 ? negative : negative + c) * inverse_length, g);
-  }
-}
-
-}  // namespace
-
-namespace {
-
 // Bounds on the single-failure sweeps are as safe as their bounding of rounded values: an
 // ordinary slack of this fraction of the problem's scale (weight plus sum |b_k| K_k), on top of
 // the monotonicity of every rounded operation, which alone keeps each bound on its side.
@@ -283,13 +276,16 @@ using FacetValues = std::array<double, kMaxFacets>;
 // max over the rotors k of min over the facets j that k does not span of values[j]: every rotor
 // but the three of the smallest facet may use that facet; a second pass finds the smallest facet
 // each of those three does not span. -infinity with no rotor, +infinity when a rotor spans every
-// facet.
-double largest_smallest_unspanned(const FacetTable& table, const FacetValues& values) {
+// facet. `smallest` is set to the smallest value (+infinity with no facet).
+double largest_smallest_unspanned(const FacetTable& table, const FacetValues& values,
+                                  double& smallest) {
+  smallest = kInfinity;
   if (table.facet_count == 0) return kInfinity;
   std::size_t best = 0;
   for (std::size_t j = 1; j < table.facet_count; ++j) {
     if (values[j] < values[best]) best = j;
   }
+  smallest = values[best];
   std::array<int, 3> own{};
   RotorMask bits = table.members[best];
   for (int& rotor : own) {
@@ -310,7 +306,7 @@ double largest_smallest_unspanned(const FacetTable& table, const FacetValues& va
 }
 
 // Facet j's distance min(s h+ - g, s h- + g) with its supports lowered by `lowered_*` (0 for
-// the nominal distance), computed as for_each_single_failure's visit sees it.
+// the nominal distance), computed as FailureMinima::visit computes a failure's distance.
 double facet_distance(const FacetTable& table, const FacetFrame& frame, std::size_t j,
                       double weight_n, double thrust_scale, double lowered_positive,
                       double lowered_negative) {
@@ -321,26 +317,16 @@ double facet_distance(const FacetTable& table, const FacetFrame& frame, std::siz
       thrust_scale * ((table.negative_support[j] - lowered_negative) * inverse_length) + g);
 }
 
-// Facet j's required scale with every rotor working, as raise_to_lower_bound gives it.
-double facet_required_scale(const FacetTable& table, const FacetFrame& frame, std::size_t j,
-                            double weight_n, double threshold) {
-  const double inverse_length = frame.inverse_length[j];
-  const double g = frame.thrust_normal[j] * weight_n;
-  double scale = 0.0;
-  raise_to_lower_bound(table.positive_support[j] * inverse_length, threshold + g, scale);
-  raise_to_lower_bound(table.negative_support[j] * inverse_length, threshold - g, scale);
-  return scale;
-}
-
-// True when facet j, with its supports lowered by their largest contributions, requires less than
-// `scale`: each side needs nothing, or has a positive slope with needed < scale * slope (no
-// division).
+// True when no single failure can make facet j require more than `scale`: on each side the
+// supports lowered by their largest contribution need nothing, or pass raise_to_lower_bound's own
+// test for keeping `scale`. A failure's slope is at least the lowered one (rounding is monotone),
+// so raise_to_lower_bound then keeps `scale` for every failure.
 bool lowered_requirement_below(const FacetTable& table, const FacetFrame& frame, std::size_t j,
                                double weight_n, double threshold, double scale) {
   const double inverse_length = frame.inverse_length[j];
   const double g = frame.thrust_normal[j] * weight_n;
   const auto below = [&](double slope, double needed) {
-    return needed <= 0.0 || (slope > 0.0 && needed < scale * slope);
+    return needed <= 0.0 || needed < kRaiseMargin * scale * slope;
   };
   return below(
              (table.positive_support[j] - table.largest_positive_contribution[j]) * inverse_length,
@@ -354,23 +340,29 @@ bool lowered_requirement_below(const FacetTable& table, const FacetFrame& frame,
 struct FailureMinima {
   std::array<double, kMaxRotors> distance;
   std::array<double, kMaxRotors> abs_distance;
-  std::array<std::size_t, kMaxRotors> used{};
 
   FailureMinima() {
     distance.fill(kInfinity);
     abs_distance.fill(kInfinity);
   }
 
-  // Facet j's distance for every failure it survives, in the order acai() takes them.
+  // Facet j's distance for every failure, as acai() computes it for the facets a failure leaves.
+  // Where rotor k spans the facet its supports without k are +infinity, so the distance is
+  // +infinity (or NaN at thrust_scale 0), which std::min(minimum, d) never takes. Branch-free
+  // over the rotors, so the loop vectorises.
   void visit(const FacetTable& table, const FacetFrame& frame, std::size_t j, double weight_n,
              double thrust_scale) {
-    for_each_single_failure(
-        table, frame, j, weight_n, [&](std::size_t k, double positive, double negative, double g) {
-          const double d = std::min(thrust_scale * positive - g, thrust_scale * negative + g);
-          distance[k] = std::min(distance[k], d);
-          abs_distance[k] = std::min(abs_distance[k], std::abs(d));
-          ++used[k];
-        });
+    const std::size_t m = table.rotor_count;
+    const double* positive = &table.positive_support_without[j * m];
+    const double* negative = &table.negative_support_without[j * m];
+    const double inverse_length = frame.inverse_length[j];
+    const double g = frame.thrust_normal[j] * weight_n;
+    for (std::size_t k = 0; k < m; ++k) {
+      const double d = std::min(thrust_scale * (positive[k] * inverse_length) - g,
+                                thrust_scale * (negative[k] * inverse_length) + g);
+      distance[k] = std::min(distance[k], d);
+      abs_distance[k] = std::min(abs_distance[k], std::abs(d));
+    }
   }
 };
 
@@ -381,69 +373,93 @@ double single_failure_acai(const FacetTable& table, const FacetFrame& frame, dou
   assert(result.size() == table.rotor_count);
   // Every facet's nominal distance (which also gives acai() with every rotor working) and its
   // distance with the supports lowered by their largest contributions, below any failure's.
+  // (No reduction in this loop, so that it runs in vector registers.)
   FacetValues nominal, lowered;
-  double min_distance = kInfinity, min_abs_distance = kInfinity;
   for (std::size_t j = 0; j < table.facet_count; ++j) {
     nominal[j] = facet_distance(table, frame, j, weight_n, thrust_scale, 0.0, 0.0);
     lowered[j] = facet_distance(table, frame, j, weight_n, thrust_scale,
                                 table.largest_positive_contribution[j],
                                 table.largest_negative_contribution[j]);
-    min_distance = std::min(min_distance, nominal[j]);
-    min_abs_distance = std::min(min_abs_distance, std::abs(nominal[j]));
   }
   const double scale = weight_n + thrust_scale * frame.generator_norm_sum;
-  const double bound = largest_smallest_unspanned(table, nominal) + kBoundSlack * scale;
+  double min_distance = kInfinity;
+  const double bound =
+      largest_smallest_unspanned(table, nominal, min_distance) + kBoundSlack * scale;
+  // Du's index reads the smallest |distance| only when some distance is negative.
+  double min_abs_distance = kInfinity;
+  if (min_distance < 0.0) {
+    for (std::size_t j = 0; j < table.facet_count; ++j) {
+      min_abs_distance = std::min(min_abs_distance, std::abs(nominal[j]));
+    }
+  }
   FailureMinima minima;
   for (std::size_t j = 0; j < table.facet_count; ++j) {
     if (!(lowered[j] > bound)) minima.visit(table, frame, j, weight_n, thrust_scale);
   }
   // A negative failure reports its smallest |distance|: the facets left out whose distances,
-  // all in [lowered, nominal], can come closer to 0 than the largest such |distance| found.
-  double largest_abs = -kInfinity;
-  for (std::size_t k = 0; k < table.rotor_count; ++k) {
-    if (minima.distance[k] < 0.0) largest_abs = std::max(largest_abs, minima.abs_distance[k]);
-  }
+  // all in [lowered, nominal], can come closer to 0 than the largest such |distance| found. The
+  // facets left out cannot lower any failure's distance (each is above the bound), so the
+  // negative failures are those found now, and their |distance|s only shrink as facets are
+  // visited: the reach is taken again after each visit, and a facet skipped against it stays
+  // out of reach of every negative failure's final |distance|.
+  const auto largest_negative_abs = [&] {
+    double largest = -kInfinity;
+    for (std::size_t k = 0; k < table.rotor_count; ++k) {
+      if (minima.distance[k] < 0.0) largest = std::max(largest, minima.abs_distance[k]);
+    }
+    return largest;
+  };
+  const double largest_abs = largest_negative_abs();
   if (largest_abs >= 0.0) {
-    const double reach = largest_abs + kBoundSlack * scale;
+    double reach = largest_abs + kBoundSlack * scale;
     for (std::size_t j = 0; j < table.facet_count; ++j) {
       if (!(lowered[j] > bound)) continue;  // visited above
       const double gap = lowered[j] > 0.0 ? lowered[j] : nominal[j] < 0.0 ? -nominal[j] : 0.0;
-      if (!(gap > reach)) minima.visit(table, frame, j, weight_n, thrust_scale);
+      if (gap > reach) continue;
+      minima.visit(table, frame, j, weight_n, thrust_scale);
+      reach = largest_negative_abs() + kBoundSlack * scale;
     }
   }
   const double tolerance = kZeroTolerance * scale;
   for (std::size_t k = 0; k < table.rotor_count; ++k) {
-    result[k] = du_index(minima.used[k], minima.distance[k], minima.abs_distance[k], tolerance);
+    result[k] = du_index(table.unspanned_facet_count[k], minima.distance[k], minima.abs_distance[k],
+                         tolerance);
   }
   return du_index(table.facet_count, min_distance, min_abs_distance, tolerance);
 }
 
-void single_failure_required_thrust_scale(const FacetTable& table, const FacetFrame& frame,
-                                          double weight_n, double threshold,
-                                          std::span<double> result, double ceiling) {
-  assert(threshold > 0.0 && result.size() == table.rotor_count);
-  // -(the largest nominal requirement among the facets a rotor does not span), per facet.
-  FacetValues negated;
-  for (std::size_t j = 0; j < table.facet_count; ++j) {
-    negated[j] = -facet_required_scale(table, frame, j, weight_n, threshold);
+double worst_single_failure_required_thrust_scale(const FacetTable& table, const FacetFrame& frame,
+                                                  double weight_n, double threshold,
+                                                  std::size_t& deciding_facet, double ceiling) {
+  assert(threshold > 0.0);
+  const std::size_t m = table.rotor_count;
+  // A rotor that spans every facet leaves none when it fails: no scale suffices.
+  for (std::size_t k = 0; k < m; ++k) {
+    if (table.unspanned_facet_count[k] == 0) return kInfinity;
   }
-  const double bound = -largest_smallest_unspanned(table, negated) * (1.0 - kBoundSlack);
-  std::array<double, kMaxRotors> scale{};
-  std::array<std::size_t, kMaxRotors> used{};
   double largest = 0.0;
+  const auto visit = [&](std::size_t j) {
+    const double* positive = &table.positive_support_without[j * m];
+    const double* negative = &table.negative_support_without[j * m];
+    const double inverse_length = frame.inverse_length[j];
+    const double g = frame.thrust_normal[j] * weight_n;
+    const double before = largest;
+    for (std::size_t k = 0; k < m; ++k) {
+      if (((table.members[j] >> k) & 1U) != 0U) continue;
+      raise_to_lower_bound(positive[k] * inverse_length, threshold + g, largest);
+      raise_to_lower_bound(negative[k] * inverse_length, threshold - g, largest);
+    }
+    if (largest > before) deciding_facet = j;
+  };
+  const std::size_t first = deciding_facet;
+  if (first < table.facet_count) visit(first);
   for (std::size_t j = 0; j < table.facet_count && largest < ceiling; ++j) {
-    if (lowered_requirement_below(table, frame, j, weight_n, threshold, bound)) continue;
-    for_each_single_failure(table, frame, j, weight_n,
-                            [&](std::size_t k, double positive, double negative, double g) {
-                              raise_to_lower_bound(positive, threshold + g, scale[k]);
-                              raise_to_lower_bound(negative, threshold - g, scale[k]);
-                              largest = std::max(largest, scale[k]);
-                              ++used[k];
-                            });
+    if (j == first || lowered_requirement_below(table, frame, j, weight_n, threshold, largest)) {
+      continue;
+    }
+    visit(j);
   }
-  for (std::size_t k = 0; k < table.rotor_count; ++k) {
-    result[k] = used[k] == 0 ? kInfinity : scale[k];
-  }
+  return largest;
 }
 
 double required_thrust_scale(const FacetTable& table, const FacetFrame& frame, double weight_n,

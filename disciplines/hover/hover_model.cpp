@@ -1,7 +1,10 @@
 #include "disciplines/hover/hover_model.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 namespace tandem::hover {
 
@@ -33,6 +36,21 @@ int controllability_rank(const HoverStateSpace& model) {
   return static_cast<int>(Eigen::FullPivLU<decltype(c)>(c).rank());
 }
 
+int hover_controllability_rank(double mass_kg, double ixx_kg_m2, double iyy_kg_m2,
+                               double izz_kg_m2) {
+  const std::array<double, kHoverInputs> pivots = {1.0 / mass_kg, 1.0 / ixx_kg_m2, 1.0 / iyy_kg_m2,
+                                                   1.0 / izz_kg_m2};
+  // Eigen::FullPivLU::rank(): |pivot| > |largest pivot| * (diagonal size * epsilon).
+  const double threshold =
+      *std::max_element(pivots.begin(), pivots.end()) *
+      (static_cast<double>(kHoverStates) * std::numeric_limits<double>::epsilon());
+  int rank = 0;
+  for (const double pivot : pivots) {
+    if (pivot > threshold) rank += 2;  // once in B, once in AB
+  }
+  return rank;
+}
+
 void place_wing_rotors(double x_m, double inner_y_m, double outer_y_m, SpinDirection spin,
                        std::span<RotorPlacement> out) {
   assert(out.size() % 2 == 0 && !out.empty());
@@ -48,11 +66,11 @@ void place_wing_rotors(double x_m, double inner_y_m, double outer_y_m, SpinDirec
 }
 
 TiltedRotorStation tilted_rotor_station(double pivot_x_m, double pivot_z_m, double forward_offset_m,
-                                        double up_offset_m, double tilt_rad) {
+                                        double up_offset_m, const WingTilt& tilt) {
   // Nose-up rotation by theta: the forward direction (-1, 0) in (x, z) becomes
   // (-cos theta, sin theta), the up direction (0, 1) becomes (sin theta, cos theta).
-  const double c = std::cos(tilt_rad);
-  const double s = std::sin(tilt_rad);
+  const double c = tilt.cos;
+  const double s = tilt.sin;
   return {.cruise_x_m = pivot_x_m - forward_offset_m,
           .cruise_z_m = pivot_z_m + up_offset_m,
           .hover_x_m = pivot_x_m - forward_offset_m * c + up_offset_m * s,

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <span>
 
 // Hover model, rotor layout and rotor mass of the hover controllability discipline (paper
@@ -26,6 +27,14 @@ struct HoverStateSpace {
 // first zero one are left out (they are zero and change neither the rank nor the pivots).
 [[nodiscard]] int controllability_rank(const HoverStateSpace& model);
 inline constexpr int kControllableRank = kHoverStates;
+
+// Eq 82 for the model of Eq 79-81 in closed form: controllability_rank(hover_state_space(mass_kg,
+// ixx_kg_m2, iyy_kg_m2, izz_kg_m2)) without building or factoring the matrix. C(A, B) = [B AB]
+// holds each of 1/m, 1/Ixx, 1/Iyy, 1/Izz twice, alone in its row and column, so the full-pivoting
+// LU takes exactly these entries as its pivots (no fill-in), and the rank counts those above
+// Eigen's threshold: 8 epsilon times the largest. Inputs positive and finite.
+[[nodiscard]] int hover_controllability_rank(double mass_kg, double ixx_kg_m2, double iyy_kg_m2,
+                                             double izz_kg_m2);
 
 // Which way the rotors of the generated layout turn. inboard (paper IV): port rotors
 // counter-clockwise (spin +1), starboard clockwise (-1), as reference section 1 states it;
@@ -55,9 +64,15 @@ struct TiltedRotorStation {
   double hover_x_m;
   double hover_z_m;
 };
+// The tilt angle with its cosine and sine, taken once for every rotor of a wing.
+struct WingTilt {
+  explicit WingTilt(double tilt_rad) : cos(std::cos(tilt_rad)), sin(std::sin(tilt_rad)) {}
+  double cos;
+  double sin;
+};
 [[nodiscard]] TiltedRotorStation tilted_rotor_station(double pivot_x_m, double pivot_z_m,
                                                       double forward_offset_m, double up_offset_m,
-                                                      double tilt_rad);
+                                                      const WingTilt& tilt);
 
 // y of a wing's outermost rotor: the half span less the tip inset (paper IV: 4.1 m on the
 // Wigeon's 8.2093 m span).

@@ -3,6 +3,7 @@
 // component is in test_hover_component.cpp, the CLI in test_hover_cli.cpp.
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
@@ -327,6 +328,29 @@ TEST_CASE("Hover model controllability rank (Eq 79-82)", "[hover][rank]") {
   CHECK(controllability_rank(no_yaw) == 6);
 }
 
+TEST_CASE("The closed-form hover rank is the rank of C(A, B) (Eq 82)", "[hover][rank]") {
+  // Wigeon and Du's hexacopter, then inertias that put one channel's entry 1/I just above, at and
+  // below Eigen's threshold (8 epsilon of the largest entry), and random magnitudes.
+  const double eps8 = 8.0 * std::numeric_limits<double>::epsilon();
+  std::vector<std::array<double, 4>> cases = {{2722.32, 8223.42, 17849.35, 32689.13},
+                                              {kDuMassKg, 0.0411, 0.0478, 0.0599}};
+  for (const double factor : {0.5, 0.999, 1.0, 1.001, 2.0}) {
+    cases.push_back({1.0, 1.0, 1.0, factor / eps8});
+    cases.push_back({factor / eps8, 1.0, factor / eps8, 1.0});
+  }
+  std::mt19937 random(82);
+  std::uniform_real_distribution<double> exponent(-20.0, 20.0);
+  for (int i = 0; i < 200; ++i) {
+    cases.push_back({std::pow(10.0, exponent(random)), std::pow(10.0, exponent(random)),
+                     std::pow(10.0, exponent(random)), std::pow(10.0, exponent(random))});
+  }
+  for (const auto& [m, ixx, iyy, izz] : cases) {
+    INFO(m << " " << ixx << " " << iyy << " " << izz);
+    CHECK(hover_controllability_rank(m, ixx, iyy, izz) ==
+          controllability_rank(hover_state_space(m, ixx, iyy, izz)));
+  }
+}
+
 TEST_CASE("Generated tandem layout, rotor mass law, thrust-to-weight", "[hover][layout]") {
   std::vector<RotorPlacement> placed(6);
   const double outer = outer_rotor_y_m(8.209297, 0.0046485);  // wigeon.md section 1 span
@@ -354,17 +378,18 @@ TEST_CASE("Generated tandem layout, rotor mass law, thrust-to-weight", "[hover][
 
 TEST_CASE("A tilting rotor station: cruise ahead of the pivot, hover above it", "[hover]") {
   // Hand check: pivot (2, 1), hub 0.5 m ahead and 0.1 m above the chord line in cruise.
-  const TiltedRotorStation up = tilted_rotor_station(2.0, 1.0, 0.5, 0.1, std::numbers::pi / 2.0);
+  const TiltedRotorStation up =
+      tilted_rotor_station(2.0, 1.0, 0.5, 0.1, WingTilt(std::numbers::pi / 2.0));
   CHECK(up.cruise_x_m == 1.5);
   CHECK(up.cruise_z_m == 1.1);
   CHECK(up.hover_x_m == Approx(2.1).epsilon(1e-15));  // the hub's up offset now points aft
   CHECK(up.hover_z_m == Approx(1.5).epsilon(1e-15));
   // No tilt: the same place in both; 30 deg: rotated by 30 deg about the pivot.
-  const TiltedRotorStation fixed = tilted_rotor_station(2.0, 1.0, 0.5, 0.1, 0.0);
+  const TiltedRotorStation fixed = tilted_rotor_station(2.0, 1.0, 0.5, 0.1, WingTilt(0.0));
   CHECK(fixed.hover_x_m == fixed.cruise_x_m);
   CHECK(fixed.hover_z_m == fixed.cruise_z_m);
   const double t = std::numbers::pi / 6.0;
-  const TiltedRotorStation part = tilted_rotor_station(2.0, 1.0, 0.5, 0.1, t);
+  const TiltedRotorStation part = tilted_rotor_station(2.0, 1.0, 0.5, 0.1, WingTilt(t));
   CHECK(part.hover_x_m == Approx(2.0 - 0.5 * std::cos(t) + 0.1 * std::sin(t)).epsilon(1e-15));
   CHECK(std::hypot(part.hover_x_m - 2.0, part.hover_z_m - 1.0) ==
         Approx(std::hypot(0.5, 0.1)).epsilon(1e-15));
