@@ -191,10 +191,10 @@ int run_sweep(const SweepCommandOptions& options, MpiSession* mpi) {
     return kExitInterrupted;
   }
   sweep::Recorder recorder(db_path, study, options.restart, db_key);
-  recorder.set_metadata("last_run_started_at", sweep::utc_now());
-  recorder.set_metadata("last_run_threads", std::to_string(threads));
-  recorder.set_metadata("last_run_ranks", std::to_string(ranks));
-  recorder.set_metadata("state", "running");
+  recorder.set_metadata({{"last_run_started_at", sweep::utc_now()},
+                         {"last_run_threads", std::to_string(threads)},
+                         {"last_run_ranks", std::to_string(ranks)},
+                         {"state", "running"}});
 #if TANDEM_MPI
   // mpirun's SIGKILL follows its SIGTERM within a second: the mark cannot wait for the workers.
   if (dispatcher) dispatcher->on_stop([&] { recorder.set_metadata("state", "interrupted"); });
@@ -245,8 +245,8 @@ int run_sweep(const SweepCommandOptions& options, MpiSession* mpi) {
   }
   const bool interrupted = summary.interrupted || refined.interrupted;
 
-  recorder.set_metadata("last_run_finished_at", sweep::utc_now());
-  recorder.set_metadata("state", interrupted ? "interrupted" : "complete");
+  recorder.set_metadata({{"last_run_finished_at", sweep::utc_now()},
+                         {"state", interrupted ? "interrupted" : "complete"}});
   if (csv) csv->write([&](std::ostream& out) { recorder.export_csv(out); });
 
   report << "study " << options.study_path << ": " << study.case_count << " cases ("

@@ -216,6 +216,12 @@ void Recorder::set_metadata(const std::string& key, const std::string& value) {
   step_done(statement.get());
 }
 
+void Recorder::set_metadata(std::initializer_list<std::pair<std::string, std::string>> entries) {
+  transaction([&] {
+    for (const auto& [key, value] : entries) set_metadata(key, value);
+  });
+}
+
 std::unordered_set<std::string> Recorder::recorded_hashes() const {
   std::unordered_set<std::string> hashes;
   Statement statement(db_, "SELECT case_hash FROM cases");

@@ -16,10 +16,12 @@
 // temporary files left by a killed run are removed by the next one.
 #include <filesystem>
 #include <functional>
+#include <initializer_list>
 #include <ostream>
 #include <span>
 #include <string>
 #include <unordered_set>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -61,6 +63,8 @@ class Recorder {
   // Writes the cases in one transaction (all or none).
   void write(std::span<const CaseResult> cases);
   void set_metadata(const std::string& key, const std::string& value);
+  // Several keys in one transaction (one commit, so one sync of the journal, for all of them).
+  void set_metadata(std::initializer_list<std::pair<std::string, std::string>> entries);
   [[nodiscard]] std::string metadata(const std::string& key) const;
   // Every case, ordered by case index, as CSV (header row of column names).
   void export_csv(std::ostream& out) const;

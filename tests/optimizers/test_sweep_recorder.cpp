@@ -109,6 +109,19 @@ TEST_CASE("the recorder resumes: recorded cases are skipped, none is written twi
   CHECK(std::count(text.begin(), text.end(), '\n') == 31);
 }
 
+TEST_CASE("metadata written together: every key, the last value of a key repeated",
+          "[sweep][recorder]") {
+  const auto dir = temp_dir();
+  const Study study = read_study(
+      registry(), write_study(dir, "s.json",
+                              wing_study({{{"name", "wing.area_ratio"}, {"values", {0.8, 1.0}}}})));
+  Recorder recorder(dir / "s.sqlite", study, false, "--db");
+  recorder.set_metadata({{"state", "running"}, {"last_run_threads", "2"}, {"state", "complete"}});
+  CHECK(recorder.metadata("last_run_threads") == "2");
+  CHECK(recorder.metadata("state") == "complete");
+  CHECK(recorder.metadata("study_hash") == study.study_hash);
+}
+
 TEST_CASE("batches written many rows a statement read back as written, in every split",
           "[sweep][recorder]") {
   // The recorder inserts up to 16 rows a statement, then one a statement: batches of 3 (single
