@@ -25,6 +25,20 @@ using namespace tandem::testing::sweep_tests;
 
 namespace {
 
+// A study of the wing area ratio alone: `points` from 0.5 to 1.5, or the given values.
+Study area_ratio_study(const fs::path& dir, std::size_t points) {
+  return read_study(
+      registry(),
+      write_study(dir, "s.json",
+                  wing_study({{{"name", "wing.area_ratio"},
+                               {"linspace", {{"from", 0.5}, {"to", 1.5}, {"count", points}}}}})));
+}
+Study area_ratio_study(const fs::path& dir, const std::vector<double>& values) {
+  return read_study(
+      registry(),
+      write_study(dir, "s.json", wing_study({{{"name", "wing.area_ratio"}, {"values", values}}})));
+}
+
 // Every row of a study database except the timing columns, in case order, as text.
 std::vector<std::string> database_rows(const fs::path& path) {
   sqlite3* db = nullptr;
@@ -69,11 +83,7 @@ int interrupt_sweep(const fs::path& study, const fs::path& db, int signal_number
 TEST_CASE("the recorder resumes: recorded cases are skipped, none is written twice",
           "[sweep][recorder]") {
   const auto dir = temp_dir();
-  const Study study = read_study(
-      registry(),
-      write_study(dir, "s.json",
-                  wing_study({{{"name", "wing.area_ratio"},
-                               {"linspace", {{"from", 0.5}, {"to", 1.5}, {"count", 30}}}}})));
+  const Study study = area_ratio_study(dir, 30);
   const auto db = dir / "s.sqlite";
   {
     Recorder recorder(db, study, false, "--db");
@@ -112,9 +122,7 @@ TEST_CASE("the recorder resumes: recorded cases are skipped, none is written twi
 TEST_CASE("metadata written together: every key, the last value of a key repeated",
           "[sweep][recorder]") {
   const auto dir = temp_dir();
-  const Study study = read_study(
-      registry(), write_study(dir, "s.json",
-                              wing_study({{{"name", "wing.area_ratio"}, {"values", {0.8, 1.0}}}})));
+  const Study study = area_ratio_study(dir, std::vector<double>{0.8, 1.0});
   Recorder recorder(dir / "s.sqlite", study, false, "--db");
   recorder.set_metadata({{"state", "running"}, {"last_run_threads", "2"}, {"state", "complete"}});
   CHECK(recorder.metadata("last_run_threads") == "2");
@@ -128,11 +136,7 @@ TEST_CASE("batches written many rows a statement read back as written, in every 
   // rows only), 16 (one full statement) and 37 (two, then five single rows) give the rows
   // run_study gives, and a duplicate in a full statement fails the whole batch.
   const auto dir = temp_dir();
-  const Study study = read_study(
-      registry(),
-      write_study(dir, "s.json",
-                  wing_study({{{"name", "wing.area_ratio"},
-                               {"linspace", {{"from", 0.5}, {"to", 1.5}, {"count", 56}}}}})));
+  const Study study = area_ratio_study(dir, 56);
   const auto all = run_all(study, 1);
   const auto db = dir / "batches.sqlite";
   {
@@ -214,9 +218,7 @@ TEST_CASE("a changed study is refused and the database left untouched, unless re
 
 TEST_CASE("a file that is not a study database is refused and not modified", "[sweep][recorder]") {
   const auto dir = temp_dir();
-  const Study study = read_study(
-      registry(),
-      write_study(dir, "s.json", wing_study({{{"name", "wing.area_ratio"}, {"values", {1.0}}}})));
+  const Study study = area_ratio_study(dir, std::vector<double>{1.0});
   const auto path = dir / "notes.txt";
   std::ofstream(path) << "my precious notes\n";
   CHECK_THROWS_WITH(Recorder(path, study, false, "--db"),
