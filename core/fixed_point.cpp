@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
+#include "core/anderson.hpp"
 #include "core/errors.hpp"
 #include "core/text.hpp"
 
@@ -25,6 +27,7 @@ std::string FixedPointOptions::validate() const {
     return "absolute_tolerance and relative_tolerance must be >= 0 and not both 0";
   }
   if (aitken_min > aitken_max) return "aitken_min must be > 0 and <= aitken_max";
+  if (aitken && anderson) return "aitken and anderson are alternatives: set one of them to false";
   return {};
 }
 
@@ -76,6 +79,13 @@ FixedPointResult solve_fixed_point(const Model& model, std::span<double> values,
   double best_norm = std::numeric_limits<double>::infinity();
   std::size_t iterations_without_progress = 0;
   PassMemo memo(model);
+  std::optional<AndersonMixing> anderson;
+  std::vector<double> scaled_x, next;
+  if (options.anderson) {
+    anderson.emplace(n, options.anderson_depth);
+    scaled_x.resize(n);
+    next.resize(n);
+  }
 
   for (std::size_t iteration = 1; iteration <= options.max_iterations; ++iteration) {
     for (std::size_t i = 0; i < n; ++i) x[i] = values[slots[i]];
@@ -142,6 +152,13 @@ FixedPointResult solve_fixed_point(const Model& model, std::span<double> values,
       return result;
     }
 
+    if (anderson) {
+      // Anderson on the slots scaled as their residual is.
+      for (std::size_t i = 0; i < n; ++i) scaled_x[i] = x[i] / reference[i];
+      anderson->step(scaled_x, residual, omega, next);
+      for (std::size_t i = 0; i < n; ++i) values[slots[i]] = next[i] * reference[i];
+      continue;
+    }
     // Aitken's dynamic relaxation (Irons-Tuck form):
     // omega_k = -omega_{k-1} r_{k-1}.(r_k - r_{k-1}) / |r_k - r_{k-1}|^2.
     if (options.aitken && iteration > 1) {

@@ -21,12 +21,17 @@ struct FixedPointOptions {
   // absolute_tolerance + relative_tolerance * |value| in one iteration.
   double absolute_tolerance = 1e-10;
   double relative_tolerance = 1e-10;
-  // Fixed relaxation factor (1 = plain Gauss-Seidel), or the first factor with Aitken.
+  // Fixed relaxation factor (1 = plain Gauss-Seidel), the first factor with Aitken, or Anderson's
+  // mixing factor.
   double relaxation = 1.0;
   bool aitken = false;
   // Aitken's factor is clamped to [aitken_min, aitken_max], as OpenMDAO's NonlinearBlockGS.
   double aitken_min = 0.1;
   double aitken_max = 2.0;
+  // Anderson acceleration (core/anderson.hpp) over the differences of the last anderson_depth
+  // passes, with `relaxation` as its mixing factor; an alternative to Aitken, not a companion.
+  bool anderson = false;
+  std::size_t anderson_depth = 5;
   // Stalled: the (relative) residual norm has not fallen below (1 - stall_tolerance) x its best
   // value for stall_limit consecutive iterations. 0 disables the test.
   std::size_t stall_limit = 20;
@@ -35,7 +40,8 @@ struct FixedPointOptions {
   double divergence_factor = 1e8;
 
   // Empty when valid; otherwise what is wrong, naming the option: an option outside its range in
-  // kSolverOptions, both tolerances 0, or aitken_min above aitken_max.
+  // kSolverOptions, both tolerances 0, aitken_min above aitken_max, or aitken and anderson both
+  // on.
   [[nodiscard]] std::string validate() const;
 };
 
@@ -96,6 +102,17 @@ inline constexpr std::array kSolverOptions = {
                  {.lower = 0.0, .lower_open = true},
                  "upper clamp of the Aitken factor",
                  &FixedPointOptions::aitken_max},
+    SolverOption{"anderson",
+                 "-",
+                 {},
+                 "Anderson acceleration (Walker and Ni 2011) with `relaxation` as its mixing "
+                 "factor; not with `aitken`",
+                 &FixedPointOptions::anderson},
+    SolverOption{"anderson_depth",
+                 "-",
+                 {.lower = 1.0, .upper = 20.0},
+                 "passes whose differences Anderson combines",
+                 &FixedPointOptions::anderson_depth},
     SolverOption{"stall_limit",
                  "-",
                  {.lower = 0.0, .upper = 100000.0},

@@ -1,4 +1,4 @@
-tandem_add_test(fixed_point SOURCES core/test_fixed_point.cpp LIBS tandem_core)
+tandem_add_test(fixed_point SOURCES core/test_fixed_point.cpp core/test_anderson.cpp LIBS tandem_core)
 tandem_add_test(config SOURCES core/test_config.cpp core/test_config_extends.cpp LIBS tandem_core)
 tandem_add_test(summary SOURCES core/test_summary.cpp LIBS tandem_core)
 tandem_add_test(cli SOURCES app/test_cli.cpp LIBS tandem_core)

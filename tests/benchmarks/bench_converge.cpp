@@ -35,6 +35,19 @@ void BM_WigeonConvergence(benchmark::State& state) {
 }
 BENCHMARK(BM_WigeonConvergence)->Unit(benchmark::kMicrosecond);
 
+// The same with Anderson acceleration in place of the config's Aitken (solver.anderson).
+void BM_WigeonConvergenceAnderson(benchmark::State& state) {
+  tandem::Problem problem = wigeon({"cruise_control"});
+  problem.options.aitken = false;
+  problem.options.anderson = true;
+  for (auto _ : state) {
+    auto run = tandem::converge(problem, problem.start);
+    if (!run.solve.converged()) state.SkipWithError("the Wigeon did not converge");
+    benchmark::DoNotOptimize(run.values.data());
+  }
+}
+BENCHMARK(BM_WigeonConvergenceAnderson)->Unit(benchmark::kMicrosecond);
+
 // The whole configs/wigeon.json, including the NLopt tuning of both controllers.
 void BM_WigeonConvergenceWithControlTuning(benchmark::State& state) {
   const tandem::Problem problem = wigeon();

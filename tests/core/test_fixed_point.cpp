@@ -127,6 +127,15 @@ TEST_CASE("Sellar MDA converges to the published fixed point", "[core][fixed_poi
     CHECK(value(s, "y1") == Approx(25.588302370).epsilon(1e-10));
     CHECK(value(s, "y2") == Approx(12.058488151).epsilon(1e-10));
   }
+  SECTION("Anderson acceleration converges in Aitken's passes") {
+    // One coupling variable: both are then secant steps on the residual.
+    options.anderson = true;
+    const auto result = solve_fixed_point(*s.model, s.values, options);
+    REQUIRE(result.status == SolveStatus::converged);
+    CHECK(result.iterations == 5);  // pinned
+    CHECK(value(s, "y1") == Approx(25.588302370).epsilon(1e-10));
+    CHECK(value(s, "y2") == Approx(12.058488151).epsilon(1e-10));
+  }
   SECTION("under-relaxation converges too, more slowly") {
     options.relaxation = 0.5;
     const auto result = solve_fixed_point(*s.model, s.values, options);
@@ -154,6 +163,19 @@ TEST_CASE("Divergent and non-finite problems return their statuses", "[core][fix
     const auto result = solve_fixed_point(model, values, options);
     CHECK(result.status == SolveStatus::diverged);
     CHECK(std::string(to_string(result.status)) == "diverged");
+  }
+  SECTION("Anderson solves x = 3 x + 1, which the plain iteration cannot") {
+    // An affine map in one unknown: the secant step of the second pass lands on x = -0.5.
+    std::vector<std::unique_ptr<Component>> c;
+    c.push_back(affine(3.0, 1.0));
+    const Model model(std::move(c));
+    auto values = model.make_values();
+    values[model.variable("x").start] = 1.0;
+    options.anderson = true;
+    const auto result = solve_fixed_point(model, values, options);
+    CHECK(result.status == SolveStatus::converged);
+    CHECK(result.iterations == 3);  // x0, the secant step to -0.5, the pass that confirms it
+    CHECK(values[model.variable("x").start] == Approx(-0.5).epsilon(1e-12));
   }
   SECTION("a NaN output is caught by the component check as an analysis failure") {
     std::vector<std::unique_ptr<Component>> c;
@@ -218,6 +240,14 @@ TEST_CASE("Solver options are validated", "[core][fixed_point]") {
   options = {};
   options.max_iterations = 0;
   CHECK_THAT(options.validate(), Catch::Contains("max_iterations"));
+  options = {};
+  options.anderson = true;
+  CHECK(options.validate().empty());
+  options.aitken = true;
+  CHECK_THAT(options.validate(), Catch::Contains("aitken and anderson"));
+  options = {};
+  options.anderson_depth = 0;
+  CHECK_THAT(options.validate(), Catch::Contains("anderson_depth"));
 }
 
 TEST_CASE("Post-convergence components run once, after the fixed point", "[core][model]") {

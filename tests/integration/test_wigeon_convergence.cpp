@@ -193,6 +193,24 @@ TEST_CASE("Perturbed starting values converge to the same design", "[integration
   }
 }
 
+TEST_CASE("Anderson acceleration reaches the same Wigeon in fewer passes",
+          "[integration][wigeon]") {
+  const Converged base = converge_json(wigeon_json());
+  auto config = wigeon_json();
+  config["solver"]["aitken"] = false;
+  config["solver"]["anderson"] = true;
+  const Converged anderson = converge_json(config);
+  REQUIRE(anderson.run.solve.converged());
+  // Pinned: 7 passes against Aitken's 10 (issue 19); the last three changes fall by about 100
+  // per pass, where Aitken's fall by about 5.
+  CHECK(anderson.run.solve.iterations == 7);
+  // Both stop within the solver tolerance (1e-9 relative) of the fixed point.
+  for (const char* name : kDesign) {
+    INFO(name);
+    CHECK(anderson[name] == Approx(base[name]).epsilon(1e-6));
+  }
+}
+
 TEST_CASE("One iteration is not enough: exit 3 with the diagnosis", "[integration][cli]") {
   auto config = wigeon_json();
   config["solver"]["max_iterations"] = 1;
