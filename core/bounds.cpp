@@ -6,13 +6,6 @@
 
 namespace tandem {
 
-bool Bounds::contains(double value) const {
-  if (!std::isfinite(value)) return false;
-  const bool above_lower = lower_open ? value > lower : value >= lower;
-  const bool below_upper = upper_open ? value < upper : value <= upper;
-  return above_lower && below_upper;
-}
-
 bool Bounds::unbounded() const { return std::isinf(lower) && std::isinf(upper); }
 
 std::string Bounds::describe() const {

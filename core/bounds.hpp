@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -12,7 +13,12 @@ struct Bounds {
   bool lower_open = false;
   bool upper_open = false;
 
-  [[nodiscard]] bool contains(double value) const;
+  // Inline: every component call checks each of its input scalars.
+  [[nodiscard]] bool contains(double value) const {
+    const bool above_lower = lower_open ? value > lower : value >= lower;
+    const bool below_upper = upper_open ? value < upper : value <= upper;
+    return above_lower && below_upper && std::isfinite(value);
+  }
   [[nodiscard]] bool unbounded() const;
   // "(0, inf)", "[0, 1]", "any finite value".
   [[nodiscard]] std::string describe() const;

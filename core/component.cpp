@@ -76,24 +76,23 @@ void Component::fail(const std::string& message) const { throw AnalysisError(nam
 
 namespace {
 
-void check_in_range(const Component& component, const VariableSpec& spec,
-                    std::span<const double> values, const char* role) {
-  for (std::size_t k = 0; k < values.size(); ++k) {
-    if (spec.bounds.contains(values[k])) continue;
-    const std::string element = spec.size > 1 ? "[" + std::to_string(k) + "]" : "";
-    throw AnalysisError(component.name(), std::string(role) + " " + spec.name + element + " = " +
-                                              format_number(values[k]) + " " + spec.unit +
-                                              " is outside " + spec.bounds.describe());
-  }
+[[noreturn]] void throw_out_of_range(const Component& component, const VariableSpec& spec,
+                                     std::size_t element, double value) {
+  const std::string index = spec.size > 1 ? "[" + std::to_string(element) + "]" : "";
+  throw AnalysisError(component.name(), "input " + spec.name + index + " = " +
+                                            format_number(value) + " " + spec.unit +
+                                            " is outside " + spec.bounds.describe());
 }
 
 }  // namespace
 
 void Component::compute(std::span<double> values, const Binding& binding) const {
   for (std::size_t i = 0; i < inputs_.size(); ++i) {
-    check_in_range(*this, inputs_[i],
-                   std::span<const double>(values).subspan(binding.input_start[i], inputs_[i].size),
-                   "input");
+    const VariableSpec& spec = inputs_[i];
+    const double* read = values.data() + binding.input_start[i];
+    for (std::size_t k = 0; k < spec.size; ++k) {
+      if (!spec.bounds.contains(read[k])) throw_out_of_range(*this, spec, k, read[k]);
+    }
   }
   const Inputs in(values, binding, inputs_);
   Outputs out(values, binding, outputs_);
