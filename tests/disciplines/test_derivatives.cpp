@@ -1,6 +1,8 @@
 // Stability and control derivatives of the tandem wing (paper III.D, Table 4, Table 5).
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <numbers>
 
@@ -10,6 +12,7 @@
 #include "disciplines/derivatives/lateral_criteria.hpp"
 #include "disciplines/derivatives/stability_axes.hpp"
 #include "disciplines/derivatives/stability_derivatives.hpp"
+#include "disciplines/dynamics/modes.hpp"
 #include "tests/support/run_cli.hpp"
 #include "tests/support/wigeon.hpp"
 
@@ -351,6 +354,100 @@ TEST_CASE("Fig 15 Dutch-roll boundary: Eq 65 on the full matrices changes sign t
   };
   const double step = 1e-9;
   CHECK((routh(b.dutch_roll_cnb - step) > 0.0) != (routh(b.dutch_roll_cnb + step) > 0.0));
+}
+
+namespace {
+
+// The Fig 15 Dutch-roll boundary as stability_boundary computed it before it skipped the grid
+// points whose sign the cubic proves (issue 19): every one of the 200 grid points evaluated.
+StabilityBoundary full_scan_boundary(tandem::dynamics::AsymmetricDerivatives d,
+                                     const tandem::dynamics::ReferenceQuantities& r,
+                                     double minus_clb, double max_cnb) {
+  using tandem::dynamics::asymmetric_system_matrix;
+  using tandem::dynamics::characteristic_polynomial;
+  StabilityBoundary boundary;
+  d.Clb = -minus_clb;
+  boundary.spiral_cnb = d.Clb * d.Cnr / d.Clr;
+  d.Cnb = 0.0;
+  const auto at_zero = characteristic_polynomial(asymmetric_system_matrix(d, r));
+  d.Cnb = 1.0;
+  const auto at_one = characteristic_polynomial(asymmetric_system_matrix(d, r));
+  const auto routh_at = [&](double cnb) {
+    std::array<double, 5> p;
+    for (std::size_t k = 0; k < p.size(); ++k) p[k] = at_zero[k] + cnb * (at_one[k] - at_zero[k]);
+    return p[1] * p[2] * p[3] - p[0] * p[3] * p[3] - p[1] * p[1] * p[4];  // Eq 65
+  };
+  constexpr int kScan = 200;
+  double low = max_cnb / kScan, r_low = routh_at(low);
+  boundary.dutch_roll_cnb = max_cnb;
+  for (int i = 2; i <= kScan; ++i) {
+    const double high = max_cnb * i / kScan;
+    const double r_high = routh_at(high);
+    if ((r_low > 0.0) != (r_high > 0.0)) {
+      double a = low, b = high;
+      for (int k = 0; k < 60 && b - a > 1e-14; ++k) {
+        const double mid = 0.5 * (a + b);
+        ((routh_at(mid) > 0.0) == (r_low > 0.0) ? a : b) = mid;
+      }
+      boundary.dutch_roll_cnb = 0.5 * (a + b);
+      boundary.dutch_roll_found = true;
+      return boundary;
+    }
+    low = high;
+    r_low = r_high;
+  }
+  return boundary;
+}
+
+}  // namespace
+
+TEST_CASE("Fig 15 Dutch-roll boundary: skipping the grid points the cubic decides changes no bit",
+          "[derivatives]") {
+  // The Wigeon's derivatives, then 400 random variations of every one of them by up to a factor
+  // of 3 either way (sign kept), at -C_l_beta across Fig 15 and three ranges of C_n_beta: found
+  // and not found, boundaries at the first and the last grid cells.
+  auto input = wigeon_eval_input();
+  const auto problem = derivatives_problem(input);
+  auto values = problem.start;
+  problem.model->run(values);
+  tandem::dynamics::AsymmetricDerivatives base;
+  tandem::dynamics::ReferenceQuantities r;
+  const auto value = [&](const std::string& name) {
+    return values[problem.model->variable(name).start];
+  };
+  for (const auto& k : tandem::dynamics::kAsymmetricKeys)
+    base.*k.member = value(std::string("derivatives.") + k.key);
+  for (const auto& k : tandem::dynamics::kReferenceKeys)
+    r.*k.member = value(std::string("dynamics.") + k.key);
+  std::uint64_t state = 19;
+  const auto uniform = [&] {  // in [0, 1), splitmix64
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  std::size_t found = 0, not_found = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    auto d = base;
+    if (trial > 0) {
+      for (const auto& k : tandem::dynamics::kAsymmetricKeys) {
+        d.*k.member *= std::pow(3.0, 2.0 * uniform() - 1.0);
+      }
+    }
+    for (const double max_cnb : {0.02, 0.2, 2.0}) {
+      const double minus_clb = 0.2 * uniform();
+      const StabilityBoundary fast = stability_boundary(d, r, minus_clb, max_cnb);
+      const StabilityBoundary full = full_scan_boundary(d, r, minus_clb, max_cnb);
+      INFO("trial " << trial << ", max_cnb " << max_cnb << ", -C_l_beta " << minus_clb);
+      REQUIRE(fast.dutch_roll_found == full.dutch_roll_found);
+      REQUIRE(fast.dutch_roll_cnb == full.dutch_roll_cnb);  // bit for bit
+      REQUIRE(fast.spiral_cnb == full.spiral_cnb);
+      (full.dutch_roll_found ? found : not_found) += 1;
+    }
+  }
+  // Both outcomes are exercised.
+  CHECK(found > 100);
+  CHECK(not_found > 100);
 }
 
 namespace {
