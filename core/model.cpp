@@ -9,6 +9,20 @@
 
 namespace tandem {
 
+namespace {
+
+// Every scalar slot of the variables starting at `starts` with the sizes of `specs`.
+std::vector<std::size_t> scalar_slots(std::span<const std::size_t> starts,
+                                      std::span<const VariableSpec> specs) {
+  std::vector<std::size_t> slots;
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    for (std::size_t k = 0; k < specs[i].size; ++k) slots.push_back(starts[i] + k);
+  }
+  return slots;
+}
+
+}  // namespace
+
 Model::Model(std::vector<std::unique_ptr<Component>> components,
              std::optional<std::size_t> loop_size)
     : components_(std::move(components)),
@@ -60,6 +74,10 @@ Model::Model(std::vector<std::unique_ptr<Component>> components,
   for (auto& binding : bindings_) {
     for (auto& s : binding.input_start) s = variables_[s].start;
     for (auto& s : binding.output_start) s = variables_[s].start;
+  }
+  for (std::size_t c = 0; c < loop_size_; ++c) {
+    memo_slots_.push_back({scalar_slots(bindings_[c].input_start, components_[c]->inputs()),
+                           scalar_slots(bindings_[c].output_start, components_[c]->outputs())});
   }
   for (const auto& component : components_) {
     for (const auto& spec : component->constraints()) {
@@ -166,16 +184,6 @@ void Model::run(std::span<double> values) const {
 
 namespace {
 
-// Every scalar slot of the variables starting at `starts` with the sizes of `specs`.
-std::vector<std::size_t> scalar_slots(std::span<const std::size_t> starts,
-                                      std::span<const VariableSpec> specs) {
-  std::vector<std::size_t> slots;
-  for (std::size_t i = 0; i < starts.size(); ++i) {
-    for (std::size_t k = 0; k < specs[i].size; ++k) slots.push_back(starts[i] + k);
-  }
-  return slots;
-}
-
 // Copies the slots' values into `saved` and says whether they were bit for bit the same (-0 is
 // not 0 to a component: atan2, copysign).
 bool save_unchanged(std::span<const double> values, std::span<const std::size_t> slots,
@@ -193,30 +201,27 @@ bool save_unchanged(std::span<const double> values, std::span<const std::size_t>
 
 PassMemo::PassMemo(const Model& model) : entries_(model.loop_size()) {
   for (std::size_t c = 0; c < entries_.size(); ++c) {
-    const Component& component = *model.components_[c];
-    Entry& entry = entries_[c];
-    entry.input_slots = scalar_slots(model.bindings_[c].input_start, component.inputs());
-    entry.output_slots = scalar_slots(model.bindings_[c].output_start, component.outputs());
-    entry.inputs.resize(entry.input_slots.size());
-    entry.outputs.resize(entry.output_slots.size());
+    entries_[c].inputs.resize(model.memo_slots_[c].inputs.size());
+    entries_[c].outputs.resize(model.memo_slots_[c].outputs.size());
   }
 }
 
 void Model::run(std::span<double> values, PassMemo& memo) const {
   for (std::size_t c = 0; c < loop_size_; ++c) {
     PassMemo::Entry& entry = memo.entries_[c];
-    const bool unchanged = save_unchanged(values, entry.input_slots, entry.inputs);
+    const MemoSlots& slots = memo_slots_[c];
+    const bool unchanged = save_unchanged(values, slots.inputs, entry.inputs);
     if (entry.valid && unchanged) {
-      for (std::size_t i = 0; i < entry.output_slots.size(); ++i) {
-        values[entry.output_slots[i]] = entry.outputs[i];
+      for (std::size_t i = 0; i < slots.outputs.size(); ++i) {
+        values[slots.outputs[i]] = entry.outputs[i];
       }
       ++memo.skipped_;
       continue;
     }
     entry.valid = false;
     components_[c]->compute(values, bindings_[c]);
-    for (std::size_t i = 0; i < entry.output_slots.size(); ++i) {
-      entry.outputs[i] = values[entry.output_slots[i]];
+    for (std::size_t i = 0; i < slots.outputs.size(); ++i) {
+      entry.outputs[i] = values[slots.outputs[i]];
     }
     entry.valid = true;
   }

@@ -41,9 +41,7 @@ class PassMemo {
   friend class Model;
   struct Entry {
     bool valid = false;
-    std::vector<std::size_t> input_slots;  // every scalar the component reads, in order
-    std::vector<std::size_t> output_slots;
-    std::vector<double> inputs;  // their values at the last call
+    std::vector<double> inputs;  // the values of Model::memo_slots_ at the last call
     std::vector<double> outputs;
   };
   std::vector<Entry> entries_;
@@ -101,6 +99,12 @@ class Model {
     ResolvedLimit upper;
   };
 
+  // Every scalar an iterated component reads and writes, in order: what a PassMemo keeps.
+  struct MemoSlots {
+    std::vector<std::size_t> inputs;
+    std::vector<std::size_t> outputs;
+  };
+
   std::size_t declare(const VariableSpec& spec, const std::string& component);
   // Sizes an input of size kSizeOfProducer; refuses a unit that differs from its producer's (or
   // another reader's) and a config key that restates a quantity another component owns.
@@ -111,6 +115,7 @@ class Model {
   std::vector<VariableInfo> variables_;
   std::unordered_map<std::string, std::size_t> index_;
   std::vector<Binding> bindings_;
+  std::vector<MemoSlots> memo_slots_;  // one per iterated component, made at assembly
   std::vector<std::size_t> parameters_;
   std::vector<std::size_t> coupling_;
   std::vector<ResolvedConstraint> constraints_;
