@@ -94,6 +94,11 @@ void Component::compute(std::span<double> values, const Binding& binding) const 
       if (!spec.bounds.contains(read[k])) throw_out_of_range(*this, spec, k, read[k]);
     }
   }
+  compute_with_checked_inputs(values, binding);
+}
+
+void Component::compute_with_checked_inputs(std::span<double> values,
+                                            const Binding& binding) const {
   const Inputs in(values, binding, inputs_);
   Outputs out(values, binding, outputs_);
   do_compute(in, out);

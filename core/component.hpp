@@ -111,6 +111,9 @@ class Component {
   // The Model gives an input of size kSizeOfProducer its producer's size at assembly.
   friend class Model;
   void resolve_input_size(std::size_t input, std::size_t size) { inputs_[input].size = size; }
+  // compute() without its input checks, for the Model's memoised pass, which has checked every
+  // input that changed since this component's last successful call (the others passed then).
+  void compute_with_checked_inputs(std::span<double> values, const Binding& binding) const;
 
   std::string name_;
   std::string description_;

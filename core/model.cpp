@@ -76,8 +76,13 @@ Model::Model(std::vector<std::unique_ptr<Component>> components,
     for (auto& s : binding.output_start) s = variables_[s].start;
   }
   for (std::size_t c = 0; c < loop_size_; ++c) {
-    memo_slots_.push_back({scalar_slots(bindings_[c].input_start, components_[c]->inputs()),
-                           scalar_slots(bindings_[c].output_start, components_[c]->outputs())});
+    MemoSlots slots;
+    slots.inputs = scalar_slots(bindings_[c].input_start, components_[c]->inputs());
+    slots.outputs = scalar_slots(bindings_[c].output_start, components_[c]->outputs());
+    for (const VariableSpec& spec : components_[c]->inputs()) {
+      slots.input_bounds.insert(slots.input_bounds.end(), spec.size, &spec.bounds);
+    }
+    memo_slots_.push_back(std::move(slots));
   }
   for (const auto& component : components_) {
     for (const auto& spec : component->constraints()) {
@@ -184,17 +189,25 @@ void Model::run(std::span<double> values) const {
 
 namespace {
 
-// Copies the slots' values into `saved` and says whether they were bit for bit the same (-0 is
-// not 0 to a component: atan2, copysign).
-bool save_unchanged(std::span<const double> values, std::span<const std::size_t> slots,
-                    std::span<double> saved) {
-  bool same = true;
+// What a memoised pass finds in a component's inputs against their values at its last call.
+struct InputChange {
+  bool unchanged = true;       // bit for bit (-0 is not 0 to a component: atan2, copysign)
+  bool changed_within = true;  // every changed scalar is within its range
+};
+
+// Copies the slots' values into `saved`; checks the range of the changed ones only.
+InputChange save_inputs(std::span<const double> values, std::span<const std::size_t> slots,
+                        std::span<const Bounds* const> bounds, std::span<double> saved) {
+  InputChange change;
   for (std::size_t i = 0; i < slots.size(); ++i) {
     const double value = values[slots[i]];
-    same = same && std::bit_cast<std::uint64_t>(value) == std::bit_cast<std::uint64_t>(saved[i]);
+    if (std::bit_cast<std::uint64_t>(value) != std::bit_cast<std::uint64_t>(saved[i])) {
+      change.unchanged = false;
+      change.changed_within = change.changed_within && bounds[i]->contains(value);
+    }
     saved[i] = value;
   }
-  return same;
+  return change;
 }
 
 }  // namespace
@@ -210,16 +223,24 @@ void Model::run(std::span<double> values, PassMemo& memo) const {
   for (std::size_t c = 0; c < loop_size_; ++c) {
     PassMemo::Entry& entry = memo.entries_[c];
     const MemoSlots& slots = memo_slots_[c];
-    const bool unchanged = save_unchanged(values, slots.inputs, entry.inputs);
-    if (entry.valid && unchanged) {
+    const InputChange change = save_inputs(values, slots.inputs, slots.input_bounds, entry.inputs);
+    if (entry.valid && change.unchanged) {
       for (std::size_t i = 0; i < slots.outputs.size(); ++i) {
         values[slots.outputs[i]] = entry.outputs[i];
       }
       ++memo.skipped_;
       continue;
     }
+    // After a successful call every input scalar has passed its check; a bit-identical one
+    // passes again. Otherwise, or when a changed one is out of range, the full checks run (and
+    // throw their message).
+    const bool checked = entry.valid && change.changed_within;
     entry.valid = false;
-    components_[c]->compute(values, bindings_[c]);
+    if (checked) {
+      components_[c]->compute_with_checked_inputs(values, bindings_[c]);
+    } else {
+      components_[c]->compute(values, bindings_[c]);
+    }
     for (std::size_t i = 0; i < slots.outputs.size(); ++i) {
       entry.outputs[i] = values[slots.outputs[i]];
     }

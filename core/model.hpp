@@ -102,6 +102,7 @@ class Model {
   // Every scalar an iterated component reads and writes, in order: what a PassMemo keeps.
   struct MemoSlots {
     std::vector<std::size_t> inputs;
+    std::vector<const Bounds*> input_bounds;  // each input scalar's range, from the reader's spec
     std::vector<std::size_t> outputs;
   };
 

@@ -416,3 +416,42 @@ TEST_CASE("A pass spares a component whose inputs have not changed, with the sam
     CHECK(memo.skipped() == 0);
   }
 }
+
+namespace {
+
+// x_next = x - 1 on an input x in [0, inf): from 1.5 the third pass reads x = -0.5.
+class CountDown final : public Component {
+ public:
+  CountDown() : Component("count_down", "x - 1", "count_down") {
+    in_ = add_input({.name = "x", .unit = "-", .bounds = non_negative()});
+    parameter_ = add_input({.name = "p", .unit = "-", .bounds = non_negative()});
+    out_ = add_output({.name = "x", .unit = "-", .default_value = 1.5});
+  }
+
+ private:
+  void do_compute(const Inputs& in, Outputs& out) const override {
+    out[out_] = in[in_] - 1.0 + 0.0 * in[parameter_];
+  }
+  InputId in_, parameter_;
+  OutputId out_;
+};
+
+}  // namespace
+
+TEST_CASE("A memoised pass checks the range of an input that changed since the last call",
+          "[core][model][fixed_point]") {
+  // The first call checks every input; later calls re-check only the changed ones (the
+  // parameter p passed once and keeps its bits), and a changed one out of range stops the run
+  // with compute()'s own message.
+  std::vector<std::unique_ptr<Component>> c;
+  c.push_back(std::make_unique<CountDown>());
+  const Model model(std::move(c));
+  auto values = model.make_values();
+  values[model.variable("x").start] = 1.5;
+  values[model.variable("p").start] = 2.0;
+  const auto result = solve_fixed_point(model, values, FixedPointOptions{});
+  CHECK(result.status == SolveStatus::analysis_failed);
+  CHECK(result.iterations == 3);
+  CHECK(result.failed_component == "count_down");
+  CHECK_THAT(result.message, Catch::Contains("input x = -0.5") && Catch::Contains("[0, inf)"));
+}
