@@ -69,9 +69,13 @@ std::string hint(const FixedPointResult& solve, const FixedPointOptions& options
   switch (solve.status) {
     case SolveStatus::max_iterations:
       return "raise solver.max_iterations (now " + std::to_string(options.max_iterations) + ")" +
-             (options.aitken ? ", or " + lower_relaxation(options, 0.5)
-                             : ", or set solver.aitken = true");
+             (options.aitken || options.anderson ? ", or " + lower_relaxation(options, 0.5)
+                                                 : ", or set solver.aitken = true");
     case SolveStatus::stalled:
+      if (options.anderson) {
+        return lower_relaxation(options, 0.5) + ", or lower solver.anderson_depth (now " +
+               std::to_string(options.anderson_depth) + ")";
+      }
       return lower_relaxation(options, 0.5) +
              (options.aitken
                   ? ", or lower solver.aitken_max (now " + format_number(options.aitken_max) + ")"

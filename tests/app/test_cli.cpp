@@ -303,6 +303,16 @@ TEST_CASE("class 7: hints respect the current settings", "[cli][class7]") {
                               }));
   CHECK(off.exit_code == 3);
   CHECK_THAT(off.out, Catch::Contains("set solver.aitken = true"));
+  // Aitken and Anderson cannot both be on: with Anderson the hint never suggests Aitken.
+  const auto anderson = run_tandem("converge " + wigeon_with([](nlohmann::json& c) {
+                                     c["solver"]["aitken"] = false;
+                                     c["solver"]["anderson"] = true;
+                                     c["solver"]["max_iterations"] = 2;
+                                   }));
+  CHECK(anderson.exit_code == 3);
+  CHECK_THAT(anderson.out, Catch::Contains("hint: raise solver.max_iterations (now 2), or lower "
+                                           "solver.relaxation"));
+  CHECK_THAT(anderson.out, !Catch::Contains("aitken = true"));
 }
 
 TEST_CASE("class 8: an unknown command is named, with the closest one", "[cli][class8]") {

@@ -127,6 +127,15 @@ TEST_CASE("Sellar MDA converges to the published fixed point", "[core][fixed_poi
     CHECK(value(s, "y1") == Approx(25.588302370).epsilon(1e-10));
     CHECK(value(s, "y2") == Approx(12.058488151).epsilon(1e-10));
   }
+  SECTION("Anderson acceleration converges in Aitken's passes") {
+    // One coupling variable: both are then secant steps on the residual.
+    options.anderson = true;
+    const auto result = solve_fixed_point(*s.model, s.values, options);
+    REQUIRE(result.status == SolveStatus::converged);
+    CHECK(result.iterations == 5);  // pinned
+    CHECK(value(s, "y1") == Approx(25.588302370).epsilon(1e-10));
+    CHECK(value(s, "y2") == Approx(12.058488151).epsilon(1e-10));
+  }
   SECTION("under-relaxation converges too, more slowly") {
     options.relaxation = 0.5;
     const auto result = solve_fixed_point(*s.model, s.values, options);
@@ -154,6 +163,19 @@ TEST_CASE("Divergent and non-finite problems return their statuses", "[core][fix
     const auto result = solve_fixed_point(model, values, options);
     CHECK(result.status == SolveStatus::diverged);
     CHECK(std::string(to_string(result.status)) == "diverged");
+  }
+  SECTION("Anderson solves x = 3 x + 1, which the plain iteration cannot") {
+    // An affine map in one unknown: the secant step of the second pass lands on x = -0.5.
+    std::vector<std::unique_ptr<Component>> c;
+    c.push_back(affine(3.0, 1.0));
+    const Model model(std::move(c));
+    auto values = model.make_values();
+    values[model.variable("x").start] = 1.0;
+    options.anderson = true;
+    const auto result = solve_fixed_point(model, values, options);
+    CHECK(result.status == SolveStatus::converged);
+    CHECK(result.iterations == 3);  // x0, the secant step to -0.5, the pass that confirms it
+    CHECK(values[model.variable("x").start] == Approx(-0.5).epsilon(1e-12));
   }
   SECTION("a NaN output is caught by the component check as an analysis failure") {
     std::vector<std::unique_ptr<Component>> c;
@@ -218,6 +240,14 @@ TEST_CASE("Solver options are validated", "[core][fixed_point]") {
   options = {};
   options.max_iterations = 0;
   CHECK_THAT(options.validate(), Catch::Contains("max_iterations"));
+  options = {};
+  options.anderson = true;
+  CHECK(options.validate().empty());
+  options.aitken = true;
+  CHECK_THAT(options.validate(), Catch::Contains("aitken and anderson"));
+  options = {};
+  options.anderson_depth = 0;
+  CHECK_THAT(options.validate(), Catch::Contains("anderson_depth"));
 }
 
 TEST_CASE("Post-convergence components run once, after the fixed point", "[core][model]") {
@@ -385,4 +415,43 @@ TEST_CASE("A pass spares a component whose inputs have not changed, with the sam
     CHECK(std::signbit(values[model.variable("y").start]));
     CHECK(memo.skipped() == 0);
   }
+}
+
+namespace {
+
+// x_next = x - 1 on an input x in [0, inf): from 1.5 the third pass reads x = -0.5.
+class CountDown final : public Component {
+ public:
+  CountDown() : Component("count_down", "x - 1", "count_down") {
+    in_ = add_input({.name = "x", .unit = "-", .bounds = non_negative()});
+    parameter_ = add_input({.name = "p", .unit = "-", .bounds = non_negative()});
+    out_ = add_output({.name = "x", .unit = "-", .default_value = 1.5});
+  }
+
+ private:
+  void do_compute(const Inputs& in, Outputs& out) const override {
+    out[out_] = in[in_] - 1.0 + 0.0 * in[parameter_];
+  }
+  InputId in_, parameter_;
+  OutputId out_;
+};
+
+}  // namespace
+
+TEST_CASE("A memoised pass checks the range of an input that changed since the last call",
+          "[core][model][fixed_point]") {
+  // The first call checks every input; later calls re-check only the changed ones (the
+  // parameter p passed once and keeps its bits), and a changed one out of range stops the run
+  // with compute()'s own message.
+  std::vector<std::unique_ptr<Component>> c;
+  c.push_back(std::make_unique<CountDown>());
+  const Model model(std::move(c));
+  auto values = model.make_values();
+  values[model.variable("x").start] = 1.5;
+  values[model.variable("p").start] = 2.0;
+  const auto result = solve_fixed_point(model, values, FixedPointOptions{});
+  CHECK(result.status == SolveStatus::analysis_failed);
+  CHECK(result.iterations == 3);
+  CHECK(result.failed_component == "count_down");
+  CHECK_THAT(result.message, Catch::Contains("input x = -0.5") && Catch::Contains("[0, inf)"));
 }
