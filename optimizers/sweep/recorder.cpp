@@ -116,6 +116,11 @@ void Recorder::open(const std::string& key) {
     throw InputError(key, "the study database " + path_.string() + " is read-only");
   }
   sqlite3_busy_timeout(db_, 5000);
+  // A multi-row INSERT keeps a statement journal (to undo that statement alone, should a row break
+  // the UNIQUE hash): in memory, not as a temporary file written a page at a time (about 6000
+  // pwrite calls in the 5001-point Fig 26 study). The database's own rollback journal is a file
+  // as before, so a batch is still all or none after a crash.
+  exec("PRAGMA temp_store = MEMORY");
 }
 
 // The schema and the study metadata go into a temporary file next to the database, which is
