@@ -188,6 +188,26 @@ tandem::Problem derivatives_problem(nlohmann::json input) {
 
 nlohmann::json wigeon_eval_input() { return eval_example("stability_derivatives"); }
 
+// The Wigeon's asymmetric derivatives and reference quantities, as the component computes them.
+struct LateralCase {
+  tandem::dynamics::AsymmetricDerivatives d;
+  tandem::dynamics::ReferenceQuantities r;
+};
+LateralCase wigeon_lateral_case() {
+  const auto problem = derivatives_problem(wigeon_eval_input());
+  auto values = problem.start;
+  problem.model->run(values);
+  const auto value = [&](const std::string& name) {
+    return values[problem.model->variable(name).start];
+  };
+  LateralCase c;
+  for (const auto& k : tandem::dynamics::kAsymmetricKeys)
+    c.d.*k.member = value(std::string("derivatives.") + k.key);
+  for (const auto& k : tandem::dynamics::kReferenceKeys)
+    c.r.*k.member = value(std::string("dynamics.") + k.key);
+  return c;
+}
+
 }  // namespace
 
 TEST_CASE("The stability_derivatives component reproduces Table 5 from coupled inputs",
@@ -332,19 +352,9 @@ TEST_CASE("Fig 15 Dutch-roll boundary: Eq 65 on the full matrices changes sign t
           "[derivatives]") {
   // stability_boundary evaluates Eq 65 from two characteristic polynomials (its coefficients are
   // affine in C_n_beta); lateral_criteria builds A afresh at each C_n_beta. They must agree.
-  auto input = wigeon_eval_input();
-  const auto problem = derivatives_problem(input);
-  auto values = problem.start;
-  problem.model->run(values);
-  tandem::dynamics::AsymmetricDerivatives d;
-  tandem::dynamics::ReferenceQuantities r;
-  const auto value = [&](const std::string& name) {
-    return values[problem.model->variable(name).start];
-  };
-  for (const auto& k : tandem::dynamics::kAsymmetricKeys)
-    d.*k.member = value(std::string("derivatives.") + k.key);
-  for (const auto& k : tandem::dynamics::kReferenceKeys)
-    r.*k.member = value(std::string("dynamics.") + k.key);
+  LateralCase wigeon = wigeon_lateral_case();
+  auto& d = wigeon.d;
+  const auto& r = wigeon.r;
   const StabilityBoundary b = stability_boundary(d, r, 0.05, 0.2);
   REQUIRE(b.dutch_roll_found);
   d.Clb = -0.05;
@@ -406,19 +416,9 @@ TEST_CASE("Fig 15 Dutch-roll boundary: skipping the grid points the cubic decide
   // The Wigeon's derivatives, then 400 random variations of every one of them by up to a factor
   // of 3 either way (sign kept), at -C_l_beta across Fig 15 and three ranges of C_n_beta: found
   // and not found, boundaries at the first and the last grid cells.
-  auto input = wigeon_eval_input();
-  const auto problem = derivatives_problem(input);
-  auto values = problem.start;
-  problem.model->run(values);
-  tandem::dynamics::AsymmetricDerivatives base;
-  tandem::dynamics::ReferenceQuantities r;
-  const auto value = [&](const std::string& name) {
-    return values[problem.model->variable(name).start];
-  };
-  for (const auto& k : tandem::dynamics::kAsymmetricKeys)
-    base.*k.member = value(std::string("derivatives.") + k.key);
-  for (const auto& k : tandem::dynamics::kReferenceKeys)
-    r.*k.member = value(std::string("dynamics.") + k.key);
+  const LateralCase wigeon = wigeon_lateral_case();
+  const auto& base = wigeon.d;
+  const auto& r = wigeon.r;
   std::uint64_t state = 19;
   const auto uniform = [&] {  // in [0, 1), splitmix64
     std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
